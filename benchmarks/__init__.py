@@ -1,0 +1,1 @@
+"""Benchmarks: `make bench` runs them all, `python -m benchmarks.<name>` runs one."""
