@@ -1,0 +1,45 @@
+"""TOML config loading with errors that name the file, the key and the problem."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from pathlib import Path
+from typing import Any, TypeVar
+
+from spqr.core.errors import ConfigError
+
+C = TypeVar("C")
+
+CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs"
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    path = Path(path)
+    try:
+        with path.open("rb") as f:
+            return tomllib.load(f)
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such config file") from None
+    except tomllib.TOMLDecodeError as err:
+        raise ConfigError(f"{path}: not valid TOML: {err}") from None
+
+
+def bind(cls: type[C], table: dict[str, Any], where: str) -> C:
+    """Build dataclass `cls` from a TOML table; unknown keys and wrong types are errors."""
+    fields = {f.name: f for f in dataclasses.fields(cls)}  # type: ignore[arg-type]
+    for key in table:
+        if key not in fields:
+            raise ConfigError(f"{where}: unknown key {key!r} (known: {', '.join(sorted(fields))})")
+    values = {}
+    for key, value in table.items():
+        default = getattr(cls, key, None) if not callable(getattr(cls, key, None)) else None
+        if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
+            value = float(value)
+        if default is not None and not isinstance(value, type(default)):
+            raise ConfigError(
+                f"{where}.{key}: expected {type(default).__name__}, got {type(value).__name__} "
+                f"{value!r}"
+            )
+        values[key] = value
+    return cls(**values)

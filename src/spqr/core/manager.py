@@ -1,0 +1,125 @@
+"""The module manager: checks the graph at start-up, orders modules, runs them each frame."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from graphlib import CycleError, TopologicalSorter
+
+from spqr.core.blackboard import Blackboard
+from spqr.core.errors import ModuleGraphError
+from spqr.core.module import MODULES, Module
+from spqr.core.representation import Representation
+
+
+@dataclass(frozen=True, slots=True)
+class Edge:
+    """Representation `representation` flows from module `provider` to module `consumer`."""
+
+    provider: str
+    representation: str
+    consumer: str
+
+
+class ModuleManager:
+    """Builds the module graph from a selection and runs it in topological order.
+
+    `external` representations are put on the blackboard from outside (sensors, the game
+    controller) and need no provider.
+    """
+
+    def __init__(self, modules: Iterable[Module],
+                 external: Iterable[type[Representation]] = ()) -> None:
+        self.modules = list(modules)
+        self.external = tuple(external)
+        self.providers = self._providers()
+        self._check_requirements()
+        self.order = self._order()
+
+    @classmethod
+    def from_selection(cls, selection: Mapping[str, str], params: Mapping[str, dict] | None = None,
+                       external: Iterable[type[Representation]] = (), source: str = "config"
+                       ) -> ModuleManager:
+        """Modules chosen by name: `{slot: module_name}` as in a `[modules]` TOML table."""
+        params = params or {}
+        chosen = []
+        for slot, name in selection.items():
+            if name not in MODULES:
+                known = ", ".join(sorted(MODULES)) or "none registered"
+                raise ModuleGraphError(
+                    f"{source}: [modules] {slot} = {name!r}: unknown module (known: {known})"
+                )
+            chosen.append(MODULES[name](**params.get(name, {})))
+        return cls(chosen, external)
+
+    def _providers(self) -> dict[type[Representation], Module]:
+        providers: dict[type[Representation], Module] = {}
+        for kind in self.external:
+            providers[kind] = None  # type: ignore[assignment]
+        for module in self.modules:
+            for kind in module.provides:
+                if kind in providers:
+                    other = providers[kind]
+                    first = "external input" if other is None else f"module {other.name!r}"
+                    raise ModuleGraphError(
+                        f"representation {kind.__name__} is provided twice: by {first} "
+                        f"and by module {module.name!r}"
+                    )
+                providers[kind] = module
+        return providers
+
+    def _check_requirements(self) -> None:
+        missing: dict[str, list[str]] = {}
+        for module in self.modules:
+            for kind in module.requires:
+                if kind not in self.providers:
+                    missing.setdefault(kind.__name__, []).append(module.name)
+        if missing:
+            parts = [f"{rep} (required by {', '.join(mods)})" for rep, mods in sorted(missing.items())]
+            raise ModuleGraphError("no module provides " + "; ".join(parts))
+
+    def _order(self) -> list[Module]:
+        graph = {m: {self.providers[k] for k in m.requires if self.providers[k] is not None}
+                 for m in self.modules}
+        try:
+            return list(TopologicalSorter(graph).static_order())
+        except CycleError as err:
+            cycle = " -> ".join(m.name for m in err.args[1])
+            raise ModuleGraphError(f"module graph has a cycle: {cycle}") from None
+
+    def run(self, bb: Blackboard) -> None:
+        """One frame: every module's update, providers before their consumers."""
+        for module in self.order:
+            module.update(bb)
+
+    def edges(self) -> list[Edge]:
+        out = []
+        for module in self.order:
+            for kind in module.requires:
+                provider = self.providers[kind]
+                out.append(Edge(provider.name if provider else "(external)", kind.__name__,
+                                module.name))
+        return out
+
+    def to_text(self) -> str:
+        lines = []
+        for module in self.order:
+            req = ", ".join(k.__name__ for k in module.requires) or "-"
+            prov = ", ".join(k.__name__ for k in module.provides) or "-"
+            lines.append(f"{module.name}: requires {req}; provides {prov}")
+        return "\n".join(lines)
+
+    def to_dot(self) -> str:
+        """Graphviz dot: modules as boxes, representations as ellipses."""
+        lines = ["digraph modules {", "  rankdir=LR;"]
+        for module in self.order:
+            lines.append(f'  "{module.name}" [shape=box];')
+            for kind in module.provides:
+                lines.append(f'  "{kind.__name__}" [shape=ellipse];')
+                lines.append(f'  "{module.name}" -> "{kind.__name__}";')
+            for kind in module.requires:
+                lines.append(f'  "{kind.__name__}" -> "{module.name}";')
+        for kind in self.external:
+            lines.append(f'  "{kind.__name__}" [shape=ellipse, style=dashed];')
+        lines.append("}")
+        return "\n".join(lines)

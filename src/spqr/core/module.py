@@ -1,0 +1,53 @@
+"""Modules declare what they require and provide, B-Human style, and are registered by name.
+
+    @register("ball_perceptor")
+    class BallPerceptor(Module):
+        requires = (CameraImage, CameraMatrix)
+        provides = (BallPercept,)
+
+        def update(self, bb: Blackboard) -> None:
+            bb[BallPercept] = ...
+
+Reading the class header tells what the module reads, writes and is tuned by (`Params`).
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+from spqr.core.blackboard import Blackboard
+from spqr.core.errors import ModuleGraphError
+from spqr.core.representation import Representation
+
+MODULES: dict[str, type[Module]] = {}
+
+
+class Module:
+    """One solution of one problem: reads `requires`, writes every representation in `provides`."""
+
+    name: ClassVar[str] = ""
+    requires: ClassVar[tuple[type[Representation], ...]] = ()
+    provides: ClassVar[tuple[type[Representation], ...]] = ()
+
+    def __init__(self, **params: Any) -> None:
+        self.params = params
+
+    def update(self, bb: Blackboard) -> None:
+        """Compute this frame's provided representations from the required ones."""
+        raise NotImplementedError(f"module {self.name} has no update")
+
+
+def register(name: str):
+    """Class decorator: make a module choosable by `name` in a `[modules]` config table."""
+
+    def decorate(cls: type[Module]) -> type[Module]:
+        if name in MODULES and MODULES[name] is not cls:
+            raise ModuleGraphError(
+                f"module name {name!r} registered twice: {MODULES[name].__qualname__} "
+                f"and {cls.__qualname__}"
+            )
+        cls.name = name
+        MODULES[name] = cls
+        return cls
+
+    return decorate
