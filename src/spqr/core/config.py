@@ -33,10 +33,11 @@ def bind(cls: type[C], table: dict[str, Any], where: str) -> C:
             raise ConfigError(f"{where}: unknown key {key!r} (known: {', '.join(sorted(fields))})")
     values = {}
     for key, value in table.items():
-        default = getattr(cls, key, None) if not callable(getattr(cls, key, None)) else None
+        default = fields[key].default
         if isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool):
             value = float(value)
-        if default is not None and not isinstance(value, type(default)):
+        typed = default is not dataclasses.MISSING and default is not None
+        if typed and not isinstance(value, type(default)):
             raise ConfigError(
                 f"{where}.{key}: expected {type(default).__name__}, got {type(value).__name__} "
                 f"{value!r}"

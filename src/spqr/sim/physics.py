@@ -1,0 +1,329 @@
+"""The numba physics kernel: motion model, kicks, collisions and ball rolling for n 8 ms ticks.
+
+One call advances the whole world between two cognition frames, so Python is entered ~30
+times per simulated second rather than 125 times per robot.
+Robot footprints are capsules (segment along the heading + radius); a goalkeeper block turns
+the capsule across the heading. Goal posts and net walls are static capsules.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from spqr.sim.state import (
+    ACC, ACC_TURN, BVX, BVY, BX, BY, CVW, CVX, CVY, E_GOAL, E_LAST_TOUCH, ELAPSED, K_CONTACT,
+    K_DIR, K_DONE, K_SPEED, K_XMAX, K_XMIN, K_YMAX, K_YMIN, MAX_BWD, MAX_FWD, MAX_SIDE,
+    MAX_TURN, P_BALL_DECEL, P_BALL_MAX, P_BALL_R, P_BALL_REST_GOAL, P_BALL_REST_ROBOT,
+    P_BLOCK_HALF, P_CARPET_X, P_CARPET_Y, P_DT, P_GOAL_DEPTH, P_GOAL_HALF, P_GOAL_X,
+    P_HALF_LENGTH, P_POST_R, P_RADIUS, POSTURE, POSTURE_BLOCKING,
+    POSTURE_KICKING, POSTURE_PENALIZED, POSTURE_STANDING, POSTURE_WALKING, TH, TIMER, VW, VX,
+    VY, X, Y,
+)
+
+
+@njit(cache=True)
+def _approach(current: float, target: float, step: float) -> float:
+    if target > current + step:
+        return current + step
+    if target < current - step:
+        return current - step
+    return target
+
+
+@njit(cache=True)
+def _wrap(angle: float) -> float:
+    return math.atan2(math.sin(angle), math.cos(angle))
+
+
+@njit(cache=True)
+def capsule_axis(robots: np.ndarray, i: int, p: np.ndarray) -> tuple:
+    """Endpoints (ax, ay, bx, by) of robot i's capsule axis."""
+    th = robots[i, TH]
+    if robots[i, POSTURE] == POSTURE_BLOCKING:
+        half = p[P_BLOCK_HALF] - p[P_RADIUS]
+        dx, dy = -math.sin(th) * half, math.cos(th) * half
+    else:
+        half = p[P_HALF_LENGTH]
+        dx, dy = math.cos(th) * half, math.sin(th) * half
+    x, y = robots[i, X], robots[i, Y]
+    return x - dx, y - dy, x + dx, y + dy
+
+
+@njit(cache=True)
+def _closest_on_segment(ax: float, ay: float, bx: float, by: float, px: float, py: float):
+    dx, dy = bx - ax, by - ay
+    n = dx * dx + dy * dy
+    t = 0.0 if n == 0.0 else ((px - ax) * dx + (py - ay) * dy) / n
+    t = min(1.0, max(0.0, t))
+    return ax + t * dx, ay + t * dy
+
+
+@njit(cache=True)
+def _segment_closest_pair(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y):
+    """Closest points of two segments (sampled at both ends of each: exact for non-crossing)."""
+    best = 1e18
+    pax, pay, pbx, pby = a0x, a0y, b0x, b0y
+    for k in range(4):
+        if k == 0:
+            qx, qy = _closest_on_segment(b0x, b0y, b1x, b1y, a0x, a0y)
+            cx, cy = a0x, a0y
+        elif k == 1:
+            qx, qy = _closest_on_segment(b0x, b0y, b1x, b1y, a1x, a1y)
+            cx, cy = a1x, a1y
+        elif k == 2:
+            cx, cy = _closest_on_segment(a0x, a0y, a1x, a1y, b0x, b0y)
+            qx, qy = b0x, b0y
+        else:
+            cx, cy = _closest_on_segment(a0x, a0y, a1x, a1y, b1x, b1y)
+            qx, qy = b1x, b1y
+        d = (cx - qx) ** 2 + (cy - qy) ** 2
+        if d < best:
+            best = d
+            pax, pay, pbx, pby = cx, cy, qx, qy
+    return pax, pay, pbx, pby
+
+
+@njit(cache=True)
+def _move_robot(robots: np.ndarray, i: int, dt: float) -> None:
+    posture = robots[i, POSTURE]
+    if posture == POSTURE_PENALIZED:
+        return
+    walking = posture == POSTURE_STANDING or posture == POSTURE_WALKING
+    tx = min(robots[i, MAX_FWD], max(-robots[i, MAX_BWD], robots[i, CVX])) if walking else 0.0
+    ty = min(robots[i, MAX_SIDE], max(-robots[i, MAX_SIDE], robots[i, CVY])) if walking else 0.0
+    tw = min(robots[i, MAX_TURN], max(-robots[i, MAX_TURN], robots[i, CVW])) if walking else 0.0
+    robots[i, VX] = _approach(robots[i, VX], tx, robots[i, ACC] * dt)
+    robots[i, VY] = _approach(robots[i, VY], ty, robots[i, ACC] * dt)
+    robots[i, VW] = _approach(robots[i, VW], tw, robots[i, ACC_TURN] * dt)
+    th = robots[i, TH]
+    c, s = math.cos(th), math.sin(th)
+    robots[i, X] += (c * robots[i, VX] - s * robots[i, VY]) * dt
+    robots[i, Y] += (s * robots[i, VX] + c * robots[i, VY]) * dt
+    robots[i, TH] = _wrap(th + robots[i, VW] * dt)
+    if walking:
+        moving = abs(robots[i, VX]) + abs(robots[i, VY]) > 1.0 or abs(robots[i, VW]) > 0.01
+        robots[i, POSTURE] = POSTURE_WALKING if moving else POSTURE_STANDING
+    else:
+        robots[i, ELAPSED] += dt
+        robots[i, TIMER] -= dt
+        if robots[i, TIMER] <= 0.0:
+            robots[i, TIMER] = 0.0
+            robots[i, POSTURE] = POSTURE_STANDING
+
+
+@njit(cache=True)
+def _kick_contact(robots: np.ndarray, i: int, ball: np.ndarray) -> bool:
+    """Apply robot i's kick to the ball at its contact time, if the ball is in the window."""
+    if robots[i, POSTURE] != POSTURE_KICKING or robots[i, K_DONE] != 0.0:
+        return False
+    if robots[i, ELAPSED] < robots[i, K_CONTACT]:
+        return False
+    robots[i, K_DONE] = 1.0
+    th = robots[i, TH]
+    c, s = math.cos(th), math.sin(th)
+    dx, dy = ball[BX] - robots[i, X], ball[BY] - robots[i, Y]
+    lx, ly = c * dx + s * dy, -s * dx + c * dy
+    if not (robots[i, K_XMIN] <= lx <= robots[i, K_XMAX]
+            and robots[i, K_YMIN] <= ly <= robots[i, K_YMAX]):
+        return False
+    direction = th + robots[i, K_DIR]
+    ball[BVX] = math.cos(direction) * robots[i, K_SPEED]
+    ball[BVY] = math.sin(direction) * robots[i, K_SPEED]
+    return True
+
+
+@njit(cache=True)
+def _separate_robots(robots: np.ndarray, p: np.ndarray, push: np.ndarray) -> None:
+    n = robots.shape[0]
+    reach = 2.0 * p[P_RADIUS]
+    for i in range(n):
+        if robots[i, POSTURE] == POSTURE_PENALIZED:
+            continue
+        for j in range(i + 1, n):
+            if robots[j, POSTURE] == POSTURE_PENALIZED:
+                continue
+            if abs(robots[i, X] - robots[j, X]) > 600.0 or abs(robots[i, Y] - robots[j, Y]) > 600.0:
+                continue
+            a0x, a0y, a1x, a1y = capsule_axis(robots, i, p)
+            b0x, b0y, b1x, b1y = capsule_axis(robots, j, p)
+            pax, pay, pbx, pby = _segment_closest_pair(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y)
+            dx, dy = pbx - pax, pby - pay
+            d = math.sqrt(dx * dx + dy * dy)
+            if d >= reach:
+                continue
+            if d < 1e-9:
+                dx, dy, d = 1.0, 0.0, 1.0
+            nx, ny = dx / d, dy / d
+            # Who pushes whom: the robot whose own velocity points into the contact.
+            vi = _global_velocity_along(robots, i, nx, ny)
+            vj = -_global_velocity_along(robots, j, nx, ny)
+            if vi > vj and vi > 20.0:
+                push[i, j] += 1
+            elif vj > vi and vj > 20.0:
+                push[j, i] += 1
+            # The faster pusher moves less: split the overlap by the other's share of speed.
+            total = max(vi, 0.0) + max(vj, 0.0)
+            share_i = 0.5 if total < 1e-6 else max(vj, 0.0) / total
+            overlap = reach - d
+            robots[i, X] -= nx * overlap * share_i
+            robots[i, Y] -= ny * overlap * share_i
+            robots[j, X] += nx * overlap * (1.0 - share_i)
+            robots[j, Y] += ny * overlap * (1.0 - share_i)
+
+
+@njit(cache=True)
+def _global_velocity_along(robots: np.ndarray, i: int, nx: float, ny: float) -> float:
+    th = robots[i, TH]
+    c, s = math.cos(th), math.sin(th)
+    gx = c * robots[i, VX] - s * robots[i, VY]
+    gy = s * robots[i, VX] + c * robots[i, VY]
+    return gx * nx + gy * ny
+
+
+@njit(cache=True)
+def _static_capsules(p: np.ndarray) -> np.ndarray:
+    """Goal posts and net walls as (ax, ay, bx, by, radius) rows."""
+    gx, gh, gd, pr = p[P_GOAL_X], p[P_GOAL_HALF], p[P_GOAL_DEPTH], p[P_POST_R]
+    out = np.empty((10, 5))
+    k = 0
+    for sign in (-1.0, 1.0):
+        line, back = sign * gx, sign * (gx + gd)
+        for side in (-1.0, 1.0):
+            out[k] = (line, side * gh, line, side * gh, pr)  # post
+            out[k + 1] = (line, side * gh, back, side * gh, 8.0)  # side net
+            k += 2
+        out[k] = (back, -gh, back, gh, 8.0)  # back net
+        k += 1
+    return out[:k]
+
+
+@njit(cache=True)
+def _robot_vs_statics(robots: np.ndarray, p: np.ndarray, statics: np.ndarray) -> None:
+    for i in range(robots.shape[0]):
+        if robots[i, POSTURE] == POSTURE_PENALIZED:
+            continue
+        if abs(robots[i, X]) < p[P_GOAL_X] - 400.0:
+            continue
+        a0x, a0y, a1x, a1y = capsule_axis(robots, i, p)
+        for k in range(statics.shape[0]):
+            s = statics[k]
+            pax, pay, pbx, pby = _segment_closest_pair(a0x, a0y, a1x, a1y, s[0], s[1], s[2], s[3])
+            dx, dy = pax - pbx, pay - pby
+            d = math.sqrt(dx * dx + dy * dy)
+            reach = p[P_RADIUS] + s[4]
+            if d < reach:
+                if d < 1e-9:
+                    dx, dy, d = (1.0 if robots[i, X] > s[0] else -1.0), 0.0, 1.0
+                robots[i, X] += dx / d * (reach - d)
+                robots[i, Y] += dy / d * (reach - d)
+
+
+@njit(cache=True)
+def _clamp_to_carpet(robots: np.ndarray, ball: np.ndarray, p: np.ndarray) -> None:
+    r = p[P_RADIUS] + p[P_HALF_LENGTH]
+    for i in range(robots.shape[0]):
+        if robots[i, POSTURE] == POSTURE_PENALIZED:
+            continue
+        robots[i, X] = min(p[P_CARPET_X] - r, max(-p[P_CARPET_X] + r, robots[i, X]))
+        robots[i, Y] = min(p[P_CARPET_Y] - r, max(-p[P_CARPET_Y] + r, robots[i, Y]))
+    br = p[P_BALL_R]
+    for axis, limit, vaxis in ((BX, p[P_CARPET_X] - br, BVX), (BY, p[P_CARPET_Y] - br, BVY)):
+        if ball[axis] > limit:
+            ball[axis] = limit
+            ball[vaxis] = -abs(ball[vaxis]) * 0.3
+        elif ball[axis] < -limit:
+            ball[axis] = -limit
+            ball[vaxis] = abs(ball[vaxis]) * 0.3
+
+
+@njit(cache=True)
+def _ball_vs_capsule(ball: np.ndarray, ax: float, ay: float, bx: float, by: float,
+                     radius: float, vx: float, vy: float, restitution: float) -> bool:
+    """Push the ball out of a capsule moving at (vx, vy); bounce its relative velocity."""
+    cx, cy = _closest_on_segment(ax, ay, bx, by, ball[BX], ball[BY])
+    dx, dy = ball[BX] - cx, ball[BY] - cy
+    d = math.sqrt(dx * dx + dy * dy)
+    if d >= radius:
+        return False
+    if d < 1e-9:
+        dx, dy, d = 1.0, 0.0, 1.0
+    nx, ny = dx / d, dy / d
+    ball[BX] += nx * (radius - d)
+    ball[BY] += ny * (radius - d)
+    rvx, rvy = ball[BVX] - vx, ball[BVY] - vy
+    vn = rvx * nx + rvy * ny
+    if vn < 0.0:
+        rvx -= (1.0 + restitution) * vn * nx
+        rvy -= (1.0 + restitution) * vn * ny
+        ball[BVX], ball[BVY] = rvx + vx, rvy + vy
+    return True
+
+
+@njit(cache=True)
+def _roll_ball(ball: np.ndarray, p: np.ndarray, dt: float) -> None:
+    speed = math.sqrt(ball[BVX] ** 2 + ball[BVY] ** 2)
+    if speed > p[P_BALL_MAX]:
+        ball[BVX] *= p[P_BALL_MAX] / speed
+        ball[BVY] *= p[P_BALL_MAX] / speed
+        speed = p[P_BALL_MAX]
+    if speed > 0.0:
+        slower = max(0.0, speed - p[P_BALL_DECEL] * dt) / speed
+        ball[BVX] *= slower
+        ball[BVY] *= slower
+    ball[BX] += ball[BVX] * dt
+    ball[BY] += ball[BVY] * dt
+
+
+@njit(cache=True)
+def step_world(robots: np.ndarray, ball: np.ndarray, p: np.ndarray, n_ticks: int,
+               push: np.ndarray, touches: np.ndarray, kicks: np.ndarray,
+               events: np.ndarray) -> int:
+    """Advance `n_ticks` ticks; returns the tick (1-based) at which a goal was scored, else 0.
+
+    `push[i, j]` counts ticks robot i pushed robot j, `touches[i]` the times robot i became
+    the last robot to touch the ball (kicks included),
+    `kicks[i]` kicks that hit the ball; `events[E_GOAL]` is +1/-1 for a goal at +x/-x and
+    `events[E_LAST_TOUCH]` the last robot to touch the ball (-1 if none yet).
+    """
+    dt = p[P_DT]
+    statics = _static_capsules(p)
+    n = robots.shape[0]
+    br = p[P_BALL_R]
+    for tick in range(1, n_ticks + 1):
+        for i in range(n):
+            _move_robot(robots, i, dt)
+            if _kick_contact(robots, i, ball):
+                kicks[i] += 1
+                touches[i] += 1
+                events[E_LAST_TOUCH] = i
+        _separate_robots(robots, p, push)
+        _robot_vs_statics(robots, p, statics)
+        _roll_ball(ball, p, dt)
+        for i in range(n):
+            if robots[i, POSTURE] == POSTURE_PENALIZED:
+                continue
+            if abs(robots[i, X] - ball[BX]) > 300.0 or abs(robots[i, Y] - ball[BY]) > 300.0:
+                continue
+            ax, ay, bx, by = capsule_axis(robots, i, p)
+            th = robots[i, TH]
+            c, s = math.cos(th), math.sin(th)
+            gvx = c * robots[i, VX] - s * robots[i, VY]
+            gvy = s * robots[i, VX] + c * robots[i, VY]
+            if _ball_vs_capsule(ball, ax, ay, bx, by, p[P_RADIUS] + br, gvx, gvy,
+                                p[P_BALL_REST_ROBOT]):
+                if events[E_LAST_TOUCH] != i:
+                    touches[i] += 1
+                events[E_LAST_TOUCH] = i
+        for k in range(statics.shape[0]):
+            s_ = statics[k]
+            _ball_vs_capsule(ball, s_[0], s_[1], s_[2], s_[3], s_[4] + br, 0.0, 0.0,
+                             p[P_BALL_REST_GOAL])
+        _clamp_to_carpet(robots, ball, p)
+        if abs(ball[BY]) < p[P_GOAL_HALF] and abs(ball[BX]) > p[P_GOAL_X] + br:
+            events[E_GOAL] = 1 if ball[BX] > 0 else -1
+            return tick
+    return 0
+

@@ -1,0 +1,248 @@
+"""The true world: robots as capsule bodies, the ball, goals; stepped by the numba kernel.
+
+The world knows nothing of the robot stack: it takes `MotionRequest`s and returns true
+poses, noisy odometry and events. Deterministic from its `numpy.random.Generator`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from spqr.field import FIELD, ROBOT, Field, Pose2D, normalize_angle
+from spqr.representations.game import TeamColor
+from spqr.representations.motion import (
+    MotionInfo, MotionRequest, MotionType, OdometryData, Posture,
+)
+from spqr.sim import state as S
+from spqr.sim.errors import SimError
+from spqr.sim.params import SimParams
+from spqr.sim.physics import step_world
+
+TICK = 0.008  # s, one motion frame (FIELD.md: 8 ms joint commands)
+
+POSTURES = {
+    S.POSTURE_STANDING: Posture.STANDING, S.POSTURE_WALKING: Posture.WALKING,
+    S.POSTURE_KICKING: Posture.KICKING, S.POSTURE_BLOCKING: Posture.BLOCKING,
+    S.POSTURE_FALLEN: Posture.FALLEN, S.POSTURE_PENALIZED: Posture.PENALIZED,
+}
+TEAM_CODE = {TeamColor.RED: 0.0, TeamColor.BLUE: 1.0}
+
+
+@dataclass(slots=True)
+class StepEvents:
+    """What happened during one `World.step`."""
+
+    goal: int = 0  # +1 ball entered the goal at +x, -1 at -x, 0 none
+    ticks: int = 0  # ticks actually simulated (a goal stops the step early)
+    kicks: list[int] = field(default_factory=list)  # robots whose kick hit the ball
+    touches: list[int] = field(default_factory=list)  # robots that took the ball
+
+
+@dataclass(slots=True)
+class RobotSlot:
+    """A robot's identity and the state the kernel does not need."""
+
+    team: TeamColor
+    number: int  # 1..4, 1 is the goalkeeper
+    head: np.ndarray = field(default_factory=lambda: np.zeros(3))  # tilt, pan, nod (rad)
+    head_target: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    odometry: OdometryData = field(default_factory=OdometryData)
+    last_pose: Pose2D = field(default_factory=Pose2D)
+    gait: str = "normal"
+
+
+class World:
+    """Robots, ball and goals on the 2005 field, advanced in 8 ms ticks."""
+
+    def __init__(self, teams: list[tuple[TeamColor, int]], rng: np.random.Generator,
+                 params: SimParams | None = None, field_model: Field = FIELD) -> None:
+        self.field = field_model
+        self.params = params or SimParams()
+        self.rng = rng
+        self.slots = [RobotSlot(team, number) for team, number in teams]
+        n = len(self.slots)
+        self.robots = np.zeros((n, S.ROBOT_COLUMNS))
+        self.ball = np.zeros(S.BALL_COLUMNS)
+        self.push = np.zeros((n, n), dtype=np.int64)
+        self.touch_count = np.zeros(n, dtype=np.int64)
+        self.kick_count = np.zeros(n, dtype=np.int64)
+        self.distance_walked = np.zeros(n)
+        self.events = np.array([0, -1], dtype=np.int64)
+        self.tick = 0
+        self.kernel_params = self._kernel_params()
+        for i, slot in enumerate(self.slots):
+            self.robots[i, S.TEAM] = TEAM_CODE[slot.team]
+            self._set_gait(i, "normal")
+        self._head_speed = np.array([ROBOT.joint_limits[j].max_speed
+                                     for j in ("head_tilt", "head_pan", "head_nod")])
+        self._head_low = np.array([ROBOT.joint_limits[j].low
+                                   for j in ("head_tilt", "head_pan", "head_nod")])
+        self._head_high = np.array([ROBOT.joint_limits[j].high
+                                    for j in ("head_tilt", "head_pan", "head_nod")])
+
+    def _kernel_params(self) -> np.ndarray:
+        f, b, ball = self.field, self.params.body, self.params.ball
+        p = np.zeros(S.PARAM_COUNT)
+        p[S.P_DT] = TICK
+        p[S.P_HALF_LENGTH], p[S.P_RADIUS], p[S.P_BLOCK_HALF] = b.half_length, b.radius, b.block_half_width
+        p[S.P_BALL_R], p[S.P_BALL_DECEL] = f.ball_radius, ball.deceleration
+        p[S.P_BALL_REST_ROBOT], p[S.P_BALL_REST_GOAL] = ball.robot_restitution, ball.goal_restitution
+        p[S.P_BALL_MAX] = ball.max_speed
+        p[S.P_CARPET_X], p[S.P_CARPET_Y] = f.carpet_length / 2, f.carpet_width / 2
+        p[S.P_GOAL_X], p[S.P_GOAL_HALF], p[S.P_GOAL_DEPTH] = f.half_length, f.goal_width / 2, f.goal_depth
+        p[S.P_POST_R] = 25.0
+        return p
+
+    # --- reading -------------------------------------------------------------------------
+
+    def __len__(self) -> int:
+        return len(self.slots)
+
+    def pose(self, i: int) -> Pose2D:
+        r = self.robots[i]
+        return Pose2D(float(r[S.X]), float(r[S.Y]), float(r[S.TH]))
+
+    def posture(self, i: int) -> Posture:
+        return POSTURES[int(self.robots[i, S.POSTURE])]
+
+    def motion_info(self, i: int) -> MotionInfo:
+        posture = self.posture(i)
+        return MotionInfo(posture, posture in (Posture.KICKING, Posture.BLOCKING, Posture.FALLEN))
+
+    @property
+    def ball_position(self) -> tuple[float, float]:
+        return float(self.ball[S.BX]), float(self.ball[S.BY])
+
+    @property
+    def ball_velocity(self) -> tuple[float, float]:
+        return float(self.ball[S.BVX]), float(self.ball[S.BVY])
+
+    @property
+    def last_touch(self) -> int:
+        """Index of the last robot that touched the ball, -1 if none since the last placement."""
+        return int(self.events[S.E_LAST_TOUCH])
+
+    def head_angles(self, i: int) -> tuple[float, float, float]:
+        tilt, pan, nod = self.slots[i].head
+        return float(tilt), float(pan), float(nod)
+
+    def index(self, team: TeamColor, number: int) -> int:
+        for i, slot in enumerate(self.slots):
+            if slot.team == team and slot.number == number:
+                return i
+        raise SimError(f"no robot {team.value} {number} in this world")
+
+    # --- placing (referee and scenarios) -------------------------------------------------
+
+    def place_robot(self, i: int, x: float, y: float, theta: float) -> None:
+        """Teleport robot i (kick-off placement, penalty return): odometry does not see it."""
+        r = self.robots[i]
+        r[S.X], r[S.Y], r[S.TH] = x, y, normalize_angle(theta)
+        r[S.VX] = r[S.VY] = r[S.VW] = 0.0
+        self.slots[i].last_pose = self.pose(i)
+
+    def place_ball(self, x: float, y: float, vx: float = 0.0, vy: float = 0.0) -> None:
+        self.ball[:] = (x, y, vx, vy)
+        self.events[S.E_LAST_TOUCH] = -1
+
+    def set_penalized(self, i: int, penalized: bool) -> None:
+        r = self.robots[i]
+        r[S.POSTURE] = S.POSTURE_PENALIZED if penalized else S.POSTURE_STANDING
+        r[S.VX] = r[S.VY] = r[S.VW] = r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
+        r[S.TIMER] = 0.0
+
+    def fall(self, i: int) -> None:
+        """Robot i falls over and gets up after the body model's get-up time."""
+        self._start_static(i, S.POSTURE_FALLEN, self.params.body.getup_duration)
+
+    # --- acting ------------------------------------------------------------------------
+
+    def command(self, i: int, request: MotionRequest, dt: float) -> None:
+        """Apply a motion request: walk targets, a kick/block start, head motion over `dt` s."""
+        r = self.robots[i]
+        self._move_head(i, request, dt)
+        posture = int(r[S.POSTURE])
+        if posture not in (S.POSTURE_STANDING, S.POSTURE_WALKING):
+            return  # a static action, a fall or a penalty runs to its end
+        if request.gait != self.slots[i].gait:
+            self._set_gait(i, request.gait)
+        if request.motion is MotionType.WALK:
+            r[S.CVX], r[S.CVY], r[S.CVW] = request.vx, request.vy, request.omega
+        elif request.motion is MotionType.KICK:
+            self._start_kick(i, request.kick.value)
+        elif request.motion is MotionType.BLOCK:
+            self._start_static(i, S.POSTURE_BLOCKING, self.params.body.block_duration)
+        else:
+            r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
+
+    def _move_head(self, i: int, request: MotionRequest, dt: float) -> None:
+        slot = self.slots[i]
+        target = np.clip([request.head_tilt, request.head_pan, request.head_nod],
+                         self._head_low, self._head_high)
+        slot.head_target = target
+        step = self._head_speed * dt
+        slot.head = slot.head + np.clip(target - slot.head, -step, step)
+
+    def _set_gait(self, i: int, gait: str) -> None:
+        try:
+            limits = self.params.gaits[gait]
+        except KeyError:
+            raise SimError(f"unknown gait {gait!r} (known: {', '.join(self.params.gaits)})") from None
+        r = self.robots[i]
+        r[S.MAX_FWD], r[S.MAX_BWD], r[S.MAX_SIDE] = limits.max_forward, limits.max_backward, limits.max_sideways
+        r[S.MAX_TURN], r[S.ACC], r[S.ACC_TURN] = limits.max_turn, limits.acceleration, limits.turn_acceleration
+        self.slots[i].gait = gait
+
+    def _start_static(self, i: int, posture: int, duration: float) -> None:
+        r = self.robots[i]
+        r[S.POSTURE], r[S.TIMER], r[S.ELAPSED] = posture, duration, 0.0
+        r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
+
+    def _start_kick(self, i: int, kick: str) -> None:
+        model = self.params.kicks[kick]
+        self._start_static(i, S.POSTURE_KICKING, model.duration)
+        r = self.robots[i]
+        r[S.K_CONTACT], r[S.K_DONE] = model.contact_time, 0.0
+        r[S.K_XMIN], r[S.K_XMAX], r[S.K_YMIN], r[S.K_YMAX] = model.x_min, model.x_max, model.y_min, model.y_max
+        r[S.K_SPEED] = max(0.0, self.rng.normal(model.speed, model.speed_std))
+        r[S.K_DIR] = self.rng.normal(model.direction, model.direction_std)
+
+    def step(self, n_ticks: int) -> StepEvents:
+        """Advance n ticks of 8 ms (stops early at a goal so the referee sees the ball in it)."""
+        before = self.robots[:, [S.X, S.Y]].copy()
+        touches, kicks = self.touch_count.copy(), self.kick_count.copy()
+        self.events[S.E_GOAL] = 0
+        goal_tick = step_world(self.robots, self.ball, self.kernel_params, n_ticks, self.push,
+                               self.touch_count, self.kick_count, self.events)
+        ticks = goal_tick or n_ticks
+        self.tick += ticks
+        moved = np.hypot(*(self.robots[:, [S.X, S.Y]] - before).T)
+        active = self.robots[:, S.POSTURE] != S.POSTURE_PENALIZED
+        self.distance_walked += np.where(active, moved, 0.0)
+        return StepEvents(
+            goal=int(self.events[S.E_GOAL]), ticks=ticks,
+            kicks=np.flatnonzero(self.kick_count > kicks).tolist(),
+            touches=np.flatnonzero(self.touch_count > touches).tolist(),
+        )
+
+    def odometry(self, i: int) -> OdometryData:
+        """Noisy accumulated odometry: the true displacement since the last call, in the robot
+        frame, scaled by (1 + noise) per axis, as the walk engine's step counting reports it."""
+        slot = self.slots[i]
+        now, last = self.pose(i), slot.last_pose
+        dx, dy = last.to_local(now.x, now.y)
+        dth = normalize_angle(now.theta - last.theta)
+        sigma = self.params.gaits[slot.gait].odometry_noise
+        nx, ny, nth = 1.0 + self.rng.normal(0.0, sigma, 3)
+        odo = slot.odometry
+        ox, oy = Pose2D(odo.x, odo.y, odo.theta).to_global(dx * nx, dy * ny)
+        slot.odometry = OdometryData(ox, oy, normalize_angle(odo.theta + dth * nth))
+        slot.last_pose = now
+        return slot.odometry
+
+    def walk_speed(self, i: int) -> float:
+        r = self.robots[i]
+        return math.hypot(r[S.VX], r[S.VY])
