@@ -1,0 +1,237 @@
+"""The plan executor: the PetriNetPlans tick with its open decisions made explicit.
+
+One tick: (1) every action whose exec place is marked gets one `step`; (2) the transitions
+enabled by the marking have their guards evaluated, each atom sampled once (the values are
+what the log records); (3) those whose guard holds fire in priority order (see `compiled`),
+skipping any disabled by an earlier firing; fired label functions call the actions. (4) If the
+goal marking is reached (every goal place holds at least its tokens; checked before fail),
+or the fail marking, the plan stops and every action still running is interrupted.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections.abc import Callable, Mapping
+from enum import Enum
+
+from .action import Action
+from .compiled import CompiledPlan, CompiledTransition, compile_plan
+from .errors import PlanError
+from .net import PetriNet
+from .registry import Registry
+
+_TIMEOUT = re.compile(r"^timeout_(\d+(?:\.\d+)?)$")
+Conditions = Mapping[str, object] | Callable[[str], bool] | None
+
+
+class Status(str, Enum):
+    RUNNING = "running"
+    GOAL = "goal"
+    FAIL = "fail"
+
+
+class Executor:
+    """Runs one plan. `conditions` maps external condition names to bools or callables (or is
+    a function of the name); registry conditions are asked first. `clock` gives seconds (for
+    `a.timeout_N` guards and the log); `library` supplies sub-plans by action name."""
+
+    def __init__(self, plan: PetriNet | CompiledPlan, registry: Registry | None = None,
+                 conditions: Conditions = None, library=None,
+                 clock: Callable[[], float] = time.monotonic, log=None, path: str = "") -> None:
+        self.plan = plan if isinstance(plan, CompiledPlan) else compile_plan(plan)
+        self.registry = registry or Registry()
+        self.conditions = conditions
+        self.library, self.clock, self.log = library, clock, log
+        self.path = path or self.plan.name
+        self.marking = list(self.plan.initial)
+        self.instances: dict[str, Action] = {}
+        self.started_at: dict[str, float] = {}
+        self.ticks = 0
+        self.status = Status.RUNNING
+        self._events: list[tuple[str, str]] = []
+        self._refresh()
+        for name in self._active_names:
+            self._call(name, "start")
+        if self.log is not None:
+            self.log.header(self)
+
+    # -- the tick --------------------------------------------------------------------------
+    def tick(self) -> Status:
+        """Advance the plan by one tick; returns the status after it."""
+        if self.status is not Status.RUNNING:
+            return self.status
+        self.ticks += 1
+        for step in self._steps:
+            step()
+        cache: dict[str, bool] = {}
+        sample = self._sampler(cache)
+        ready = [t for t in self._enabled if t.guard is None or t.check(sample)]
+        fired = [t for t in ready if self._fire(t)]
+        if fired:
+            self._refresh()
+            self._settle()
+        if self.log is not None:
+            self.log.tick(self, fired, cache)
+        self._events.clear()
+        return self.status
+
+    def run(self, max_ticks: int = 10_000) -> Status:
+        while self.status is Status.RUNNING and self.ticks < max_ticks:
+            self.tick()
+        return self.status
+
+    def stop(self) -> None:
+        """Stop from outside (a parent plan interrupted us): interrupt what is running."""
+        for name in self._active_names:
+            self._call(name, "interrupt")
+        self._active_names, self._steps = [], []
+
+    # -- internals ---------------------------------------------------------------------------
+    def _fire(self, t: _Ready) -> bool:
+        m = self.marking
+        for p, w in t.pre:
+            if m[p] < w:
+                return False
+        for p, w in t.pre:
+            m[p] -= w
+        for p, w in t.post:
+            m[p] += w
+        for name, fn in t.calls:
+            self._call(name, fn)
+        return True
+
+    def _refresh(self) -> None:
+        """Recompute the running actions and the structurally enabled transitions."""
+        m, plan = self.marking, self.plan
+        marked = [p for p, n in enumerate(m) if n]
+        self._active_names = list(dict.fromkeys(
+            plan.place_action[p] for p in marked if plan.place_action[p]))
+        self._steps = [self._instance(n).step for n in self._active_names]
+        candidates = sorted({t for p in marked for t in plan.place_out[p]})
+        self._enabled = [self._ready[t] for t in candidates
+                         if all(m[p] >= w for p, w in plan.transitions[t].pre)]
+
+    def _settle(self) -> None:
+        if self.plan.is_goal(self.marking):
+            self.status = Status.GOAL
+        elif self.plan.is_fail(self.marking):
+            self.status = Status.FAIL
+        else:
+            return
+        self.stop()
+
+    @property
+    def _ready(self) -> list[_Ready]:
+        cached = self.__dict__.get("_ready_list")
+        if cached is None:
+            cached = self.__dict__["_ready_list"] = [_Ready(t) for t in self.plan.transitions]
+        return cached
+
+    def _instance(self, name: str) -> Action:
+        inst = self.instances.get(name)
+        if inst is None:
+            if self.library is not None and name in self.library:
+                inst = SubPlan(self, name)
+            else:
+                try:
+                    inst = self.registry.create(name)
+                except PlanError as err:
+                    raise err.located(file=self.plan.net.source, element=f"action {name}") from None
+            self.instances[name] = inst
+        return inst
+
+    def _call(self, name: str, fn: str) -> None:
+        inst = self._instance(name)
+        if fn == "start":
+            inst.finished = inst.failed = False
+            self.started_at[name] = self.clock()
+        self._events.append((name, fn))
+        getattr(inst, fn)()
+
+    def _sampler(self, cache: dict[str, bool]) -> Callable[[str], bool]:
+        def sample(atom: str) -> bool:
+            value = cache.get(atom)
+            if value is None:
+                value = cache[atom] = bool(self._atom(atom))
+            return value
+        return sample
+
+    def _atom(self, atom: str) -> bool:
+        head, dot, cond = atom.rpartition(".")
+        if dot and head in self.instances:
+            inst = self.instances[head]
+            if cond == "finished":
+                return inst.finished
+            if cond == "failed":
+                return inst.failed
+            timeout = _TIMEOUT.match(cond)
+            if timeout:
+                return self.clock() - self.started_at.get(head, self.clock()) >= float(timeout[1])
+            return inst.condition(cond)
+        if dot and head in self.plan.place_action:
+            return False            # an action of this plan that never started
+        return self.external(atom)
+
+    def external(self, atom: str) -> bool:
+        fn = self.registry.conditions().get(atom)
+        if fn is not None:
+            return fn()
+        source = self.conditions
+        if source is None:
+            return False
+        if callable(source) and not isinstance(source, Mapping):
+            return source(atom)
+        value = source.get(atom, False)
+        return value() if callable(value) else value
+
+    # -- views -------------------------------------------------------------------------------
+    @property
+    def active_actions(self) -> list[str]:
+        return list(self._active_names)
+
+    def marked(self) -> dict[str, int]:
+        ids = self.plan.place_ids
+        return {ids[p]: n for p, n in enumerate(self.marking) if n}
+
+    def take_events(self) -> list[tuple[str, str]]:
+        return list(self._events)
+
+
+class _Ready:
+    """A compiled transition with its guard compiled to a closure, for the hot loop."""
+
+    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check")
+
+    def __init__(self, t: CompiledTransition) -> None:
+        self.index, self.id, self.pre, self.post, self.calls = t.index, t.id, t.pre, t.post, t.calls
+        atoms = list(t.guard.atoms())
+        self.guard = t.guard if atoms else None
+        self.check = t.guard.compile()
+
+
+class SubPlan(Action):
+    """An exec place whose action is a plan of the library: ticked from the parent's step."""
+
+    def __init__(self, parent: Executor, name: str) -> None:
+        super().__init__()
+        self.parent, self.name = parent, name
+        self.child: Executor | None = None
+
+    def start(self) -> None:
+        p = self.parent
+        self.child = Executor(p.library[self.name], p.registry, p.conditions, p.library,
+                              p.clock, p.log, f"{p.path}/{self.name}")
+
+    def step(self) -> None:
+        if self.child is None:
+            self.start()
+        status = self.child.tick()
+        self.finished = status is Status.GOAL
+        self.failed = status is Status.FAIL
+
+    def interrupt(self) -> None:
+        if self.child is not None:
+            self.child.stop()
+
+    end = fail = interrupt
