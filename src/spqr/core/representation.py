@@ -11,7 +11,7 @@ import dataclasses
 import enum
 import types
 import typing
-from typing import Any, ClassVar, TypeVar
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -23,11 +23,8 @@ REGISTRY: dict[str, type[Representation]] = {}
 class Representation:
     """Base class: registers the subclass by name and converts it to and from plain JSON data."""
 
-    name: ClassVar[str]
-
     def __init_subclass__(cls, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        cls.name = cls.__name__
         REGISTRY[cls.__name__] = cls
 
     def to_dict(self) -> dict[str, Any]:

@@ -1,0 +1,73 @@
+"""One robot: a blackboard, the module graph chosen by its team config, one cognition step."""
+
+from __future__ import annotations
+
+from importlib import import_module
+from pathlib import Path
+from typing import Any
+
+from spqr.core import Blackboard, ConfigError, ModuleManager, Representation, load_toml
+from spqr.representations.game import GameState
+from spqr.representations.modeling import FrameInfo, GroundTruthPose, PlayerIdentity
+from spqr.representations.motion import MotionInfo, MotionRequest, OdometryData
+from spqr.representations.percepts import BallPercept, LandmarkPercept, LinePercept, RobotPercept
+
+TEAMS_DIR = Path(__file__).parent / "teams"
+
+# What the body and the world put on every robot's blackboard each cognition frame.
+SENSOR_INPUTS: tuple[type[Representation], ...] = (
+    GameState, FrameInfo, PlayerIdentity, OdometryData, MotionInfo, GroundTruthPose,
+    BallPercept, LandmarkPercept, LinePercept, RobotPercept,
+)
+
+# Packages whose import registers modules (each module registers itself by name).
+MODULE_PACKAGES = ("spqr.robot.baseline.modules",)
+
+
+def team_config_path(team: str) -> Path:
+    """A team name (`baseline`, `spqr`) or a path to a team TOML file."""
+    path = Path(team)
+    if path.suffix == ".toml":
+        return path
+    candidate = TEAMS_DIR / f"{team}.toml"
+    if not candidate.exists():
+        known = ", ".join(sorted(p.stem for p in TEAMS_DIR.glob("*.toml")))
+        raise ConfigError(f"unknown team {team!r} (known: {known}, or a path to a .toml file)")
+    return candidate
+
+
+def load_team(team: str) -> tuple[dict[str, str], dict[str, dict[str, Any]], Path]:
+    """The `[modules]` selection and `[params.<module>]` tables of a team config."""
+    path = team_config_path(team)
+    data = load_toml(path)
+    for key in data:
+        if key not in ("modules", "params", "description"):
+            raise ConfigError(f"{path}: unknown section [{key}] (known: description, modules, params)")
+    modules = data.get("modules")
+    if not isinstance(modules, dict) or not modules:
+        raise ConfigError(f"{path}: [modules] table missing or empty")
+    return modules, data.get("params", {}), path
+
+
+def build_manager(team: str) -> ModuleManager:
+    for package in MODULE_PACKAGES:
+        import_module(package)
+    modules, params, path = load_team(team)
+    return ModuleManager.from_selection(modules, params, SENSOR_INPUTS, source=str(path))
+
+
+class Agent:
+    """The robot stack of one player, stepped once per cognition frame."""
+
+    def __init__(self, team: str, identity: PlayerIdentity) -> None:
+        self.manager = build_manager(team)
+        self.blackboard = Blackboard()
+        self.blackboard[PlayerIdentity] = identity
+
+    def think(self, inputs: list[Representation]) -> MotionRequest:
+        """Put this frame's sensor inputs on the blackboard, run every module, return the request."""
+        bb = self.blackboard
+        for item in inputs:
+            bb.set(item)
+        self.manager.run(bb)
+        return bb[MotionRequest]

@@ -1,0 +1,140 @@
+"""The baseline's decisions: kick-off positions, chasing and kicking, goalkeeping, head."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from spqr.field import FIELD, Pose2D, normalize_angle
+from spqr.representations.game import GamePhase
+from spqr.representations.modeling import BallModel
+from spqr.representations.motion import BlockType, KickType, MotionRequest, MotionType
+from spqr.robot.baseline.walk import walk_to
+
+OPPONENT_GOAL = (FIELD.half_length, 0.0)
+OWN_GOAL = (-FIELD.half_length, 0.0)
+
+
+@dataclass(frozen=True, slots=True)
+class BaselineParams:
+    """Distances in mm, angles in rad."""
+
+    approach_distance: float = 130.0  # ball centre to robot centre when lined up to kick
+    kick_alignment: float = 0.25  # heading error to the goal accepted for a kick
+    kick_lateral: float = 35.0  # ball offset from the robot's axis accepted for a kick
+    keeper_radius: float = 350.0  # goalkeeper's arc around its goal centre
+    keeper_clear_distance: float = 400.0  # ball this close to the keeper: clear it
+    block_distance: float = 700.0  # a fast ball this close: block
+    block_speed: float = 600.0  # mm/s towards the goal that counts as a shot
+    box_margin: float = 80.0  # field players keep out of their own penalty area
+
+
+KICKOFF_OWN = {1: (-2550.0, 0.0), 2: (-250.0, 0.0), 3: (-1300.0, -500.0), 4: (-700.0, 800.0)}
+KICKOFF_THEIRS = {1: (-2550.0, 0.0), 2: (-600.0, 0.0), 3: (-1400.0, -500.0), 4: (-1000.0, 800.0)}
+
+
+def decide(number: int, phase: GamePhase, own_kickoff: bool, pose: Pose2D, ball: BallModel,
+           time: float, params: BaselineParams = BaselineParams()) -> MotionRequest:
+    """One cognition frame's motion request for player `number` (1 = goalkeeper)."""
+    gait = "goalkeeper" if number == 1 else "normal"
+    if phase is GamePhase.READY:
+        x, y = (KICKOFF_OWN if own_kickoff else KICKOFF_THEIRS)[number]
+        request = walk_to_position(pose, x, y, 0.0, gait)
+    elif phase is not GamePhase.PLAYING:
+        request = MotionRequest(MotionType.STAND, gait=gait)
+    elif number == 1:
+        request = goalkeeper(pose, ball, params)
+    else:
+        request = field_player(number, pose, ball, params)
+    return with_head(request, pose, ball, time)
+
+
+def walk_to_position(pose: Pose2D, x: float, y: float, heading: float, gait: str) -> MotionRequest:
+    there = math.hypot(x - pose.x, y - pose.y) < 80.0
+    if there and abs(normalize_angle(heading - pose.theta)) < 0.15:
+        return MotionRequest(MotionType.STAND, gait=gait)
+    return walk_to(pose, x, y, heading, gait=gait)
+
+
+def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionRequest:
+    if not ball.known:
+        return MotionRequest(MotionType.WALK, 0.0, 0.0, 1.2)  # turn on the spot to find it
+    if not chases(number, ball):
+        x, y = home_position(number, ball)
+        return walk_to(pose, *outside_own_box(x, y, params), heading=math.atan2(ball.y - y, ball.x - x))
+    goal_dir = math.atan2(OPPONENT_GOAL[1] - ball.y, OPPONENT_GOAL[0] - ball.x)
+    lx, ly = pose.to_local(ball.x, ball.y)
+    aligned = abs(normalize_angle(goal_dir - pose.theta)) < params.kick_alignment
+    if aligned and 60.0 < lx < 175.0 and abs(ly) < params.kick_lateral:
+        near_goal = math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
+        return MotionRequest(MotionType.KICK, kick=KickType.SHORT if near_goal else KickType.FORWARD)
+    x, y = approach_point(pose, ball, goal_dir, params)
+    if number != 2:
+        x, y = outside_own_box(x, y, params)
+    return walk_to(pose, x, y, heading=goal_dir)
+
+
+def chases(number: int, ball: BallModel) -> bool:
+    """Player 2 always chases; 3 chases in its own half; 4 in the opponent half."""
+    if number == 2:
+        return True
+    return ball.x < 0.0 if number == 3 else ball.x > 0.0
+
+
+def home_position(number: int, ball: BallModel) -> tuple[float, float]:
+    if number == 3:  # defender: between ball and own goal
+        return max(-2000.0, min(-400.0, ball.x - 1200.0)), 0.4 * ball.y
+    return max(-600.0, ball.x - 800.0), (-700.0 if ball.y > 0 else 700.0)  # supporter
+
+
+def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float,
+                   params: BaselineParams) -> tuple[float, float]:
+    """A point behind the ball on the goal line of fire; swing wide when on the wrong side."""
+    behind_x = ball.x - math.cos(goal_dir) * params.approach_distance
+    behind_y = ball.y - math.sin(goal_dir) * params.approach_distance
+    ahead = (pose.x - ball.x) * math.cos(goal_dir) + (pose.y - ball.y) * math.sin(goal_dir)
+    if ahead > -40.0:  # robot level with or in front of the ball: go around it
+        side = 1.0 if (pose.y - ball.y) * math.cos(goal_dir) - (pose.x - ball.x) * math.sin(goal_dir) > 0 else -1.0
+        behind_x -= math.sin(goal_dir) * side * 250.0 + math.cos(goal_dir) * 150.0
+        behind_y += math.cos(goal_dir) * side * 250.0 - math.sin(goal_dir) * 150.0
+    return behind_x, behind_y
+
+
+def outside_own_box(x: float, y: float, params: BaselineParams) -> tuple[float, float]:
+    front = -FIELD.half_length + FIELD.penalty_area_depth + params.box_margin
+    if x < front and abs(y) < FIELD.penalty_area_width / 2 + params.box_margin:
+        return front, y
+    return x, y
+
+
+def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionRequest:
+    gx, gy = OWN_GOAL
+    if not ball.known:
+        return walk_to_position(pose, gx + params.keeper_radius, 0.0, 0.0, "goalkeeper")
+    lx, ly = pose.to_local(ball.x, ball.y)
+    if ball.vx < -params.block_speed and math.hypot(lx, ly) < params.block_distance and lx > 0:
+        cross_y = ball.y + ball.vy * (gx - ball.x) / ball.vx
+        block = BlockType.LEFT if cross_y - pose.y > 120 else (
+            BlockType.RIGHT if cross_y - pose.y < -120 else BlockType.CENTER)
+        return MotionRequest(MotionType.BLOCK, block=block, gait="goalkeeper")
+    if math.hypot(lx, ly) < params.keeper_clear_distance and 60.0 < lx < 175.0 and abs(ly) < 50.0:
+        return MotionRequest(MotionType.KICK, kick=KickType.FORWARD, gait="goalkeeper")
+    angle = math.atan2(ball.y - gy, ball.x - gx)
+    angle = max(-1.2, min(1.2, angle))
+    x, y = gx + params.keeper_radius * math.cos(angle), gy + params.keeper_radius * math.sin(angle)
+    if math.hypot(ball.x - gx, ball.y - gy) < 900.0 and ball.x > pose.x:  # go out and clear
+        x, y = approach_point(pose, ball, 0.0, params)
+    return walk_to(pose, x, y, heading=math.atan2(ball.y - pose.y, ball.x - pose.x),
+                   gait="goalkeeper")
+
+
+def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:
+    """Track the ball when it is known, else scan side to side."""
+    if ball.known:
+        lx, ly = pose.to_local(ball.x, ball.y)
+        request.head_pan = max(-1.5, min(1.5, math.atan2(ly, lx)))
+        request.head_tilt = -0.9 if math.hypot(lx, ly) < 500.0 else -0.3
+    else:
+        request.head_pan = 1.4 * math.sin(2.0 * time)
+        request.head_tilt = -0.3
+    return request

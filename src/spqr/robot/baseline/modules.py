@@ -1,0 +1,80 @@
+"""The baseline team's modules: true pose, a simple ball tracker, the baseline behaviour."""
+
+from __future__ import annotations
+
+from spqr.core import Blackboard, Module, register
+from spqr.field import Pose2D
+from spqr.representations.game import GameState, Penalty
+from spqr.representations.modeling import (
+    BallModel, FrameInfo, GroundTruthPose, PlayerIdentity, RobotPose,
+)
+from spqr.representations.motion import MotionRequest, MotionType
+from spqr.representations.percepts import BallPercept
+from spqr.robot.baseline.behavior import BaselineParams, decide
+
+
+@register("true_pose")
+class TruePoseProvider(Module):
+    """Localization by looking at the simulator's truth: the baseline's honest shortcut."""
+
+    requires = (GroundTruthPose,)
+    provides = (RobotPose,)
+
+    def update(self, bb: Blackboard) -> None:
+        truth = bb[GroundTruthPose]
+        bb[RobotPose] = RobotPose(truth.x, truth.y, truth.theta, 0.0, True)
+
+
+@register("ball_tracker")
+class BallTracker(Module):
+    """Ball position from the latest percept and pose; velocity from smoothed differences."""
+
+    requires = (BallPercept, RobotPose, FrameInfo)
+    provides = (BallModel,)
+
+    def __init__(self, smoothing: float = 0.5, **params: object) -> None:
+        super().__init__(smoothing=smoothing, **params)
+        self.smoothing = smoothing
+        self.model = BallModel()
+        self.last_time = 0.0
+
+    def update(self, bb: Blackboard) -> None:
+        percept, pose, frame = bb[BallPercept], bb[RobotPose], bb[FrameInfo]
+        dt = frame.time - self.last_time
+        self.last_time = frame.time
+        old = self.model
+        if percept.seen:
+            x, y = Pose2D(pose.x, pose.y, pose.theta).to_global(percept.x, percept.y)
+            if old.age < 0.5 and dt > 0:
+                a = self.smoothing
+                vx = a * old.vx + (1 - a) * (x - old.x) / (dt + old.age)
+                vy = a * old.vy + (1 - a) * (y - old.y) / (dt + old.age)
+            else:
+                vx = vy = 0.0
+            self.model = BallModel(x, y, vx, vy, 0.0)
+        else:
+            self.model = BallModel(old.x, old.y, old.vx, old.vy, old.age + dt)
+        bb[BallModel] = self.model
+
+
+@register("baseline_behavior")
+class BaselineBehavior(Module):
+    """Go to the ball and kick it towards the opponent goal; the keeper guards its goal."""
+
+    requires = (GameState, PlayerIdentity, RobotPose, BallModel, FrameInfo)
+    provides = (MotionRequest,)
+
+    def __init__(self, **params: float) -> None:
+        super().__init__(**params)
+        self.tuning = BaselineParams(**params)
+
+    def update(self, bb: Blackboard) -> None:
+        game, me, pose = bb[GameState], bb[PlayerIdentity], bb[RobotPose]
+        team = game.team(me.team)
+        if team.players and team.players[me.number - 1].penalty is not Penalty.NONE:
+            bb[MotionRequest] = MotionRequest(MotionType.STAND)
+            return
+        own_kickoff = game.kickoff_team == me.team
+        bb[MotionRequest] = decide(me.number, game.phase, own_kickoff,
+                                   Pose2D(pose.x, pose.y, pose.theta), bb[BallModel],
+                                   bb[FrameInfo].time, self.tuning)
