@@ -33,7 +33,7 @@ def test_each_tick_records_marking_firings_events_and_sampled_guards(data, tmp_p
     ticks = [r for r in records if r["type"] == "tick"]
     assert [t["tick"] for t in ticks] == list(range(1, len(ticks) + 1))
     assert ticks[0]["fired"] == ["t1"] and ticks[0]["events"] == [["look", "start"]]
-    assert ticks[1]["guards"] == {"ball_seen": True, "look.finished": True}
+    assert ticks[1]["guards"] == {"ball_seen": True}   # explicit guards replace finished
     assert ticks[1]["fired"] == ["t2"] and ticks[1]["marking"] == {"p3": 1}
     assert ticks[-1]["status"] == "goal" and ticks[-1]["marking"] == {"p7": 1}
 
