@@ -1,0 +1,147 @@
+"""The `spqr` command: matches, the module graph, and the sub-commands of each package."""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from collections.abc import Callable
+from datetime import datetime
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from spqr.core.errors import SpqrError
+
+app = typer.Typer(help="spqr: cognitive soccer robots (RoboCup 2005 four-legged) in simulation.",
+                  no_args_is_help=True, pretty_exceptions_enable=False)
+console = Console()
+err_console = Console(stderr=True)
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def user_errors(fn: F) -> F:
+    """Turn spqr's user-facing errors into one line on stderr and exit code 2."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except SpqrError as err:
+            err_console.print(f"[red]error:[/red] {err}", highlight=False, soft_wrap=True)
+            raise typer.Exit(2) from None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def default_replay_path(seed: int) -> Path:
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    return Path("replays") / f"match-{stamp}-seed{seed}.jsonl.gz"
+
+
+@app.command()
+@user_errors
+def match(
+    seed: Annotated[int, typer.Option(help="Random seed: a match is reproducible from it.")] = 1,
+    duration: Annotated[float, typer.Option(help="Length of each half, in seconds of play.")] = 600.0,
+    halves: Annotated[int, typer.Option(help="Number of halves.")] = 2,
+    teams: Annotated[tuple[str, str], typer.Option(
+        help="Team configs for red and blue (a name in spqr/robot/teams or a .toml path).")
+    ] = ("baseline", "baseline"),
+    perception: Annotated[str, typer.Option(help="Percept source: oracle or camera.")] = "oracle",
+    out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
+    sim_params: Annotated[Path | None, typer.Option(
+        help="TOML overriding the simulator's motion, kick and ball model.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
+) -> None:
+    """Play one match (4 v 4) and write its replay."""
+    from spqr.experiments.match import Match, MatchConfig
+
+    config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
+                         perception=perception, out=out or default_replay_path(seed),
+                         sim_params=sim_params)
+    game = Match(config)
+    total = duration * halves
+    if as_json:
+        result = game.run()
+    else:
+        with Progress(TextColumn("[bold]match[/bold] {task.description}"), BarColumn(),
+                      TextColumn("{task.fields[score]}"), TimeElapsedColumn(),
+                      console=console, transient=False) as bar:
+            task = bar.add_task("seed %d" % seed, total=total, score="")
+
+            def update(_sim_time: float, state: Any) -> None:
+                played = (0 if state.first_half else duration) + (duration - state.secs_remaining)
+                score = " : ".join(f"{t.color.value} {t.score}" for t in state.teams)
+                bar.update(task, completed=min(total, played),
+                           score=f"{score}  {state.phase.value}")
+
+            result = game.run(update)
+            bar.update(task, completed=total)
+    summary = {
+        "score": result.score, "replay": str(result.replay), "frames": result.frames,
+        "sim_seconds": round(result.sim_seconds, 1), "wall_seconds": round(result.wall_seconds, 2),
+        "real_time_factor": round(result.real_time_factor, 1), "robots": result.stats.rows(),
+    }
+    if as_json:
+        print(json.dumps(summary))
+        return
+    print_summary(summary)
+
+
+def print_summary(summary: dict[str, Any]) -> None:
+    score = "  ".join(f"{team} {goals}" for team, goals in summary["score"].items())
+    console.print(f"[bold]final score[/bold]  {score}")
+    table = Table(title="per robot")
+    for col in ("robot", "distance (m)", "ball touches", "kicks", "penalized (s)"):
+        table.add_column(col, justify="right")
+    for row in summary["robots"]:
+        table.add_row(row["robot"], f"{row['distance_m']:.1f}", str(row["touches"]),
+                      str(row["kicks"]), f"{row['penalized_s']:.0f}")
+    console.print(table)
+    console.print(f"{summary['sim_seconds']:.0f} s simulated in {summary['wall_seconds']:.1f} s "
+                  f"({summary['real_time_factor']:.0f}x real time)")
+    console.print(f"replay: [bold]{summary['replay']}[/bold]")
+    console.print(f"read it back: python -c \"from spqr.replay import read_replay; "
+                  f"r = read_replay('{summary['replay']}'); print(len(r.frames), 'frames')\"")
+
+
+@app.command()
+@user_errors
+def modules(
+    team: Annotated[str, typer.Option(help="Team config whose module graph to print.")] = "baseline",
+    graph: Annotated[bool, typer.Option("--graph", help="Print the graph as Graphviz dot.")] = False,
+) -> None:
+    """Print a team's module graph: text (default) or Graphviz dot (--graph)."""
+    from spqr.robot.agent import build_manager
+
+    manager = build_manager(team)
+    print(manager.to_dot() if graph else manager.to_text())
+
+
+@app.command()
+@user_errors
+def replay(path: Annotated[Path, typer.Argument(help="A replay file (.jsonl.gz).")]) -> None:
+    """Summarise a replay: frames, score, truncation."""
+    from spqr.replay import read_replay
+
+    r = read_replay(path)
+    last = r.frames[-1] if r.frames else None
+    console.print(f"{path}: {len(r.frames)} frames, seed {r.header.get('seed')}")
+    if last:
+        score = "  ".join(f"{t['color']} {t['score']}" for t in last["game"]["teams"])
+        console.print(f"last frame t={last['time']:.1f} s, score {score}")
+    if r.truncated:
+        console.print(f"[yellow]truncated:[/yellow] {r.problem}")
+
+
+def main() -> None:
+    app()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

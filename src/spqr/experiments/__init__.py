@@ -1,0 +1,1 @@
+"""Running matches: one match on one core (`match`), many through a process pool or Ray."""

@@ -1,0 +1,211 @@
+"""One match: world, referee, oracle percepts and eight robot stacks, stepped frame by frame.
+
+The loop per cognition frame (30 Hz): every robot perceives (oracle), thinks (its module
+graph) and commands its body; the world advances 4 or 5 ticks; the referee judges; the frame
+goes to the replay, flushed at once.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from spqr.core import ConfigError
+from spqr.experiments.frames import point_to_global, to_global, to_team
+from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
+from spqr.experiments.stats import MatchStats
+from spqr.field import FIELD, Pose2D
+from spqr.replay import ReplayWriter
+from spqr.representations.game import GameState, TeamColor
+from spqr.representations.modeling import (
+    BallModel, FrameInfo, GroundTruthPose, PlayerIdentity, RobotPose,
+)
+from spqr.representations.motion import MotionRequest, Posture
+from spqr.representations.percepts import Percepts
+from spqr.robot.agent import Agent, team_config_path
+from spqr.sim import state as S
+from spqr.sim.oracle import Oracle
+from spqr.sim.params import SimParams
+from spqr.sim.referee import Referee, Rules
+from spqr.sim.world import TICK, World
+
+PERCEPTION_SOURCES = ("oracle", "camera")
+
+
+@dataclass(slots=True)
+class MatchConfig:
+    """Everything a match is reproducible from (with the code version)."""
+
+    seed: int = 1
+    half_duration: float = 600.0  # s of PLAYING per half
+    halves: int = 2
+    teams: tuple[str, str] = ("baseline", "baseline")  # red, blue team configs
+    perception: str = "oracle"
+    out: Path | None = None
+    sim_params: Path | None = None
+    players_per_team: int = 4
+
+    def check(self) -> None:
+        if self.perception not in PERCEPTION_SOURCES:
+            raise ConfigError(f"--perception {self.perception!r}: expected one of "
+                              f"{', '.join(PERCEPTION_SOURCES)}")
+        if self.perception == "camera":
+            raise ConfigError("--perception camera needs the camera renderer and camera "
+                              "perception, which are not built yet; use --perception oracle")
+        if self.half_duration <= 0 or self.halves < 1:
+            raise ConfigError("match duration: --duration must be > 0 s and --halves >= 1")
+        if not 1 <= self.players_per_team <= 4:
+            raise ConfigError("players per team must be 1..4")
+        for team in self.teams:
+            team_config_path(team)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {k: (str(v) if isinstance(v, Path) else v)
+                for k, v in dataclasses.asdict(self).items()}
+
+
+@dataclass(slots=True)
+class MatchResult:
+    score: dict[str, int]
+    stats: MatchStats
+    replay: Path | None
+    frames: int
+    sim_seconds: float
+    wall_seconds: float
+    events: list[dict[str, Any]] = field(default_factory=list)
+
+    @property
+    def real_time_factor(self) -> float:
+        return self.sim_seconds / self.wall_seconds if self.wall_seconds else float("inf")
+
+
+class Match:
+    """Builds the world and the teams of a `MatchConfig` and plays it."""
+
+    def __init__(self, config: MatchConfig) -> None:
+        config.check()
+        self.config = config
+        root = np.random.default_rng(config.seed)
+        self.world_rng, oracle_rng = (np.random.default_rng(s) for s in root.integers(2**63, size=2))
+        colors = (TeamColor.RED, TeamColor.BLUE)
+        roster = [(c, n) for c in colors for n in range(1, config.players_per_team + 1)]
+        self.world = World(roster, self.world_rng, SimParams.load(config.sim_params))
+        self.referee = Referee(self.world, Rules(half_duration=config.half_duration,
+                                                 halves=config.halves))
+        self.oracle = Oracle(rng=oracle_rng)
+        self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
+        self.stats = MatchStats.for_world(self.world)
+        self.frame = 0
+
+    def header(self) -> dict[str, Any]:
+        return {
+            "seed": self.config.seed,
+            "config": self.config.to_dict(),
+            "field": dataclasses.asdict(FIELD),
+            "teams": [{"color": c.value, "config": t}
+                      for c, t in zip((TeamColor.RED, TeamColor.BLUE), self.config.teams,
+                                      strict=True)],
+            "robots": [{"team": s.team.value, "number": s.number} for s in self.world.slots],
+            "frames_per_second": FRAMES_PER_SECOND,
+        }
+
+    def run(self, progress: Callable[[float, GameState], None] | None = None) -> MatchResult:
+        start = time.perf_counter()
+        writer = ReplayWriter(self.config.out, self.header()) if self.config.out else None
+        try:
+            while not self.referee.finished:
+                record = self.step()
+                if writer:
+                    writer.frame(record)
+                if progress and self.frame % FRAMES_PER_SECOND == 0:
+                    progress(self.world.tick * TICK, self.referee.state)
+            result = self.result(time.perf_counter() - start)
+            if writer:
+                writer.summary({"score": result.score, "stats": result.stats.rows(),
+                                "frames": result.frames})
+        finally:
+            if writer:
+                writer.close()
+        return result
+
+    def step(self) -> dict[str, Any]:
+        """One cognition frame; returns its replay record."""
+        game = self.referee.state
+        now = self.world.tick * TICK
+        views = []
+        dt = ticks_in_frame(self.frame) * TICK
+        for i, agent in enumerate(self.agents):
+            request, view = self.think(i, agent, game, now)
+            self.world.command(i, request, dt)
+            views.append(view)
+        n_before = len(self.referee.events)
+        events = self.world.step(ticks_in_frame(self.frame))
+        game = self.referee.update(events, events.ticks * TICK)
+        self.stats.record(self.world, game, events, events.ticks * TICK)
+        record = {
+            "frame": self.frame, "tick": self.world.tick, "time": round(self.world.tick * TICK, 3),
+            "game": game.to_dict(), "truth": self.truth(), "robots": views,
+            "events": [e.to_dict() for e in self.referee.events[n_before:]],
+        }
+        self.frame += 1
+        return record
+
+    def think(self, i: int, agent: Agent, game: GameState, now: float
+              ) -> tuple[MotionRequest, dict[str, Any]]:
+        """Robot i's sensor inputs (in its team frame), its cognition, and its replay view."""
+        world, slot = self.world, self.world.slots[i]
+        flip = game.team(slot.team).defends_positive_x
+        true_pose = world.pose(i)
+        penalized = world.posture(i) is Posture.PENALIZED
+        percepts = Percepts()  # a penalized robot is off the field and sees nothing useful
+        if not penalized:
+            others = [j for j in range(len(world)) if j != i]
+            percepts = self.oracle.perceive(
+                true_pose, world.head_angles(i), world.robots[others][:, [S.X, S.Y, S.TH]],
+                [world.slots[j].team for j in others], world.ball_position)
+        team_pose = to_team(true_pose, flip)
+        inputs = [game, FrameInfo(self.frame, now), world.odometry(i), world.motion_info(i),
+                  GroundTruthPose(team_pose.x, team_pose.y, team_pose.theta)]
+        inputs += [percepts.ball, percepts.landmarks, percepts.lines, percepts.robots]
+        request = agent.think(inputs)
+        return request, self.view(agent, flip, request, penalized)
+
+    @staticmethod
+    def view(agent: Agent, flip: bool, request: MotionRequest, penalized: bool) -> dict[str, Any]:
+        """What the robot believes, in the global frame for viewers."""
+        bb = agent.blackboard
+        pose, ball = bb.get(RobotPose), bb.get(BallModel)
+        out: dict[str, Any] = {"motion": request.motion.value,
+                               "walk": [round(request.vx), round(request.vy), round(request.omega, 2)],
+                               "penalized": penalized}
+        if pose is not None:
+            g = to_global(Pose2D(pose.x, pose.y, pose.theta), flip)
+            out["pose"] = [round(g.x, 1), round(g.y, 1), round(g.theta, 3), round(pose.deviation, 1)]
+        if ball is not None and ball.known:
+            bx, by = point_to_global(ball.x, ball.y, flip)
+            out["ball"] = [round(bx, 1), round(by, 1), round(ball.age, 2)]
+        return out
+
+    def truth(self) -> dict[str, Any]:
+        w = self.world
+        robots = [[round(float(r[S.X]), 1), round(float(r[S.Y]), 1), round(float(r[S.TH]), 3),
+                   w.posture(i).value, [round(a, 3) for a in w.head_angles(i)]]
+                  for i, r in enumerate(w.robots)]
+        bx, by = w.ball_position
+        bvx, bvy = w.ball_velocity
+        return {"robots": robots, "ball": [round(bx, 1), round(by, 1), round(bvx, 1), round(bvy, 1)]}
+
+    def result(self, wall: float) -> MatchResult:
+        game = self.referee.state
+        return MatchResult(
+            score={t.color.value: t.score for t in game.teams}, stats=self.stats,
+            replay=self.config.out, frames=self.frame, sim_seconds=self.world.tick * TICK,
+            wall_seconds=wall, events=[e.to_dict() for e in self.referee.events],
+        )
+
