@@ -1,0 +1,71 @@
+"""The MuJoCo ERS-7: it loads with FIELD.md geometry, stands, and walks 30 s without falling."""
+
+import numpy as np
+import pytest
+
+from spqr.control import kinematics
+from spqr.control.gait import load_gait
+from spqr.control.joint import JOINT_INDEX, REST
+from spqr.control.mujoco.harness import walk_trial
+from spqr.control.mujoco.model import build, total_mass
+from spqr.control.mujoco.sim import Sim
+from spqr.control.robot import LEGS, camera_transform
+from spqr.control.walk import WalkRequest, ground_to_trunk, neutral_paws, stance
+
+
+def test_model_has_twenty_actuated_joints_and_weighs_about_1_6_kg():
+    model = build()
+    assert model.nu == 20
+    assert total_mass(model) == pytest.approx(1.6, abs=0.05)
+
+
+def test_paws_in_mujoco_sit_where_the_kinematics_puts_them():
+    gait = load_gait("normal")
+    sim = Sim(ball=False)
+    sim.reset(stance(gait), gait.body_pitch)
+    want = np.array([neutral_paws(gait)[leg] for leg in LEGS])
+    offset = sim.paws[0] - want[0]
+    assert np.allclose(sim.paws - offset, want, atol=0.5)
+    assert ground_to_trunk(gait, want).shape == (4, 3)
+    assert kinematics.forward("lf", stance(gait)[0:3]) == pytest.approx(
+        ground_to_trunk(gait, want[0]), abs=1e-6)
+
+
+def test_camera_in_mujoco_matches_the_shared_head_chain():
+    gait = load_gait("normal")
+    frame = stance(gait)
+    head = {"head_tilt": -0.4, "head_pan": 0.5, "head_nod": 0.2}
+    for name, angle in head.items():
+        frame[JOINT_INDEX[name]] = angle
+    sim = Sim(ball=False)
+    sim.reset(frame, gait.body_pitch)
+    want = camera_transform(head["head_tilt"], head["head_pan"], head["head_nod"],
+                            body_height=gait.body_height, body_pitch=gait.body_pitch)[:3, 3]
+    trunk = sim.data.xpos[sim._trunk] / 1e-3
+    got = sim.data.site_xpos[sim._camera] / 1e-3 - trunk + [0, 0, gait.body_height]
+    assert np.allclose(got, want, atol=0.5)
+
+
+def test_robot_stands_still_without_falling():
+    gait = load_gait("normal")
+    sim = Sim(ball=False)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch)
+    sim.hold(pose, 3.0)
+    assert not sim.fallen
+    assert sim.trunk_height == pytest.approx(gait.body_height, abs=10)
+    assert np.hypot(*sim.pose[:2]) < 5.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("gait_name, speed", [("normal", 250.0), ("goalkeeper", 150.0)])
+def test_robot_walks_forward_for_30_seconds_without_falling(gait_name, speed):
+    m = walk_trial(load_gait(gait_name), WalkRequest(speed, 0, 0), seconds=30.0)
+    assert m.falls == 0
+    assert m.seconds == pytest.approx(30.0)
+    assert m.forward > 0.4 * speed
+
+
+def test_rest_posture_is_within_limits():
+    from spqr.control.joint import within_limits
+    assert within_limits(REST)
