@@ -35,16 +35,28 @@ class Penalty(str, Enum):
 
 @dataclass(slots=True)
 class PlayerInfo(Representation):
+    """One robot's penalty and the seconds until it returns (0 when not penalised)."""
+
     penalty: Penalty = Penalty.NONE
     secs_till_unpenalized: float = 0.0
 
 
 @dataclass(slots=True)
 class TeamInfo(Representation):
+    """A team's score, the goal it defends this half and its players (index = number - 1)."""
+
     color: TeamColor = TeamColor.RED
     score: int = 0
     defends_positive_x: bool = False
     players: list[PlayerInfo] = field(default_factory=list)
+
+    @property
+    def attack_sign(self) -> int:
+        """+1 when this team attacks the goal at +x (global frame), else -1."""
+        return -1 if self.defends_positive_x else 1
+
+    def player(self, number: int) -> PlayerInfo:
+        return self.players[number - 1]
 
 
 @dataclass(slots=True)
@@ -57,6 +69,29 @@ class GameState(Representation):
     kickoff_team: TeamColor = TeamColor.RED
     teams: list[TeamInfo] = field(default_factory=list)
     last_event: str = ""
+    drop_in_team: TeamColor | None = None  # the team that last put the ball out
+    secs_since_drop_in: float = -1.0  # since the last throw-in; -1 before the first
 
     def team(self, color: TeamColor) -> TeamInfo:
         return next(t for t in self.teams if t.color == color)
+
+
+class RefereeEventKind(str, Enum):
+    PHASE = "phase"  # a new game state (detail: its name)
+    GOAL = "goal"
+    BALL_OUT = "ball_out"  # detail: where it left and the throw-in point
+    PENALTY = "penalty"  # detail: the penalty
+    RETURN = "return"  # a penalised robot back on the field (detail: its pose)
+    PLACEMENT = "placement"  # manual kick-off placement in SET (detail: the pose)
+    HALF_TIME = "half_time"
+
+
+@dataclass(slots=True)
+class RefereeEvent(Representation):
+    """One decision of the referee, time-stamped in simulated seconds, for replays."""
+
+    time: float = 0.0
+    kind: RefereeEventKind = RefereeEventKind.PHASE
+    team: TeamColor | None = None
+    player: int = 0  # robot number, 0 when the event concerns no single robot
+    detail: str = ""
