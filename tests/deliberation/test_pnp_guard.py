@@ -1,7 +1,7 @@
 """Guards in prefix form: parsing, canonical text, evaluation; a property-based round trip."""
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spqr.deliberation.pnp import GuardSyntaxError, parse_guard
@@ -41,11 +41,13 @@ guards = st.recursive(atoms, lambda sub: st.one_of(
     st.lists(sub, min_size=2, max_size=3).map(tuple).map(Or)), max_leaves=8)
 
 
+@settings(derandomize=True)
 @given(guards)
 def test_canonical_text_parses_back_to_the_same_guard(g):
     assert parse_guard(format_guard(g)) == g
 
 
+@settings(derandomize=True)
 @given(guards, st.dictionaries(st.sampled_from(["a", "b", "ball_seen"]), st.booleans()))
 def test_compiled_guard_agrees_with_evaluation(g, values):
     sample = lambda atom: values.get(atom, False)  # noqa: E731

@@ -107,7 +107,7 @@ def nets(draw):
     return net
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(nets(), st.sampled_from(["jarp", "iso"]))
 def test_random_nets_round_trip_losslessly(net, dialect):
     net.dialect = dialect

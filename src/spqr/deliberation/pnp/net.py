@@ -95,7 +95,10 @@ class PetriNet:
 
     def add_arc(self, source: str, target: str, weight: int = 1, id: str | None = None,
                 **kw) -> Arc:
-        id = id or self.fresh_id("a")
+        if id is None:
+            id = f"a{len(self.arcs) + 1}"
+            if id in self.arcs:
+                id = self.fresh_id("a")
         if id in self.arcs:
             raise PNMLError(f"duplicate arc id {id!r}", self.source, element=f"arc {id}")
         arc = Arc(id, source, target, weight, **kw)

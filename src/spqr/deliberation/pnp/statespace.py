@@ -1,4 +1,5 @@
-"""Reachability graph of a plan with guards as free choices (any enabled transition may fire).
+"""Reachability graph of a plan with guards as free choices (any enabled transition may fire);
+goal and fail markings are not expanded, since the executor stops there.
 
 Markings are encoded compactly: for nets whose arcs all have weight 1 and whose initial
 marking is 0/1, a marking is one Python int with one bit per place (enabling and firing are
@@ -73,6 +74,8 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
         post = sum(1 << p for p, _ in t.post)
         table.append((t.index, pre, ~pre, post))
     start = sum(1 << p for p, n in enumerate(plan.initial) if n)
+    goal = _bit_target(plan.goal)
+    fail = _bit_target(plan.fail)
     index = {start: 0}
     markings, parent, via, edges, enabled = [start], [-1], [-1], [], []
     ever = set()
@@ -81,6 +84,10 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
     while head < len(markings):
         m = markings[head]
         count = 0
+        if (goal and m & goal == goal) or (fail and m & fail == fail):
+            enabled.append(0)        # the plan stops at its goal or fail marking
+            head += 1
+            continue
         for t, pre, keep, post in table:
             if m & pre == pre:
                 count += 1
@@ -115,6 +122,13 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
                       decode=decode)
 
 
+def _bit_target(target: tuple[tuple[int, int], ...]) -> int:
+    """Bit mask of a goal/fail marking; 0 if none or if it needs 2+ tokens (never, when safe)."""
+    if not target or any(n != 1 for _, n in target):
+        return 0
+    return sum(1 << p for p, _ in target)
+
+
 def _explore_counts(plan: CompiledPlan, max_states: int, bound: int) -> StateSpace:
     table = [(t.index, t.pre, t.post) for t in plan.transitions if t.pre]
     start = tuple(plan.initial)
@@ -127,6 +141,10 @@ def _explore_counts(plan: CompiledPlan, max_states: int, bound: int) -> StateSpa
     while head < len(markings) and overflow is None:
         m = markings[head]
         count = 0
+        if plan.is_goal(m) or plan.is_fail(m):
+            enabled.append(0)
+            head += 1
+            continue
         for t, pre, post in table:
             if all(m[p] >= w for p, w in pre):
                 count += 1

@@ -121,7 +121,8 @@ def _goal_reachability(space: StateSpace) -> list[Finding]:
         return [Finding("no-goal", "the plan has no goal place: it never succeeds")]
     if not space.complete:
         return []
-    goal = [s for s in range(len(space)) if plan.is_goal(space.counts(s))]
+    # a plan's outcomes are its goal and, if it has one, its fail marking (e.g. fail_plan)
+    goal = [s for s in range(len(space)) if _terminal(space, s)]
     back: list[list[int]] = [[] for _ in range(len(space))]
     for a, b in space.edges:
         back[b].append(a)
@@ -135,9 +136,9 @@ def _goal_reachability(space: StateSpace) -> list[Finding]:
                 reach[a] = True
                 queue.append(a)
     for state in range(len(space)):
-        if not reach[state] and not plan.is_fail(space.counts(state)):
+        if not reach[state]:
             return [_finding(space, "goal-unreachable",
-                             "no goal marking is reachable from this marking", state)]
+                             "no goal (or fail) marking is reachable from this marking", state)]
     return []
 
 
