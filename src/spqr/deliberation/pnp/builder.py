@@ -62,8 +62,9 @@ class Parallel(Step):
 
 @dataclass(frozen=True)
 class Interrupt(Step):
-    """`if condition during action do recovery; then` (an execution rule)."""
-    action: Do
+    """`if condition during action do recovery; then` (an execution rule); rules on the same
+    action nest: `action` is then another Interrupt."""
+    action: Do | Interrupt
     condition: Guard
     recovery: Step
     then: str = "skip_action"
@@ -115,11 +116,17 @@ def parallel(*branches: Step) -> Parallel:
     return Parallel(tuple(branches))
 
 
-def interrupt(step: Do, condition: str | Guard, recovery: Step | None = None,
+def interrupt(step: Do | Interrupt, condition: str | Guard, recovery: Step | None = None,
               then: str = "skip_action") -> Interrupt:
     if then not in THEN:
         raise ValueError(f"then must be one of {', '.join(THEN)}, not {then!r}")
     return Interrupt(step, _guard(condition), recovery or seq(), then)
+
+
+def _action_of(step: Do | Interrupt) -> Do:
+    while isinstance(step, Interrupt):
+        step = step.action
+    return step
 
 
 def timed(step: Do, seconds: float, on_timeout: Step | None = None,
@@ -273,10 +280,16 @@ class _Emitter:
         return out
 
     def _interrupt(self, s: Interrupt, entry: str) -> str:
-        exec_place, out = self._action(s.action, entry)
+        return self._ruled(s, entry)[1]
+
+    def _ruled(self, s: Do | Interrupt, entry: str) -> tuple[str, str]:
+        """Exec and exit place of an action with its execution rules, innermost first."""
+        if isinstance(s, Do):
+            return self._action(s, entry)
+        exec_place, out = self._ruled(s.action, entry)
+        name = _action_of(s).name
         start = self.place()
-        self.transition(f"{s.action.name}.interrupt [{format_guard(s.condition)}]",
-                        exec_place, start)
+        self.transition(f"{name}.interrupt [{format_guard(s.condition)}]", exec_place, start)
         end = self.emit(s.recovery, start)
         if end is not None:
             target = {"skip_action": out, "restart_action": entry}.get(s.then)
@@ -284,7 +297,7 @@ class _Emitter:
             if target is None:
                 self.jumps.append((tid, {"restart_plan": "init", "fail_plan": "fail",
                                          "goal": "goal"}[s.then], self.scope))
-        return out
+        return exec_place, out
 
     def _jump(self, s: Jump, entry: str) -> None:
         self.jumps.append((self.transition(f"goto_{s.target}", entry, None), s.target,
