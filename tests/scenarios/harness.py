@@ -96,9 +96,18 @@ def striker(target: tuple[float, float], kick: KickType = KickType.FORWARD) -> C
         bx, by = world.ball_position
         aim = math.atan2(target[1] - by, target[0] - bx)
         lx, ly = pose.to_local(bx, by)
-        if 80.0 < lx < 170.0 and abs(ly) < 30.0 and abs(normalize_angle(aim - pose.theta)) < 0.15:
+        window = world.params.kicks[kick.value]
+        ready = window.x_min < lx < window.x_max and abs(ly) < 0.5 * window.y_max
+        if ready and abs(normalize_angle(aim - pose.theta)) < 0.15:
             return MotionRequest(MotionType.KICK, kick=kick)
-        behind = (bx - 130.0 * math.cos(aim), by - 130.0 * math.sin(aim))
+        reach = (window.x_min + window.x_max) / 2
+        along = (pose.x - bx) * math.cos(aim) + (pose.y - by) * math.sin(aim)
+        across = (pose.y - by) * math.cos(aim) - (pose.x - bx) * math.sin(aim)
+        back, side = reach, 0.0
+        if along > -reach + 20.0 and abs(across) < 250.0:  # on the wrong side: go around
+            back, side = reach + 150.0, math.copysign(250.0, across)
+        behind = (bx - back * math.cos(aim) - side * math.sin(aim),
+                  by - back * math.sin(aim) + side * math.cos(aim))
         return go_to(*behind, aim)(i, world, state)
     return control
 
