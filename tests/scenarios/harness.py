@@ -112,6 +112,22 @@ def striker(target: tuple[float, float], kick: KickType = KickType.FORWARD) -> C
     return control
 
 
+def sequence(*steps: tuple[float, Controller]) -> Controller:
+    """Each controller for its duration (s of world time from the first call), then stand."""
+    start: list[int] = []
+
+    def control(i: int, world: World, state: GameState) -> MotionRequest:
+        if not start:
+            start.append(world.tick)
+        elapsed = (world.tick - start[0]) * TICK
+        for duration, step in steps:
+            if elapsed < duration:
+                return step(i, world, state)
+            elapsed -= duration
+        return MotionRequest()
+    return control
+
+
 def when_playing(control: Controller) -> Controller:
     """Run `control` only in PLAYING (stand otherwise), as a robot obeying the game state."""
     stand_still = MotionRequest()
