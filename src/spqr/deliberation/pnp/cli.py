@@ -74,3 +74,118 @@ def check(
     verdict = "ok" if report.ok else f"{len(report.findings)} finding(s)"
     console.print(f"{net.name}: {report.markings} reachable markings, {verdict}", markup=False)
     raise typer.Exit(0 if report.ok else 1)
+
+
+@app.command()
+def show(
+    file: Annotated[Path, typer.Argument(help="plan file (.pnml or .plan)")],
+    out: Annotated[Path, typer.Option(help="output: .svg/.png (Graphviz), .dot, or .pnml")]
+    = Path("plan.svg"),
+    dialect: Annotated[str, typer.Option(help="PNML dialect for .pnml output: jarp or iso")]
+    = "jarp",
+) -> None:
+    """Draw a plan with Graphviz (a .dot file if Graphviz is not installed), or write it
+    as PNML (compiling a .plan text)."""
+    from .dot import render
+    from .pnml import dump
+
+    try:
+        net = _read_plan(file)
+        if out.suffix == ".pnml":
+            if dialect not in ("jarp", "iso"):
+                raise _fail(f"unknown dialect {dialect!r} (jarp or iso)")
+            dump(net, out, dialect)
+            console.print(f"wrote {out}", markup=False)
+            return
+        written, drawn = render(net, out)
+    except PNPError as err:
+        raise _fail(str(err)) from None
+    except OSError as err:
+        raise _fail(f"{out}: {err}") from None
+    if drawn or out.suffix == ".dot":
+        console.print(f"wrote {written}", markup=False)
+    else:
+        console.print(f"Graphviz 'dot' not found: wrote {written} instead of {out} "
+                      f"(render it with: dot -T{out.suffix.lstrip('.')} {written} -o {out})",
+                      markup=False)
+
+
+@app.command()
+def run(
+    file: Annotated[Path, typer.Argument(help="plan file (.pnml or .plan)")],
+    conditions: Annotated[Path | None, typer.Option(help="TOML condition script")] = None,
+    log: Annotated[Path | None, typer.Option(help="write the JSON Lines execution log here")]
+    = None,
+    library: Annotated[list[Path] | None, typer.Option(help="sub-plan files (repeatable)")]
+    = None,
+    quiet: Annotated[bool, typer.Option(help="only print the outcome")] = False,
+) -> None:
+    """Execute a plan against scripted condition values and action durations.
+    Exit 0 at the goal, 1 at fail or when the tick limit is reached, 2 on errors."""
+    from .executor import Executor, Status
+    from .library import PlanLibrary
+    from .log import ExecutionLog
+    from .script import ConditionScript
+
+    try:
+        net = _read_plan(file)
+        script = ConditionScript.from_dict(_read_toml(conditions, "conditions"),
+                                           str(conditions) if conditions else None)
+        plans = PlanLibrary(_read_plan(p) for p in library or [])
+        writer = ExecutionLog.open(log) if log else None
+        ex = Executor(net, script.registry(), script.value, plans, script.clock(), writer)
+        while ex.status is Status.RUNNING and ex.ticks < script.ticks:
+            script.now = ex.ticks + 1
+            ex.tick()
+            if not quiet:
+                fired = ", ".join(f"{t.id} {t.label!r}" for t in ex.plan.transitions
+                                  if t.id in ex.last_fired)
+                console.print(f"tick {ex.ticks:4d}  {ex.status.value:8s} {fired}", markup=False)
+        if writer is not None:
+            writer.close()
+    except PNPError as err:
+        raise _fail(str(err)) from None
+    except OSError as err:
+        raise _fail(str(err)) from None
+    console.print(f"{net.name}: {ex.status.value} after {ex.ticks} ticks, marking {ex.marked()}",
+                  markup=False)
+    raise typer.Exit(0 if ex.status is Status.GOAL else 1)
+
+
+@app.command()
+def debug(
+    log: Annotated[Path, typer.Argument(help="JSON Lines execution log")],
+    plan_file: Annotated[Path | None, typer.Option("--plan", help="the plan that was run")]
+    = None,
+    subplan: Annotated[str | None, typer.Option(help="plan path in the log, e.g. main/sub")]
+    = None,
+    tick: Annotated[int | None, typer.Option(help="show only this tick")] = None,
+) -> None:
+    """Replay a plan run: n/Enter next, p previous, f next firing, g<N> go to tick, q quit.
+    Without a terminal (or with --tick) the frames are printed one after the other."""
+    import sys
+
+    from .debugger import Replay, render
+    from .log import read_log
+
+    try:
+        net = _read_plan(plan_file) if plan_file else None
+        replay = Replay(read_log(log), subplan, net)
+    except PNPError as err:
+        raise _fail(str(err)) from None
+    if tick is not None:
+        replay.goto(tick)
+        console.print(render(replay))
+        return
+    if not sys.stdin.isatty():
+        for _ in replay.frames:
+            console.print(render(replay))
+            if replay.position == len(replay.frames) - 1:
+                break
+            replay.forward()
+        return
+    console.print(render(replay))
+    while replay.command(typer.prompt("[n]ext [p]rev [f]iring g<tick> [q]uit", default="n",
+                                      show_default=False)):
+        console.clear()
+        console.print(render(replay))

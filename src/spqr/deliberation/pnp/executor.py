@@ -49,6 +49,7 @@ class Executor:
         self.started_at: dict[str, float] = {}
         self.ticks = 0
         self.status = Status.RUNNING
+        self.last_fired: list[str] = []
         self._events: list[tuple[str, str]] = []
         self._refresh()
         for name in self._active_names:
@@ -68,6 +69,7 @@ class Executor:
         sample = self._sampler(cache)
         ready = [t for t in self._enabled if t.guard is None or t.check(sample)]
         fired = [t for t in ready if self._fire(t)]
+        self.last_fired = [t.id for t in fired]
         if fired:
             self._refresh()
             self._settle()
