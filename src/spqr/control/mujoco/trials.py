@@ -1,0 +1,153 @@
+"""Kick and block trials in MuJoCo: the ball effect of each kick, the width of each block.
+
+Kicks start from the field players' stance with the ball placed on a grid over the kick's
+window; the ball's peak speed and its direction of travel are what the simulator needs.
+Blocks and stances are measured by the lateral extent of the robot's geoms low enough to
+stop a rolling ball (below the ball's height), against the 800 mm goal.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from spqr.control.actions import Action
+from spqr.control.gait import GaitParameters
+from spqr.control.joint import FRAME, RateLimiter
+from spqr.control.mujoco.model import BALL_RADIUS
+from spqr.control.mujoco.sim import Sim
+from spqr.control.walk import WalkEngine, WalkRequest, stance
+
+GOAL_WIDTH = 800.0  # mm, FIELD.md (2005 rules)
+BLOCK_HEIGHT = 2 * BALL_RADIUS  # mm: geoms lower than the ball's top stop a rolling ball
+MOVING = 100.0  # mm/s: a ball slower than this after the kick counts as not kicked
+
+
+@dataclass(frozen=True, slots=True)
+class KickShot:
+    """One kick: ball peak speed (mm/s), direction (rad, robot frame) and whether it moved."""
+
+    ball: tuple[float, float]
+    speed: float
+    direction: float
+    distance: float  # mm rolled within 2 s of the kick's end
+    hit: bool
+    fell: bool
+
+
+@dataclass(frozen=True, slots=True)
+class KickEffect:
+    """A kick's effect over its ball window: speed and direction spread, hit rate."""
+
+    name: str
+    speed_mean: float
+    speed_std: float
+    direction_mean: float  # deg
+    direction_std: float  # deg
+    distance_mean: float
+    hit_rate: float
+    falls: int
+    duration: float  # s
+    shots: int
+
+    def as_dict(self) -> dict[str, float | str]:
+        return asdict(self)
+
+
+def kick_shot(action: Action, ball: tuple[float, float], gait: GaitParameters) -> KickShot:
+    sim = Sim(ball=True)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch, ball_at=ball)
+    sim.hold(pose, 0.3)
+    peak, direction = 0.0, 0.0
+    frames = action.motion.trajectory(pose)
+    for frame in frames:
+        sim.frame(frame)
+        _, _, vx, vy = sim.ball
+        if math.hypot(vx, vy) > peak:
+            peak, direction = math.hypot(vx, vy), math.atan2(vy, vx)
+    start = sim.ball[:2].copy()
+    fell = False
+    for _ in range(round(2.0 / FRAME)):
+        sim.frame(frames[-1])
+        fell = fell or sim.fallen
+    distance = float(np.hypot(*(sim.ball[:2] - np.array(ball))))
+    del start
+    return KickShot(ball, peak, direction, distance, peak > MOVING, fell)
+
+
+def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffect:
+    """Shoot the kick at a grid x grid of ball placements over its window."""
+    assert action.window is not None, f"{action.name} has no ball window"
+    xs = np.linspace(*action.window.x, grid)
+    ys = np.linspace(*action.window.y, grid)
+    shots = [kick_shot(action, (float(x), float(y)), gait) for x in xs for y in ys]
+    hits = [s for s in shots if s.hit] or shots
+    speeds = np.array([s.speed for s in hits])
+    directions = np.degrees(np.unwrap([s.direction for s in hits]))
+    return KickEffect(
+        action.name, float(speeds.mean()), float(speeds.std()),
+        float(directions.mean()), float(directions.std()),
+        float(np.mean([s.distance for s in hits])),
+        sum(s.hit for s in shots) / len(shots), sum(s.fell for s in shots),
+        action.motion.duration, len(shots))
+
+
+@dataclass(frozen=True, slots=True)
+class Coverage:
+    """Lateral extent (mm, robot frame) of the body below ball height, and goal coverage."""
+
+    left: float
+    right: float
+    reach_time: float  # s until 90 % of the final width (blocks); 0 for stances
+
+    @property
+    def width(self) -> float:
+        return self.left - self.right
+
+    @property
+    def goal_fraction(self) -> float:
+        """Share of the 800 mm goal mouth covered with the robot on the goal's centre line."""
+        half = GOAL_WIDTH / 2
+        return max(0.0, min(self.left, half) - max(self.right, -half)) / GOAL_WIDTH
+
+    def as_dict(self) -> dict[str, float]:
+        return {"left": self.left, "right": self.right, "width": self.width,
+                "goal_fraction": self.goal_fraction, "reach_time": self.reach_time}
+
+
+def block_coverage(action: Action, gait: GaitParameters) -> Coverage:
+    """Play a block from the gait's stance; extent at the end, and how fast it got there."""
+    sim = Sim(ball=False)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch)
+    sim.hold(pose, 0.3)
+    widths, extents = [], []
+    for frame in action.motion.trajectory(pose):
+        sim.frame(frame)
+        lo, hi = sim.geom_extent_y(BLOCK_HEIGHT)
+        y0 = sim.pose[1]
+        extents.append((hi - y0, lo - y0))
+        widths.append(hi - lo)
+    left, right = extents[-1]
+    reached = next(i for i, w in enumerate(widths) if w >= 0.9 * widths[-1])
+    return Coverage(left, right, reached * FRAME)
+
+
+def stance_coverage(gait: GaitParameters, seconds: float = 3.0) -> Coverage:
+    """Mean extent while walking in place: the goal a walking keeper covers with its body."""
+    sim = Sim(ball=False)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch)
+    sim.hold(pose, 0.3)
+    engine, limiter = WalkEngine(gait), RateLimiter(pose)
+    lefts, rights = [], []
+    for _ in range(round(seconds / FRAME)):
+        sim.frame(limiter(engine.step(WalkRequest())))
+        lo, hi = sim.geom_extent_y(BLOCK_HEIGHT)
+        y0 = sim.pose[1]
+        lefts.append(hi - y0)
+        rights.append(lo - y0)
+    return Coverage(float(np.mean(lefts)), float(np.mean(rights)), 0.0)
