@@ -1,0 +1,129 @@
+"""Oracle percepts: what a robot would perceive this frame, taken from the true world.
+
+The fast substitute for camera + perception (DESIGN.md §5): objects are perceived when they
+project into the ERS-7 image from the true camera pose, are not hidden behind another robot,
+and survive a distance- and visibility-dependent miss; what is perceived carries relative
+distance noise and bearing noise (`OracleConfig`). All percepts are in the robot frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from spqr.field import ERS7, FIELD, ROBOT, Color, Field, Pose2D
+from spqr.representations.game import TeamColor
+from spqr.representations.percepts import (
+    BallPercept,
+    BeaconPercept,
+    GoalPercept,
+    GoalPostPercept,
+    LandmarkPercept,
+    LinePercept,
+    LineSegmentPercept,
+    Percepts,
+    PostSide,
+    RobotPercept,
+    SeenRobot,
+)
+from spqr.sim import oracle_kernel as kernel
+from spqr.sim.oracle_config import KINDS, OracleConfig
+from spqr.sim.visibility import chain_array, lens_array
+
+TEAM_CODES = (TeamColor.RED, TeamColor.BLUE)
+"""Team code i of the `teams` array (0 red, 1 blue, as in `spqr.sim.state.TEAM`)."""
+
+SIDES = {0: PostSide.LEFT, 1: PostSide.RIGHT, -1: PostSide.UNKNOWN}
+POST_PROBE = 100.0  # mm inside a post: goal colour there in the image tells which post it is
+
+Rows = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+class Oracle:
+    """Percepts from the truth for any robot on the field; cheap to build, one per match.
+
+    `perceive` takes the observer's true global pose and head angles, the ball and every
+    robot (rows x, y, theta, ... in the global frame) and returns this frame's `Percepts`.
+    """
+
+    def __init__(self, config: OracleConfig | None = None, field: Field = FIELD,
+                 robot: ERS7 = ROBOT, body_height: float | None = None,
+                 body_pitch: float | None = None) -> None:
+        self.config = config or OracleConfig()
+        self.field = field
+        self.robot = robot
+        cfg = self.config
+        self._chain = chain_array(robot, body_height, body_pitch)
+        self._lens = lens_array(robot, cfg.near_clip)
+        self._noise = np.array([[getattr(cfg, kind).max_range, getattr(cfg, kind).distance_ratio,
+                                 getattr(cfg, kind).bearing_sigma, getattr(cfg, kind).miss_near,
+                                 getattr(cfg, kind).miss_far] for kind in KINDS])
+        goals = list(field.goals.values())
+        misc = np.zeros(kernel.MISC_COUNT)
+        misc[kernel.M_PARTIAL] = cfg.partial_power
+        misc[kernel.M_GHOST] = cfg.ball_false_positive_rate
+        misc[kernel.M_MIN_LINE] = cfg.min_line_length
+        misc[kernel.M_BALL_R] = field.ball_radius
+        misc[kernel.M_GOAL_HEIGHT] = field.goal_height
+        misc[kernel.M_GOAL_HALF] = field.goal_width / 2
+        misc[kernel.M_POST_PROBE] = POST_PROBE
+        misc[kernel.M_BEACON_R] = field.beacons[0].radius
+        self._misc = misc
+        self._box = np.array([cfg.robot_length, cfg.robot_width, cfg.robot_height])
+        self._beacons = np.array([(b.x, b.y) for b in field.beacons])
+        self._posts = np.array([post for goal in goals for post in goal.posts])
+        self._goal_x = np.array([goal.line_x for goal in goals])
+        self._lines = np.array([(ln.segment.x1, ln.segment.y1, ln.segment.x2, ln.segment.y2)
+                                for ln in field.lines])
+        self._beacon_ids = [(b.name, b.top, b.bottom) for b in field.beacons]
+        self._goal_colors: list[Color] = [goal.color for goal in goals]
+        self._post_goals = [goal.color for goal in goals for _ in goal.posts]
+
+    def perceive(self, pose: Pose2D | Sequence[float], head: Sequence[float],
+                 ball: Sequence[float], robots: np.ndarray, teams: np.ndarray,
+                 rng: np.random.Generator, observer: int = -1) -> Percepts:
+        """This frame's percepts of the robot at `pose` with head angles (tilt, pan, nod).
+
+        ball: (x, y) or (x, y, z) of its centre, global mm. robots: (N, >=3) global poses of
+        the robots on the field (extra columns ignored), teams: (N,) codes of TEAM_CODES;
+        the row `observer` (the perceiving robot itself, if listed) is skipped.
+        """
+        if isinstance(pose, Pose2D):
+            x, y, theta = pose.x, pose.y, pose.theta
+        else:
+            x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
+        bz = float(ball[2]) if len(ball) > 2 else self.field.ball_radius
+        if robots.dtype != np.float64 or not robots.flags.c_contiguous or robots.ndim != 2:
+            robots = np.ascontiguousarray(robots, dtype=np.float64).reshape(len(robots), -1)
+        n_uniform, n_normal = kernel.draw_counts(len(self._lines), len(robots))
+        u, g = rng.random(n_uniform), rng.standard_normal(n_normal)
+        rows = self._observe((x, y, theta), (float(head[0]), float(head[1]), float(head[2])),
+                             (float(ball[0]), float(ball[1]), bz), robots, int(observer), u, g)
+        return self._assemble(rows, teams)
+
+    def _observe(self, pose: tuple[float, float, float], head: tuple[float, float, float],
+                 ball: tuple[float, float, float], robots: np.ndarray, observer: int,
+                 u: np.ndarray, g: np.ndarray) -> Rows:
+        return kernel.observe(*pose, *head, *ball, robots, observer, self._chain, self._lens,
+                              self._beacons, self._posts, self._goal_x, self._lines, self._box,
+                              self._noise, self._misc, u, g)
+
+    def _assemble(self, rows: Rows, teams: np.ndarray) -> Percepts:
+        ball, beacons, posts, goals, lines, robots = (r.tolist() for r in rows)
+        landmarks = LandmarkPercept(
+            [BeaconPercept(name, top, bottom, r[1], r[2])
+             for (name, top, bottom), r in zip(self._beacon_ids, beacons, strict=True) if r[0]],
+            [GoalPostPercept(color, SIDES[int(r[1])], r[2], r[3])
+             for color, r in zip(self._post_goals, posts, strict=True) if r[0]],
+            [GoalPercept(color, r[1], r[2], r[3], r[4], r[5] > 0.0)
+             for color, r in zip(self._goal_colors, goals, strict=True) if r[0]],
+        )
+        seen = [(k, r) for k, r in enumerate(robots) if r[0]]
+        return Percepts(
+            BallPercept(ball[0] > 0.0, *ball[1:]),
+            landmarks,
+            LinePercept([LineSegmentPercept(*r[1:]) for r in lines if r[0]]),
+            RobotPercept([SeenRobot(TEAM_CODES[int(teams[k])], r[1], r[2], r[3], r[4])
+                          for k, r in seen]),
+        )

@@ -1,0 +1,208 @@
+"""Camera geometry of the oracle, compiled with numba: head chain, projection, occlusion,
+and the visible ground polygon (as half-planes) that field lines are clipped to.
+
+Frames as in `spqr.field.robot`: the camera looks along its +x, +y left, +z up. A point is
+in the image when it lies inside the pinhole frustum of the ERS-7 camera (FIELD.md FOV).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from spqr.field.robot import ERS7
+
+# columns of the `chain` array: stance and head-chain lengths (mm, rad), see camera_transform
+CH_BODY_Z, CH_BODY_PITCH, CH_NECK_X, CH_NECK_Z, CH_NECK_LENGTH, CH_CAM_FORWARD, CH_CAM_UP = (
+    range(7))
+# columns of the `lens` array: half-FOV tangents, focal lengths and centre (px), near clip (mm)
+LN_TAN_H, LN_TAN_V, LN_FU, LN_FV, LN_CU, LN_CV, LN_NEAR = range(7)
+
+
+def chain_array(robot: ERS7, body_height: float | None = None,
+                body_pitch: float | None = None) -> np.ndarray:
+    """The head-chain constants of `robot` in the layout `head_chain` reads."""
+    return np.array([
+        robot.standing_body_height if body_height is None else body_height,
+        robot.standing_body_pitch if body_pitch is None else body_pitch,
+        robot.neck_tilt_x, robot.neck_tilt_z, robot.neck_length,
+        robot.camera_forward, robot.camera_up,
+    ])
+
+
+def lens_array(robot: ERS7, near_clip: float) -> np.ndarray:
+    """Pinhole constants of the ERS-7 camera: focal lengths from image size and FOV."""
+    tan_h, tan_v = math.tan(robot.fov_horizontal / 2), math.tan(robot.fov_vertical / 2)
+    cu, cv = robot.camera_width / 2, robot.camera_height / 2
+    return np.array([tan_h, tan_v, cu / tan_h, cv / tan_v, cu, cv, near_clip])
+
+
+@njit(cache=True)
+def _then(m: np.ndarray, r: np.ndarray, t: np.ndarray) -> None:
+    """m <- m @ [r | t] for 3x4 affine transforms stored as 3x4 arrays (in place)."""
+    out = np.empty((3, 4))
+    for i in range(3):
+        for j in range(3):
+            out[i, j] = m[i, 0] * r[0, j] + m[i, 1] * r[1, j] + m[i, 2] * r[2, j]
+        out[i, 3] = m[i, 0] * t[0] + m[i, 1] * t[1] + m[i, 2] * t[2] + m[i, 3]
+    m[:, :] = out
+
+
+@njit(cache=True)
+def _step(m: np.ndarray, axis: int, angle: float, tx: float, ty: float, tz: float) -> None:
+    """m <- m @ Trans(tx, ty, tz) @ Rot(axis, angle); axis 1 = y, 2 = z (spqr.field signs)."""
+    c, s = math.cos(angle), math.sin(angle)
+    r = np.eye(3)
+    if axis == 1:
+        r[0, 0], r[0, 2], r[2, 0], r[2, 2] = c, s, -s, c
+    else:
+        r[0, 0], r[0, 1], r[1, 0], r[1, 1] = c, -s, s, c
+    t = np.array([tx, ty, tz])
+    _then(m, r, t)
+
+
+@njit(cache=True)
+def head_chain(tilt: float, pan: float, nod: float, chain: np.ndarray) -> np.ndarray:
+    """Camera -> robot frame as a 3x4 [R | t], the same chain as `spqr.field.camera_transform`."""
+    m = np.zeros((3, 4))
+    m[0, 0] = m[1, 1] = m[2, 2] = 1.0
+    _step(m, 1, chain[CH_BODY_PITCH], 0.0, 0.0, chain[CH_BODY_Z])
+    _step(m, 1, -tilt, chain[CH_NECK_X], 0.0, chain[CH_NECK_Z])
+    _step(m, 2, pan, 0.0, 0.0, chain[CH_NECK_LENGTH])
+    _step(m, 1, -nod, 0.0, 0.0, 0.0)
+    _step(m, 2, 0.0, chain[CH_CAM_FORWARD], 0.0, chain[CH_CAM_UP])
+    return m
+
+
+@njit(cache=True)
+def camera_in_world(x: float, y: float, theta: float, cam: np.ndarray) -> np.ndarray:
+    """Camera -> global frame as 3x4 [R | c] for a body at pose (x, y, theta)."""
+    world = np.zeros((3, 4))
+    c, s = math.cos(theta), math.sin(theta)
+    world[0, 0], world[0, 1], world[1, 0], world[1, 1], world[2, 2] = c, -s, s, c, 1.0
+    world[0, 3], world[1, 3] = x, y
+    _then(world, cam[:, :3].copy(), cam[:, 3].copy())
+    return world
+
+
+@njit(cache=True)
+def to_camera(world: np.ndarray, px: float, py: float, pz: float) -> tuple[float, float, float]:
+    """A global point in camera coordinates: R^T (p - c)."""
+    dx, dy, dz = px - world[0, 3], py - world[1, 3], pz - world[2, 3]
+    return (world[0, 0] * dx + world[1, 0] * dy + world[2, 0] * dz,
+            world[0, 1] * dx + world[1, 1] * dy + world[2, 1] * dz,
+            world[0, 2] * dx + world[1, 2] * dy + world[2, 2] * dz)
+
+
+@njit(cache=True)
+def in_image(qx: float, qy: float, qz: float, lens: np.ndarray) -> bool:
+    """Inside the frustum: in front of the near plane and within both half-FOVs."""
+    return (qx >= lens[LN_NEAR] and abs(qy) <= lens[LN_TAN_H] * qx
+            and abs(qz) <= lens[LN_TAN_V] * qx)
+
+
+@njit(cache=True)
+def may_be_in_image(world: np.ndarray, px: float, py: float, pz: float, radius: float,
+                    lens: np.ndarray) -> bool:
+    """False only when the ball of `radius` around p lies wholly outside the frustum (a cheap
+    test before sampling an object point by point; true answers may still be outside)."""
+    qx, qy, qz = to_camera(world, px, py, pz)
+    th, tv = lens[LN_TAN_H], lens[LN_TAN_V]
+    if qx < lens[LN_NEAR] - radius:
+        return False
+    if th * qx - abs(qy) < -radius * math.sqrt(1.0 + th * th):
+        return False
+    return tv * qx - abs(qz) >= -radius * math.sqrt(1.0 + tv * tv)
+
+
+@njit(cache=True)
+def occluded(world: np.ndarray, px: float, py: float, pz: float, robots: np.ndarray,
+             trig: np.ndarray, skip_a: int, skip_b: int, box: np.ndarray) -> bool:
+    """Whether the sight line camera -> p passes through another robot's body box.
+
+    Boxes are box[0] x box[1] (length x width, mm) around each robot's pose, box[2] high;
+    robots skip_a and skip_b (the observer, the target itself) are ignored.
+    """
+    cx, cy, cz = world[0, 3], world[1, 3], world[2, 3]
+    hl, hw, height = box[0] / 2, box[1] / 2, box[2]
+    for k in range(robots.shape[0]):
+        if k == skip_a or k == skip_b:
+            continue
+        co, si = trig[k, 0], trig[k, 1]
+        ox, oy = cx - robots[k, 0], cy - robots[k, 1]
+        ex, ey = px - robots[k, 0], py - robots[k, 1]
+        ax, ay = co * ox + si * oy, -si * ox + co * oy
+        dx, dy = co * ex + si * ey - ax, -si * ex + co * ey - ay
+        t0, t1 = 0.0, 1.0
+        for a, d, half in ((ax, dx, hl), (ay, dy, hw)):
+            if abs(d) < 1e-12:
+                if abs(a) > half:
+                    t0 = 2.0
+            else:
+                ta, tb = (-half - a) / d, (half - a) / d
+                if ta > tb:
+                    ta, tb = tb, ta
+                t0, t1 = max(t0, ta), min(t1, tb)
+        if t0 <= t1 and min(cz + t0 * (pz - cz), cz + t1 * (pz - cz)) <= height:
+            return True
+    return False
+
+
+@njit(cache=True)
+def sighted(world: np.ndarray, px: float, py: float, pz: float, lens: np.ndarray,
+            robots: np.ndarray, trig: np.ndarray, skip_a: int, skip_b: int,
+            box: np.ndarray) -> bool:
+    """In the image and not hidden behind a robot."""
+    qx, qy, qz = to_camera(world, px, py, pz)
+    return in_image(qx, qy, qz, lens) and not occluded(
+        world, px, py, pz, robots, trig, skip_a, skip_b, box)
+
+
+@njit(cache=True)
+def ground_half_planes(world: np.ndarray, lens: np.ndarray) -> np.ndarray:
+    """The visible ground as rows (a, b, k): a x + b y + k >= 0 for the four frustum sides
+    and the near plane (the frustum meets the ground z = 0 in a convex polygon)."""
+    normals = np.array([
+        [lens[LN_TAN_H], -1.0, 0.0], [lens[LN_TAN_H], 1.0, 0.0],
+        [lens[LN_TAN_V], 0.0, -1.0], [lens[LN_TAN_V], 0.0, 1.0], [1.0, 0.0, 0.0],
+    ])
+    planes = np.empty((5, 3))
+    for i in range(5):
+        n0, n1, n2 = normals[i, 0], normals[i, 1], normals[i, 2]
+        nx = world[0, 0] * n0 + world[0, 1] * n1 + world[0, 2] * n2
+        ny = world[1, 0] * n0 + world[1, 1] * n1 + world[1, 2] * n2
+        nz = world[2, 0] * n0 + world[2, 1] * n1 + world[2, 2] * n2
+        planes[i, 0], planes[i, 1] = nx, ny
+        planes[i, 2] = -(nx * world[0, 3] + ny * world[1, 3] + nz * world[2, 3])
+    planes[4, 2] -= lens[LN_NEAR]
+    return planes
+
+
+@njit(cache=True)
+def clip_segment(x1: float, y1: float, x2: float, y2: float, planes: np.ndarray,
+                 ox: float, oy: float, max_range: float) -> tuple[float, float]:
+    """Parameter interval [t0, t1] of the segment inside the half-planes and the range disc
+    around (ox, oy) (Liang-Barsky); empty when t0 > t1."""
+    dx, dy = x2 - x1, y2 - y1
+    t0, t1 = 0.0, 1.0
+    for i in range(planes.shape[0]):
+        f0 = planes[i, 0] * x1 + planes[i, 1] * y1 + planes[i, 2]
+        df = planes[i, 0] * dx + planes[i, 1] * dy
+        if abs(df) < 1e-12:
+            if f0 < 0.0:
+                return 1.0, 0.0
+        elif df > 0.0:
+            t0 = max(t0, -f0 / df)
+        else:
+            t1 = min(t1, -f0 / df)
+    # |p(t) - o|^2 <= R^2: a t^2 + 2 b t + c <= 0
+    a = dx * dx + dy * dy
+    b = (x1 - ox) * dx + (y1 - oy) * dy
+    c = (x1 - ox) ** 2 + (y1 - oy) ** 2 - max_range * max_range
+    disc = b * b - a * c
+    if a == 0.0 or disc < 0.0:
+        return 1.0, 0.0
+    root = math.sqrt(disc)
+    return max(t0, (-b - root) / a), min(t1, (-b + root) / a)
