@@ -60,6 +60,7 @@ class Executor:
     # -- the tick --------------------------------------------------------------------------
     def tick(self) -> Status:
         """Advance the plan by one tick; returns the status after it."""
+        self.last_fired = []
         if self.status is not Status.RUNNING:
             return self.status
         self.ticks += 1
