@@ -75,7 +75,8 @@ def test_stopping_settles_on_the_stance_without_a_jump():
     walking = engine.trajectory(WalkRequest(300, 0, 0), 1.0)
     stopping = np.array([engine.step(WalkRequest(), walking=False) for _ in range(150)])
     frames = np.concatenate([walking, stopping])
-    assert np.max(np.abs(np.diff(frames, axis=0))) < 0.1
+    walk_step = np.max(np.abs(np.diff(walking, axis=0)))
+    assert np.max(np.abs(np.diff(frames[len(walking) - 1:], axis=0))) <= walk_step + 1e-9
     assert np.allclose(frames[-1], stance(gait), atol=1e-6)
 
 
