@@ -1,0 +1,54 @@
+"""Oracle parameters: defaults, the exact mode and loading from TOML."""
+
+import pytest
+
+from spqr.core.errors import ConfigError
+from spqr.sim.oracle_config import KINDS, OracleConfig, PerceptNoise
+
+
+def test_defaults_have_noise_misses_and_no_ghosts():
+    cfg = OracleConfig()
+    for kind in KINDS:
+        noise = getattr(cfg, kind)
+        assert noise.distance_ratio > 0 and noise.bearing_sigma > 0
+        assert 0 <= noise.miss_near < noise.miss_far < 1
+    assert cfg.ball_false_positive_rate == 0.0
+
+
+def test_exact_mode_has_no_noise_and_no_misses_but_keeps_the_ranges():
+    exact, default = OracleConfig.exact(), OracleConfig()
+    for kind in KINDS:
+        assert getattr(exact, kind) == PerceptNoise(getattr(default, kind).max_range, 0.0, 0.0,
+                                                    0.0, 0.0)
+    assert exact.partial_power == 0.0
+
+
+def test_toml_overrides_single_fields_and_keeps_the_other_defaults(tmp_path):
+    path = tmp_path / "oracle.toml"
+    path.write_text("[oracle]\nball_false_positive_rate = 0.01\n"
+                    "[oracle.ball]\nmax_range = 3000\n")
+    cfg = OracleConfig.load(path)
+    assert cfg.ball_false_positive_rate == 0.01
+    assert cfg.ball.max_range == 3000.0
+    assert cfg.ball.distance_ratio == OracleConfig().ball.distance_ratio
+    assert cfg.beacon == OracleConfig().beacon
+
+
+def test_unknown_keys_are_errors_that_name_file_and_key(tmp_path):
+    path = tmp_path / "oracle.toml"
+    path.write_text("[oracle.ball]\nmax_rnage = 3000\n")
+    with pytest.raises(ConfigError, match=r"oracle.toml.*max_rnage"):
+        OracleConfig.load(path)
+    path.write_text("[oracle]\nnoise = 1.0\n")
+    with pytest.raises(ConfigError, match="noise"):
+        OracleConfig.load(path)
+    path.write_text("[oracle.lines]\nmax_range = 1.0\n")
+    with pytest.raises(ConfigError, match="lines"):
+        OracleConfig.load(path)
+
+
+def test_wrong_types_are_errors(tmp_path):
+    path = tmp_path / "oracle.toml"
+    path.write_text('[oracle.robot]\nmax_range = "far"\n')
+    with pytest.raises(ConfigError, match="max_range"):
+        OracleConfig.load(path)
