@@ -18,6 +18,7 @@ from enum import Enum
 from .action import Action
 from .compiled import CompiledPlan, CompiledTransition, compile_plan
 from .errors import PlanError
+from .guard import Atom
 from .net import PetriNet
 from .registry import Registry
 
@@ -49,7 +50,7 @@ class Executor:
         self.started_at: dict[str, float] = {}
         self.ticks = 0
         self.status = Status.RUNNING
-        self.last_fired: list[str] = []
+        self.last_fired: list[str] | tuple[()] = ()
         self._events: list[tuple[str, str]] = []
         self._refresh()
         for name in self._active_names:
@@ -60,23 +61,23 @@ class Executor:
     # -- the tick --------------------------------------------------------------------------
     def tick(self) -> Status:
         """Advance the plan by one tick; returns the status after it."""
-        self.last_fired = []
+        self.last_fired = ()
         if self.status is not Status.RUNNING:
             return self.status
         self.ticks += 1
         for step in self._steps:
             step()
         cache: dict[str, bool] = {}
-        sample = self._sampler(cache)
-        ready = [t for t in self._enabled if t.guard is None or t.check(sample)]
-        fired = [t for t in ready if self._fire(t)]
-        self.last_fired = [t.id for t in fired]
+        ready = self._ready_transitions(cache)
+        fired = [t for t in ready if self._fire(t)] if ready else ready
         if fired:
+            self.last_fired = [t.id for t in fired]
             self._refresh()
             self._settle()
         if self.log is not None:
             self.log.tick(self, fired, cache)
-        self._events.clear()
+        if self._events:
+            self._events.clear()
         return self.status
 
     def run(self, max_ticks: int = 10_000) -> Status:
@@ -91,15 +92,39 @@ class Executor:
         self._active_names, self._steps = [], []
 
     # -- internals ---------------------------------------------------------------------------
+    def _ready_transitions(self, cache: dict[str, bool]) -> list[_Ready]:
+        """Enabled transitions whose guard holds. An implicit `a.finished`/`a.failed` guard
+        reads the running action's flag directly (the hot path); others go through `sample`."""
+        ready, sample, logging = [], None, self.log is not None
+        for t, inst in self._checks:
+            if inst is not None:
+                value = inst.finished if t.flag[1] == "finished" else inst.failed
+                if logging:
+                    cache[t.flag[2]] = bool(value)
+                if value:
+                    ready.append(t)
+            elif t.guard is None:
+                ready.append(t)
+            else:
+                if sample is None:
+                    sample = self._sampler(cache)
+                if t.check(sample):
+                    ready.append(t)
+        return ready
+
     def _fire(self, t: _Ready) -> bool:
         m = self.marking
         for p, w in t.pre:
             if m[p] < w:
                 return False
+        marked = self._marked
         for p, w in t.pre:
             m[p] -= w
+            if not m[p]:
+                marked.discard(p)
         for p, w in t.post:
             m[p] += w
+            marked.add(p)
         for name, fn in t.calls:
             self._call(name, fn)
         return True
@@ -107,13 +132,24 @@ class Executor:
     def _refresh(self) -> None:
         """Recompute the running actions and the structurally enabled transitions."""
         m, plan = self.marking, self.plan
-        marked = [p for p, n in enumerate(m) if n]
+        if not hasattr(self, "_marked"):
+            self._marked, self._memo = {p for p, n in enumerate(m) if n}, {}
+        marked = sorted(self._marked)
+        key = tuple([(p, m[p]) for p in marked])
+        memo = self._memo.get(key)
+        if memo is not None:     # markings recur (loops): their views are the same
+            self._active_names, self._steps, self._enabled, self._checks = memo
+            return
         self._active_names = list(dict.fromkeys(
             plan.place_action[p] for p in marked if plan.place_action[p]))
         self._steps = [self._instance(n).step for n in self._active_names]
         candidates = sorted({t for p in marked for t in plan.place_out[p]})
         self._enabled = [self._ready[t] for t in candidates
                          if all(m[p] >= w for p, w in plan.transitions[t].pre)]
+        self._checks = [(t, self.instances.get(t.flag[0]) if t.flag else None)
+                        for t in self._enabled]
+        if len(self._memo) < 4096:
+            self._memo[key] = (self._active_names, self._steps, self._enabled, self._checks)
 
     def _settle(self) -> None:
         if self.plan.is_goal(self.marking):
@@ -128,7 +164,9 @@ class Executor:
     def _ready(self) -> list[_Ready]:
         cached = self.__dict__.get("_ready_list")
         if cached is None:
-            cached = self.__dict__["_ready_list"] = [_Ready(t) for t in self.plan.transitions]
+            actions = frozenset(a for a in self.plan.place_action if a)
+            cached = self.__dict__["_ready_list"] = [_Ready(t, actions) for t in
+                                                     self.plan.transitions]
         return cached
 
     def _instance(self, name: str) -> Action:
@@ -204,13 +242,18 @@ class Executor:
 class _Ready:
     """A compiled transition with its guard compiled to a closure, for the hot loop."""
 
-    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check")
+    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check", "flag")
 
-    def __init__(self, t: CompiledTransition) -> None:
+    def __init__(self, t: CompiledTransition, actions: frozenset[str]) -> None:
         self.index, self.id, self.pre, self.post, self.calls = t.index, t.id, t.pre, t.post, t.calls
         atoms = list(t.guard.atoms())
         self.guard = t.guard if atoms else None
         self.check = t.guard.compile()
+        self.flag = None      # (action, attribute, atom) for a lone `a.finished`/`a.failed`
+        if isinstance(t.guard, Atom):
+            head, _, cond = t.guard.name.rpartition(".")
+            if head in actions and cond in ("finished", "failed"):
+                self.flag = (head, cond, t.guard.name)
 
 
 class SubPlan(Action):
