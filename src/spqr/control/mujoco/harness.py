@@ -7,7 +7,7 @@ stability (trunk roll/pitch and camera height spread), falls, paw slip, odometry
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -42,16 +42,32 @@ class WalkMetrics:
 
 
 @dataclass(slots=True)
-class _Trace:
-    pose: list[np.ndarray]
-    roll: list[float]
-    pitch: list[float]
-    camera: list[float]
-    odometry: list[np.ndarray]
-    slip: list[float]
+class WalkTrace:
+    """Per-frame record of a walk: trunk pose, attitude, camera height, odometry, paw slip."""
+
+    pose: list[np.ndarray] = field(default_factory=list)
+    roll: list[float] = field(default_factory=list)
+    pitch: list[float] = field(default_factory=list)
+    camera: list[float] = field(default_factory=list)
+    odometry: list[np.ndarray] = field(default_factory=list)
+    slip: list[float] = field(default_factory=list)
+    falls: int = 0
+
+    def speeds(self, window: float) -> np.ndarray:
+        """(N, 3) robot-frame (forward, side, turn) speeds over consecutive windows (s)."""
+        n = max(1, round(window / FRAME))
+        poses = np.array(self.pose)
+        return np.array([_robot_frame_speeds(poses[i:i + n + 1])
+                         for i in range(0, len(poses) - n, n)])
+
+    def odometry_speeds(self, window: float) -> np.ndarray:
+        n = max(1, round(window / FRAME))
+        odo = np.array(self.odometry)
+        return np.array([_robot_frame_speeds(odo[i:i + n + 1])
+                         for i in range(0, len(odo) - n, n)])
 
 
-def _record(sim: Sim, engine: WalkEngine, trace: _Trace, last_paws: np.ndarray) -> np.ndarray:
+def _record(sim: Sim, engine: WalkEngine, trace: WalkTrace, last_paws: np.ndarray) -> np.ndarray:
     roll, pitch = sim.roll_pitch
     trace.pose.append(sim.pose)
     trace.roll.append(roll)
@@ -78,29 +94,36 @@ def _robot_frame_speeds(poses: np.ndarray) -> tuple[float, float, float]:
     return float(fwd.sum() / t), float(side.sum() / t), float(dyaw.sum() / t)
 
 
-def walk_trial(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
-               warmup: float = 2.0, servo: Servo = Servo(), carpet: Carpet = Carpet()
-               ) -> WalkMetrics:
-    """Stand, then walk `request` for `seconds`; measure after `warmup` seconds of walking."""
+def walk_trace(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
+               servo: Servo = Servo(), carpet: Carpet = Carpet()) -> WalkTrace:
+    """Stand still for SETTLE s, then walk `request` for `seconds` (or until a fall)."""
     sim = Sim(servo, carpet, ball=False)
     pose = stance(gait)
     sim.reset(pose, gait.body_pitch)
     sim.hold(pose, SETTLE)
     engine, limiter = WalkEngine(gait), RateLimiter(pose)
-    trace = _Trace([], [], [], [], [], [])
+    trace = WalkTrace()
     paws = sim.paws
-    falls = 0
     for _ in range(round(seconds / FRAME)):
         sim.frame(limiter(engine.step(request)))
         paws = _record(sim, engine, trace, paws)
         if sim.fallen:
-            falls = 1
+            trace.falls = 1
             break
+    return trace
+
+
+def walk_trial(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
+               warmup: float = 2.0, servo: Servo = Servo(), carpet: Carpet = Carpet()
+               ) -> WalkMetrics:
+    """Walk `request` for `seconds`; measure after `warmup` seconds of walking."""
+    trace = walk_trace(gait, request, seconds, servo, carpet)
     start = min(round(warmup / FRAME), max(len(trace.pose) - 2, 0))
-    return _metrics(trace, start, falls)
+    return metrics(trace, start)
 
 
-def _metrics(trace: _Trace, start: int, falls: int) -> WalkMetrics:
+def metrics(trace: WalkTrace, start: int) -> WalkMetrics:
+    """Figures of a trace from frame `start` on (after the speed ramp)."""
     poses = np.array(trace.pose)[start:]
     odo = np.array(trace.odometry)[start:]
     fwd, side, turn = _robot_frame_speeds(poses)
@@ -113,7 +136,7 @@ def _metrics(trace: _Trace, start: int, falls: int) -> WalkMetrics:
         pitch_std=float(np.degrees(np.std(trace.pitch[start:]))),
         camera_height_std=float(np.std(trace.camera[start:])),
         camera_height=float(np.mean(trace.camera[start:])),
-        falls=falls, seconds=len(trace.pose) * FRAME,
+        falls=trace.falls, seconds=len(trace.pose) * FRAME,
         slip=float(np.mean(trace.slip)) if trace.slip else 0.0,
         odometry_ratio=moved / believed if believed > 1e-6 else 1.0,
         heading_error=turn - oturn,

@@ -30,6 +30,7 @@ class KickShot:
     """One kick: ball peak speed (mm/s), direction (rad, robot frame) and whether it moved."""
 
     ball: tuple[float, float]
+    contact_time: float  # s from the kick's start to the ball first moving
     speed: float
     direction: float
     distance: float  # mm rolled within 2 s of the kick's end
@@ -47,6 +48,7 @@ class KickEffect:
     direction_mean: float  # deg
     direction_std: float  # deg
     distance_mean: float
+    contact_time: float  # s, mean over hits
     hit_rate: float
     falls: int
     duration: float  # s
@@ -61,21 +63,21 @@ def kick_shot(action: Action, ball: tuple[float, float], gait: GaitParameters) -
     pose = stance(gait)
     sim.reset(pose, gait.body_pitch, ball_at=ball)
     sim.hold(pose, 0.3)
-    peak, direction = 0.0, 0.0
+    peak, direction, contact = 0.0, 0.0, math.nan
     frames = action.motion.trajectory(pose)
-    for frame in frames:
+    for i, frame in enumerate(frames):
         sim.frame(frame)
         _, _, vx, vy = sim.ball
+        if math.isnan(contact) and math.hypot(vx, vy) > MOVING:
+            contact = (i + 1) * FRAME
         if math.hypot(vx, vy) > peak:
             peak, direction = math.hypot(vx, vy), math.atan2(vy, vx)
-    start = sim.ball[:2].copy()
     fell = False
     for _ in range(round(2.0 / FRAME)):
         sim.frame(frames[-1])
         fell = fell or sim.fallen
     distance = float(np.hypot(*(sim.ball[:2] - np.array(ball))))
-    del start
-    return KickShot(ball, peak, direction, distance, peak > MOVING, fell)
+    return KickShot(ball, contact, peak, direction, distance, peak > MOVING, fell)
 
 
 def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffect:
@@ -91,6 +93,7 @@ def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffe
         action.name, float(speeds.mean()), float(speeds.std()),
         float(directions.mean()), float(directions.std()),
         float(np.mean([s.distance for s in hits])),
+        float(np.nanmean([s.contact_time for s in hits])) if any(s.hit for s in shots) else 0.0,
         sum(s.hit for s in shots) / len(shots), sum(s.fell for s in shots),
         action.motion.duration, len(shots))
 

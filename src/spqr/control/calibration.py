@@ -1,0 +1,188 @@
+"""Motion-model calibration: what MuJoCo measures, written as a TOML the simulator loads.
+
+The fast 2D simulator moves robots by motion requests; for matches to move as the physics
+says, its speed limits, accelerations, odometry error and kick effects come from here.
+Keys are documented in docs/control.md. Regenerate with `spqr gait calibrate`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import spqr
+from spqr.control.actions import Action, load_actions
+from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gaits
+from spqr.control.mujoco.harness import WalkTrace, metrics, walk_trace
+from spqr.control.mujoco.trials import block_coverage, kick_effect, stance_coverage
+from spqr.control.walk import WalkRequest
+
+CALIBRATION_CONFIG = CONFIG_DIR / "motion_calibration.toml"  # the simulator's SimParams schema
+MEASURED_CONFIG = CONFIG_DIR / "motion_measured.toml"  # every figure, for people and benches
+ODOMETRY_WINDOW = 1.0  # s over which odometry noise is the relative std of displacement
+TRIAL_SECONDS = 10.0
+WARMUP = 2.0
+
+
+@dataclass(frozen=True, slots=True)
+class Direction:
+    """One walk direction: its name, the request at the gait's limit, the measured axis."""
+
+    name: str
+    axis: int  # 0 forward, 1 side, 2 turn
+    sign: float
+
+    def request(self, gait: GaitParameters) -> WalkRequest:
+        limit = {"forward": gait.max_forward, "backward": gait.max_backward,
+                 "side": gait.max_side, "turn": gait.max_turn}[self.name]
+        v = [0.0, 0.0, 0.0]
+        v[self.axis] = self.sign * limit
+        return WalkRequest(*v)
+
+
+DIRECTIONS = (Direction("forward", 0, 1.0), Direction("backward", 0, -1.0),
+              Direction("side", 1, 1.0), Direction("turn", 2, 1.0))
+
+
+def _direction_figures(d: Direction, gait: GaitParameters, trace: WalkTrace
+                       ) -> dict[str, float]:
+    """Steady speed, acceleration, odometry scale and noise along one direction."""
+    commanded = abs(d.request(gait).as_array()[d.axis])
+    start = round(WARMUP / 0.008)
+    steady = metrics(trace, min(start, max(len(trace.pose) - 2, 0)))
+    speed = abs((steady.forward, steady.side, steady.turn)[d.axis])
+    cycle = 1.0 / gait.step_frequency
+    per_cycle = np.abs(trace.speeds(cycle)[:, d.axis])
+    reached = np.nonzero(per_cycle >= 0.9 * speed)[0]
+    t90 = (reached[0] + 1) * cycle if len(reached) else TRIAL_SECONDS
+    windows = np.abs(trace.speeds(ODOMETRY_WINDOW)[:, d.axis])[math.ceil(WARMUP):]
+    noise = float(np.std(windows) / speed) if speed > 0 and len(windows) else 0.0
+    return {
+        "speed": speed, "commanded": commanded, "accel": 0.9 * speed / t90,
+        "odometry_scale": speed / commanded, "odometry_noise": noise,
+        "seconds": len(trace.pose) * 0.008, "falls": trace.falls,
+        "roll_std": steady.roll_std, "pitch_std": steady.pitch_std,
+        "camera_height_std": steady.camera_height_std, "slip": steady.slip,
+    }
+
+
+def calibrate_gait(gait: GaitParameters) -> dict[str, float]:
+    """Measured limits, accelerations, odometry error, stability and width of one gait."""
+    out: dict[str, float] = {}
+    falls, seconds = 0, 0.0
+    for d in DIRECTIONS:
+        f = _direction_figures(d, gait, walk_trace(gait, d.request(gait), TRIAL_SECONDS))
+        out[f"max_{d.name}"] = f["speed"]
+        out[f"accel_{d.name}"] = f["accel"]
+        out[f"odometry_scale_{d.name}"] = f["odometry_scale"]
+        out[f"odometry_noise_{d.name}"] = f["odometry_noise"]
+        if d.name == "forward":
+            out |= {"roll_std": f["roll_std"], "pitch_std": f["pitch_std"],
+                    "camera_height_std": f["camera_height_std"], "paw_slip": f["slip"]}
+        falls += int(f["falls"])
+        seconds += f["seconds"]
+    out["falls_per_minute"] = falls / (seconds / 60.0)
+    cover = stance_coverage(gait)
+    out["body_width"] = cover.width
+    out["goal_fraction"] = cover.goal_fraction
+    return out
+
+
+def calibrate_kick(action: Action, gait: GaitParameters) -> dict[str, float | list[float]]:
+    e = kick_effect(action, gait)
+    assert action.window is not None
+    return {"speed_mean": e.speed_mean, "speed_std": e.speed_std,
+            "direction_mean": e.direction_mean, "direction_std": e.direction_std,
+            "distance_mean": e.distance_mean, "hit_rate": e.hit_rate, "duration": e.duration,
+            "contact_time": e.contact_time,
+            "falls": float(e.falls), "ball_x": list(action.window.x),
+            "ball_y": list(action.window.y)}
+
+
+def calibrate_block(action: Action, gait: GaitParameters) -> dict[str, float]:
+    c = block_coverage(action, gait)
+    return c.as_dict() | {"duration": action.motion.duration}
+
+
+def calibrate(gait_names: tuple[str, ...] = ("normal", "goalkeeper")) -> dict[str, dict]:
+    """Every table of the calibration file (see docs/control.md for the keys)."""
+    gaits = load_gaits()
+    actions = load_actions()
+    tables: dict[str, dict] = {"meta": {
+        "generated_by": "spqr gait calibrate", "spqr_version": spqr.__version__,
+        "model": "spqr.control.mujoco ERS-7-like MJCF", "trial_seconds": TRIAL_SECONDS}}
+    for name in gait_names:
+        tables[f"gait.{name}"] = calibrate_gait(gaits[name])
+    for (kind, name), action in sorted(actions.items()):
+        if kind == "kick":
+            tables[f"kick.{name}"] = calibrate_kick(action, gaits["normal"])
+        else:
+            tables[f"block.{name}"] = calibrate_block(action, gaits["goalkeeper"])
+    return tables
+
+
+def _value(v: object) -> str:
+    if isinstance(v, str):
+        return f'"{v}"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    if isinstance(v, int | np.integer):
+        return str(int(v))
+    return f"{float(v):.6g}" if math.isfinite(float(v)) else "nan"
+
+
+CALIBRATION_HEADER = (
+    "# Simulator motion model measured in MuJoCo - generated by `spqr gait calibrate`, do not\n"
+    "# edit. Schema of spqr.sim.params.SimParams: load with SimParams.load(this file).\n"
+    "# Units mm, s, rad. Every figure behind it: configs/motion_measured.toml; docs/control.md.")
+MEASURED_HEADER = (
+    "# Every MuJoCo measurement of the ERS-7 motions - generated by `spqr gait calibrate`.\n"
+    "# Keys: docs/control.md#calibration. Units mm, s, rad; direction_* and *_std angles deg.")
+
+
+def to_toml(tables: dict[str, dict], header: str) -> str:
+    lines = [header, ""]
+    for name, table in tables.items():
+        lines.append(f"[{name}]")
+        lines += [f"{k} = {_value(v)}" for k, v in table.items()]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def sim_params(measured: dict[str, dict]) -> dict[str, dict]:
+    """The measurements in the simulator's schema (`spqr.sim.params.SimParams.load`)."""
+    out: dict[str, dict] = {}
+    for name, table in measured.items():
+        kind, _, key = name.partition(".")
+        if kind == "gait":
+            out[f"gaits.{key}"] = {
+                "max_forward": table["max_forward"], "max_backward": table["max_backward"],
+                "max_sideways": table["max_side"], "max_turn": table["max_turn"],
+                "acceleration": table["accel_forward"], "turn_acceleration": table["accel_turn"],
+                "odometry_noise": max(table["odometry_noise_forward"],
+                                      table["odometry_noise_side"])}
+        elif kind == "kick":
+            out[f"kicks.{key}"] = {
+                "duration": table["duration"], "contact_time": table["contact_time"],
+                "x_min": table["ball_x"][0], "x_max": table["ball_x"][1],
+                "y_min": table["ball_y"][0], "y_max": table["ball_y"][1],
+                "speed": table["speed_mean"], "speed_std": table["speed_std"],
+                "direction": math.radians(table["direction_mean"]),
+                "direction_std": math.radians(table["direction_std"])}
+    centre = measured.get("block.center")
+    if centre:
+        out["body"] = {"block_half_width": centre["width"] / 2,
+                       "block_duration": centre["duration"]}
+    return out
+
+
+def write(calibration: Path = CALIBRATION_CONFIG, measured_path: Path = MEASURED_CONFIG,
+          gait_names: tuple[str, ...] = ("normal", "goalkeeper")) -> dict[str, dict]:
+    """Measure, then write the simulator's calibration and the full measurement file."""
+    measured = calibrate(gait_names)
+    Path(measured_path).write_text(to_toml(measured, MEASURED_HEADER))
+    Path(calibration).write_text(to_toml(sim_params(measured), CALIBRATION_HEADER))
+    return measured

@@ -1,0 +1,35 @@
+"""Calibration output: the simulator loads it, and it carries the measured figures."""
+
+import math
+
+import pytest
+
+from spqr.control.calibration import CALIBRATION_CONFIG, sim_params, to_toml
+
+MEASURED = {
+    "gait.normal": {"max_forward": 480.0, "max_backward": 150.0, "max_side": 140.0,
+                    "max_turn": 1.9, "accel_forward": 420.0, "accel_turn": 1.0,
+                    "odometry_noise_forward": 0.01, "odometry_noise_side": 0.09},
+    "kick.forward": {"duration": 1.3, "contact_time": 0.6, "ball_x": [115.0, 145.0],
+                     "ball_y": [60.0, 80.0], "speed_mean": 240.0, "speed_std": 34.0,
+                     "direction_mean": 16.0, "direction_std": 17.0},
+    "block.center": {"width": 416.0, "duration": 1.25},
+}
+
+
+def test_generated_calibration_loads_into_the_simulator_params(tmp_path):
+    sim = pytest.importorskip("spqr.sim.params")
+    path = tmp_path / "motion_calibration.toml"
+    path.write_text(to_toml(sim_params(MEASURED), "# test"))
+    params = sim.SimParams.load(path)
+    assert params.gaits["normal"].max_forward == pytest.approx(480.0)
+    assert params.gaits["normal"].max_sideways == pytest.approx(140.0)
+    assert params.kicks["forward"].direction == pytest.approx(math.radians(16.0))
+    assert params.body.block_half_width == pytest.approx(208.0)
+
+
+def test_committed_calibration_loads_into_the_simulator_params():
+    sim = pytest.importorskip("spqr.sim.params")
+    params = sim.SimParams.load(CALIBRATION_CONFIG)
+    assert params.gaits["normal"].max_forward > 0
+    assert set(params.kicks) >= {"forward", "short", "side_left", "side_right"}
