@@ -37,7 +37,8 @@ TEAM_CODES = (TeamColor.RED, TeamColor.BLUE)
 SIDES = {0: PostSide.LEFT, 1: PostSide.RIGHT, -1: PostSide.UNKNOWN}
 POST_PROBE = 100.0  # mm inside a post: goal colour there in the image tells which post it is
 
-Rows = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+Rows = list[list[float]]
+"""The percept table of one frame: one row per object (layout of `oracle_kernel.observe`)."""
 
 
 class Oracle:
@@ -79,6 +80,8 @@ class Oracle:
         self._beacon_ids = [(b.name, b.top, b.bottom) for b in field.beacons]
         self._goal_colors: list[Color] = [goal.color for goal in goals]
         self._post_goals = [goal.color for goal in goals for _ in goal.posts]
+        self._tables: dict[int, np.ndarray] = {}  # reused output buffer per robot count
+        self._fixed_rows = self._starts(0)[-1]  # table rows before the robots' rows
 
     def perceive(self, pose: Pose2D | Sequence[float], head: Sequence[float],
                  ball: Sequence[float], robots: np.ndarray, teams: np.ndarray,
@@ -105,25 +108,34 @@ class Oracle:
     def _observe(self, pose: tuple[float, float, float], head: tuple[float, float, float],
                  ball: tuple[float, float, float], robots: np.ndarray, observer: int,
                  u: np.ndarray, g: np.ndarray) -> Rows:
-        return kernel.observe(*pose, *head, *ball, robots, observer, self._chain, self._lens,
-                              self._beacons, self._posts, self._goal_x, self._lines, self._box,
-                              self._noise, self._misc, u, g)
+        n = len(robots)
+        table = self._tables.get(n)
+        if table is None:
+            table = self._tables[n] = np.zeros((self._fixed_rows + n, kernel.ROW_WIDTH))
+        kernel.observe(*pose, *head, *ball, robots, observer, self._chain, self._lens,
+                       self._beacons, self._posts, self._goal_x, self._lines, self._box,
+                       self._noise, self._misc, u, g, table)
+        return table.tolist()
+
+    def _starts(self, n_robots: int) -> tuple[int, ...]:
+        return kernel.table_rows(len(self._beacons), len(self._posts), len(self._goal_x),
+                                 len(self._lines), n_robots)
 
     def _assemble(self, rows: Rows, teams: np.ndarray) -> Percepts:
-        ball, beacons, posts, goals, lines, robots = (r.tolist() for r in rows)
+        _, b0, p0, g0, l0, r0, end = self._starts(len(rows) - self._fixed_rows)
+        ball = rows[0]
         landmarks = LandmarkPercept(
             [BeaconPercept(name, top, bottom, r[1], r[2])
-             for (name, top, bottom), r in zip(self._beacon_ids, beacons, strict=True) if r[0]],
+             for (name, top, bottom), r in zip(self._beacon_ids, rows[b0:p0], strict=True) if r[0]],
             [GoalPostPercept(color, SIDES[int(r[1])], r[2], r[3])
-             for color, r in zip(self._post_goals, posts, strict=True) if r[0]],
+             for color, r in zip(self._post_goals, rows[p0:g0], strict=True) if r[0]],
             [GoalPercept(color, r[1], r[2], r[3], r[4], r[5] > 0.0)
-             for color, r in zip(self._goal_colors, goals, strict=True) if r[0]],
+             for color, r in zip(self._goal_colors, rows[g0:l0], strict=True) if r[0]],
         )
-        seen = [(k, r) for k, r in enumerate(robots) if r[0]]
         return Percepts(
             BallPercept(ball[0] > 0.0, *ball[1:]),
             landmarks,
-            LinePercept([LineSegmentPercept(*r[1:]) for r in lines if r[0]]),
-            RobotPercept([SeenRobot(TEAM_CODES[int(teams[k])], r[1], r[2], r[3], r[4])
-                          for k, r in seen]),
+            LinePercept([LineSegmentPercept(*r[1:7]) for r in rows[l0:r0] if r[0]]),
+            RobotPercept([SeenRobot(TEAM_CODES[int(teams[k])], *r[1:5])
+                          for k, r in enumerate(rows[r0:end]) if r[0]]),
         )

@@ -21,7 +21,6 @@ from spqr.sim.visibility import (
     camera_in_world,
     clip_segment,
     ground_half_planes,
-    head_chain,
     in_image,
     may_be_in_image,
     sighted,
@@ -48,6 +47,9 @@ GOAL_Z_FRACTIONS = np.array([0.25, 0.75])
 GOAL_SAMPLES = 9  # across the mouth, post to post
 ROBOT_Z_FRACTIONS = np.array([0.5, 0.5, 0.5, 0.9])
 ROBOT_X_FRACTIONS = np.array([0.0, 0.4, -0.4, 0.0])  # of the body length, along the heading
+
+
+ROW_WIDTH = 8  # columns of the percept table (the ball row is the widest)
 
 
 def draw_counts(n_lines: int, n_robots: int) -> tuple[int, int]:
@@ -287,42 +289,51 @@ def _robots(out, world, pose, robots, lens, trig, observer, box, noise, misc, u,
         out[k, 0], out[k, 1], out[k, 2], out[k, 3], out[k, 4] = 1.0, d, b, x, y
 
 
+def table_rows(n_beacons: int, n_posts: int, n_goals: int, n_lines: int,
+               n_robots: int) -> tuple[int, ...]:
+    """First row of each kind in the percept table: ball, beacons, posts, goals, lines,
+    robots, and the total row count."""
+    starts = [0, 1]
+    for count in (n_beacons, n_posts, n_goals, n_lines, n_robots):
+        starts.append(starts[-1] + count)
+    return tuple(starts)
+
+
 @njit(cache=True)
 def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: float,
             ball_x: float, ball_y: float, ball_z: float, robots: np.ndarray, observer: int,
             chain: np.ndarray, lens: np.ndarray, beacons: np.ndarray, posts: np.ndarray,
             goal_x: np.ndarray, lines: np.ndarray, box: np.ndarray, noise: np.ndarray,
-            misc: np.ndarray, u: np.ndarray, g: np.ndarray):
-    """Percept rows of one frame of the robot at global pose (x, y, theta) with head angles
-    (tilt, pan, nod); column 0 of every row is 1 when the object is perceived.
+            misc: np.ndarray, u: np.ndarray, g: np.ndarray, out: np.ndarray) -> None:
+    """Fill the percept table `out` (rows as in `table_rows`, ROW_WIDTH columns) for the robot
+    at global pose (x, y, theta) with head angles (tilt, pan, nod).
 
-    ball (8,): seen, distance, bearing, x, y, u, v, radius px; beacons (B, 3): seen,
-    distance, bearing; posts (P, 4): seen, side (0 left, 1 right, -1 unknown), distance,
-    bearing; goals (G, 6): seen, distance, bearing, left, right, complete; lines (L, 7):
-    seen, x1, y1, x2, y2, theta, rho; robots (N, 5): seen, distance, bearing, x, y.
+    Column 0 of every row is 1 when the object is perceived. Ball: seen, distance, bearing,
+    x, y, u, v, radius px; beacon: seen, distance, bearing; post: seen, side (0 left,
+    1 right, -1 unknown), distance, bearing; goal: seen, distance, bearing, left, right,
+    complete; line: seen, x1, y1, x2, y2, theta, rho; robot: seen, distance, bearing, x, y.
     """
     pose = np.array((x, y, theta))
     ball = np.array((ball_x, ball_y, ball_z))
-    world = camera_in_world(x, y, theta, head_chain(tilt, pan, nod, chain))
+    world = camera_in_world(x, y, theta, tilt, pan, nod, chain)
     n = robots.shape[0]
     trig = np.empty((n, 2))
     for k in range(n):
         trig[k, 0], trig[k, 1] = math.cos(robots[k, 2]), math.sin(robots[k, 2])
-    out_ball = np.zeros(8)
-    out_beacons = np.zeros((beacons.shape[0], 3))
-    out_posts = np.zeros((posts.shape[0], 4))
-    out_goals = np.zeros((goal_x.shape[0], 6))
-    out_lines = np.zeros((lines.shape[0], 7))
-    out_robots = np.zeros((n, 5))
-    _ball(out_ball, world, pose, ball, lens, robots, trig, observer, box, noise[K_BALL], misc,
+    out[:, :] = 0.0
+    b0 = 1
+    p0 = b0 + beacons.shape[0]
+    g0 = p0 + posts.shape[0]
+    l0 = g0 + goal_x.shape[0]
+    r0 = l0 + lines.shape[0]
+    _ball(out[0], world, pose, ball, lens, robots, trig, observer, box, noise[K_BALL], misc,
           u, g)
-    _beacons(out_beacons, world, pose, beacons, lens, robots, trig, observer, box,
+    _beacons(out[b0:p0], world, pose, beacons, lens, robots, trig, observer, box,
              noise[K_BEACON], misc, u, g)
     counts = _post_counts(world, posts, lens, robots, trig, observer, box, misc)
-    _posts(out_posts, counts, world, pose, posts, lens, noise[K_GOAL], misc, u, g)
-    _goals(out_goals, counts, world, pose, goal_x, lens, robots, trig, observer, box,
+    _posts(out[p0:g0], counts, world, pose, posts, lens, noise[K_GOAL], misc, u, g)
+    _goals(out[g0:l0], counts, world, pose, goal_x, lens, robots, trig, observer, box,
            noise[K_GOAL], misc, u, g)
-    _lines(out_lines, world, pose, lines, lens, noise[K_LINE], misc, u, g)
-    _robots(out_robots, world, pose, robots, lens, trig, observer, box, noise[K_ROBOT], misc,
-            u, g, lines.shape[0])
-    return out_ball, out_beacons, out_posts, out_goals, out_lines, out_robots
+    _lines(out[l0:r0], world, pose, lines, lens, noise[K_LINE], misc, u, g)
+    _robots(out[r0:r0 + n], world, pose, robots, lens, trig, observer, box, noise[K_ROBOT],
+            misc, u, g, lines.shape[0])

@@ -115,15 +115,13 @@ class ReferenceOracle(Oracle):
         noise = {kind: getattr(self.config, kind) for kind in KINDS}
         u_list, g_list = u.tolist(), g.tolist()
         post_counts = self._post_counts(cam)
-        return (
-            np.array(self._ball(cam, body, list(ball), noise["ball"], u_list, g_list)),
-            np.array(self._beacon_rows(cam, body, noise["beacon"], u_list, g_list)),
-            np.array(self._post_rows(cam, body, post_counts, noise["goal"], u_list, g_list)),
-            np.array(self._goal_rows(cam, body, post_counts, noise["goal"], u_list, g_list)),
-            np.array(self._line_rows(cam, body, noise["line"], u_list, g_list)),
-            np.array(self._robot_rows(cam, body, robots, noise["robot"], u_list,
-                                      g_list)).reshape(len(robots), 5),
-        )
+        rows = [self._ball(cam, body, list(ball), noise["ball"], u_list, g_list),
+                *self._beacon_rows(cam, body, noise["beacon"], u_list, g_list),
+                *self._post_rows(cam, body, post_counts, noise["goal"], u_list, g_list),
+                *self._goal_rows(cam, body, post_counts, noise["goal"], u_list, g_list),
+                *self._line_rows(cam, body, noise["line"], u_list, g_list),
+                *self._robot_rows(cam, body, robots, noise["robot"], u_list, g_list)]
+        return [row + [0.0] * (K.ROW_WIDTH - len(row)) for row in rows]
 
     def _ball(self, cam, body, ball, noise, u, g):
         bx, by, bz = ball

@@ -40,50 +40,48 @@ def lens_array(robot: ERS7, near_clip: float) -> np.ndarray:
 
 
 @njit(cache=True)
-def _then(m: np.ndarray, r: np.ndarray, t: np.ndarray) -> None:
-    """m <- m @ [r | t] for 3x4 affine transforms stored as 3x4 arrays (in place)."""
-    out = np.empty((3, 4))
-    for i in range(3):
-        for j in range(3):
-            out[i, j] = m[i, 0] * r[0, j] + m[i, 1] * r[1, j] + m[i, 2] * r[2, j]
-        out[i, 3] = m[i, 0] * t[0] + m[i, 1] * t[1] + m[i, 2] * t[2] + m[i, 3]
-    m[:, :] = out
-
-
-@njit(cache=True)
 def _step(m: np.ndarray, axis: int, angle: float, tx: float, ty: float, tz: float) -> None:
-    """m <- m @ Trans(tx, ty, tz) @ Rot(axis, angle); axis 1 = y, 2 = z (spqr.field signs)."""
+    """m <- m @ Trans(tx, ty, tz) @ Rot(axis, angle) for a 3x4 [R | p], in place (no
+    allocation); axis 1 = y, 2 = z, with the signs of `spqr.field.robot`."""
     c, s = math.cos(angle), math.sin(angle)
-    r = np.eye(3)
-    if axis == 1:
-        r[0, 0], r[0, 2], r[2, 0], r[2, 2] = c, s, -s, c
-    else:
-        r[0, 0], r[0, 1], r[1, 0], r[1, 1] = c, -s, s, c
-    t = np.array([tx, ty, tz])
-    _then(m, r, t)
+    for i in range(3):
+        m[i, 3] += m[i, 0] * tx + m[i, 1] * ty + m[i, 2] * tz
+        if axis == 1:
+            a, b = m[i, 0], m[i, 2]
+            m[i, 0], m[i, 2] = c * a - s * b, s * a + c * b
+        else:
+            a, b = m[i, 0], m[i, 1]
+            m[i, 0], m[i, 1] = c * a + s * b, c * b - s * a
 
 
 @njit(cache=True)
-def head_chain(tilt: float, pan: float, nod: float, chain: np.ndarray) -> np.ndarray:
-    """Camera -> robot frame as a 3x4 [R | t], the same chain as `spqr.field.camera_transform`."""
-    m = np.zeros((3, 4))
-    m[0, 0] = m[1, 1] = m[2, 2] = 1.0
+def _chain(m: np.ndarray, tilt: float, pan: float, nod: float, chain: np.ndarray) -> None:
+    """m <- m @ (camera -> robot), the chain of `spqr.field.camera_transform`."""
     _step(m, 1, chain[CH_BODY_PITCH], 0.0, 0.0, chain[CH_BODY_Z])
     _step(m, 1, -tilt, chain[CH_NECK_X], 0.0, chain[CH_NECK_Z])
     _step(m, 2, pan, 0.0, 0.0, chain[CH_NECK_LENGTH])
     _step(m, 1, -nod, 0.0, 0.0, 0.0)
     _step(m, 2, 0.0, chain[CH_CAM_FORWARD], 0.0, chain[CH_CAM_UP])
+
+
+@njit(cache=True)
+def head_chain(tilt: float, pan: float, nod: float, chain: np.ndarray) -> np.ndarray:
+    """Camera -> robot frame as a 3x4 [R | t]."""
+    m = np.zeros((3, 4))
+    m[0, 0] = m[1, 1] = m[2, 2] = 1.0
+    _chain(m, tilt, pan, nod, chain)
     return m
 
 
 @njit(cache=True)
-def camera_in_world(x: float, y: float, theta: float, cam: np.ndarray) -> np.ndarray:
+def camera_in_world(x: float, y: float, theta: float, tilt: float, pan: float, nod: float,
+                    chain: np.ndarray) -> np.ndarray:
     """Camera -> global frame as 3x4 [R | c] for a body at pose (x, y, theta)."""
     world = np.zeros((3, 4))
     c, s = math.cos(theta), math.sin(theta)
     world[0, 0], world[0, 1], world[1, 0], world[1, 1], world[2, 2] = c, -s, s, c, 1.0
     world[0, 3], world[1, 3] = x, y
-    _then(world, cam[:, :3].copy(), cam[:, 3].copy())
+    _chain(world, tilt, pan, nod, chain)
     return world
 
 
@@ -164,13 +162,11 @@ def sighted(world: np.ndarray, px: float, py: float, pz: float, lens: np.ndarray
 def ground_half_planes(world: np.ndarray, lens: np.ndarray) -> np.ndarray:
     """The visible ground as rows (a, b, k): a x + b y + k >= 0 for the four frustum sides
     and the near plane (the frustum meets the ground z = 0 in a convex polygon)."""
-    normals = np.array([
-        [lens[LN_TAN_H], -1.0, 0.0], [lens[LN_TAN_H], 1.0, 0.0],
-        [lens[LN_TAN_V], 0.0, -1.0], [lens[LN_TAN_V], 0.0, 1.0], [1.0, 0.0, 0.0],
-    ])
     planes = np.empty((5, 3))
     for i in range(5):
-        n0, n1, n2 = normals[i, 0], normals[i, 1], normals[i, 2]
+        n0 = lens[LN_TAN_H] if i < 2 else (lens[LN_TAN_V] if i < 4 else 1.0)
+        n1 = -1.0 if i == 0 else (1.0 if i == 1 else 0.0)
+        n2 = -1.0 if i == 2 else (1.0 if i == 3 else 0.0)
         nx = world[0, 0] * n0 + world[0, 1] * n1 + world[0, 2] * n2
         ny = world[1, 0] * n0 + world[1, 1] * n1 + world[1, 2] * n2
         nz = world[2, 0] * n0 + world[2, 1] * n1 + world[2, 2] * n2

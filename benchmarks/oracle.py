@@ -1,0 +1,72 @@
+"""Oracle percepts: microseconds per `perceive` call, compiled kernel vs the pure-Python
+reference of the same model (`ReferenceOracle`, same scenes, same random draws), and what
+the oracle costs a 4 v 4 match per simulated second. Run: python -m benchmarks oracle.
+
+Scenes: 8 robots (4 per team) uniformly on the field, random head angles within the ERS-7
+limits, the ball anywhere on the field; every robot perceives in turn, as in one cognition
+frame of the match loop.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+
+from benchmarks.common import Figure, measure, report  # noqa: E402
+from spqr.sim.oracle import Oracle  # noqa: E402
+from spqr.sim.oracle_reference import ReferenceOracle  # noqa: E402
+
+SEED = 2005
+SCENES = 25
+ROBOTS = 8
+PERCEIVES_PER_SECOND = ROBOTS * 30  # 8 robots, one camera frame each at 30 Hz
+
+
+def scenes(rng: np.random.Generator) -> list[tuple[np.ndarray, list, tuple]]:
+    out = []
+    for _ in range(SCENES):
+        robots = np.column_stack([rng.uniform(-2700, 2700, ROBOTS),
+                                  rng.uniform(-1800, 1800, ROBOTS),
+                                  rng.uniform(-math.pi, math.pi, ROBOTS)])
+        heads = [(rng.uniform(-1.3, 0.0), rng.uniform(-1.5, 1.5), rng.uniform(-0.26, 0.78))
+                 for _ in range(ROBOTS)]
+        out.append((robots, heads, (rng.uniform(-2700, 2700), rng.uniform(-1800, 1800))))
+    return out
+
+
+def frame_runner(oracle: Oracle, frames: list, rng: np.random.Generator):
+    teams = np.arange(ROBOTS) // 4
+
+    def run() -> None:
+        for robots, heads, ball in frames:
+            for k in range(ROBOTS):
+                oracle.perceive(robots[k], heads[k], ball, robots, teams, rng, observer=k)
+    return run
+
+
+def main() -> None:
+    rng = np.random.default_rng(SEED)
+    frames = scenes(rng)
+    calls = SCENES * ROBOTS
+    fast = measure(frame_runner(Oracle(), frames, rng), repeats=9, warmup=2)
+    slow = measure(frame_runner(ReferenceOracle(), frames, rng), repeats=3, warmup=1)
+    fast_us, slow_us = fast.median / calls * 1e6, slow.median / calls * 1e6
+    per_second_ms = fast_us * PERCEIVES_PER_SECOND / 1e3
+    figures = [
+        Figure("perceive, 8 robots on the field", fast_us, "us",
+               "pure-Python reference (same model)", slow_us,
+               spread={"min": fast.min / calls * 1e6, "max": fast.max / calls * 1e6},
+               target="<= 100 us"),
+        Figure("oracle per simulated second (8 robots x 30 Hz)", per_second_ms, "ms",
+               "real time", 1000.0, target="<< 0.01 (the whole match at >= 100x)"),
+    ]
+    report("oracle", figures, seed=SEED, extra={"scenes": SCENES, "robots": ROBOTS,
+                                                "calls_per_sample": calls})
+
+
+if __name__ == "__main__":
+    main()
