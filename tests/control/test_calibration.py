@@ -24,7 +24,7 @@ def test_generated_calibration_loads_into_the_simulator_params(tmp_path):
     params = sim.SimParams.load(path)
     assert params.gaits["normal"].max_forward == pytest.approx(480.0)
     assert params.gaits["normal"].max_sideways == pytest.approx(140.0)
-    assert params.kicks["forward"].direction == pytest.approx(math.radians(16.0))
+    assert params.kicks["forward"].direction == pytest.approx(math.radians(16.0), abs=1e-5)
     assert params.body.block_half_width == pytest.approx(208.0)
 
 

@@ -131,7 +131,7 @@ def _value(v: object) -> str:
         return "[" + ", ".join(_value(x) for x in v) + "]"
     if isinstance(v, int | np.integer):
         return str(int(v))
-    return f"{float(v):.6g}" if math.isfinite(float(v)) else "nan"
+    return repr(round(float(v), 6)) if math.isfinite(float(v)) else "nan"
 
 
 CALIBRATION_HEADER = (
