@@ -8,7 +8,8 @@ instant actions make one transition fire every tick measures the firing path. Th
 executor is not built here: its 2.3-2.6 us per tick on its own small plans (issue 4, measured
 on this machine class) is printed as a published baseline for the small-plan figure.
 Verification: n independent two-place cycles (2^n reachable markings) with the bit-encoded
-explorer against the same search on tuple-of-counts markings.
+explorer against the same search on tuple-of-counts markings, and the whole `plan check`
+(all analyses) on builder plans forking into n actions (3^n + 2 markings).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from spqr.deliberation.pnp import (Action, Executor, Instant, PetriNet, Registry
                                    compile_plan)
 from spqr.deliberation.pnp.builder import action, build, goto, label, parallel, seq  # noqa: E402
 from spqr.deliberation.pnp.statespace import _explore_counts, explore  # noqa: E402
+from spqr.deliberation.pnp.verify import verify  # noqa: E402
 
 CPP_TICK_US = 2.45       # PetriNetPlans C++ executor, its own small plans (issue 4: 2.3-2.6 us)
 TICKS = 200
@@ -132,6 +134,15 @@ def verify_figures() -> tuple[list[Figure], dict]:
         sizes[n] = {"markings": len(space), "edges": len(space.edges), "seconds": ours}
         figures.append(Figure(f"reachability {len(space)} markings", ours * 1e3, "ms",
                               "tuple-of-counts markings", base * 1e3))
+    for n in (8, 10, 11):
+        net = build(f"parallel{n}", parallel(*(action(f"a{i}") for i in range(n))))
+        report_ = verify(net)
+        assert report_.ok
+        ours = measure(lambda: verify(net), repeats=3, warmup=0).median
+        base = measure(lambda: verify(net, counts=True), repeats=1, warmup=0).median
+        sizes[f"verify parallel{n}"] = {"markings": report_.markings, "seconds": ours}
+        figures.append(Figure(f"plan check {report_.markings} markings (all analyses)",
+                              ours * 1e3, "ms", "tuple-of-counts markings", base * 1e3))
     return figures, sizes
 
 

@@ -30,6 +30,7 @@ class StateSpace:
     overflow: tuple[int, int] | None = None   # (state, place) where tokens exceeded the bound
     first_unsafe: tuple[int, int] | None = None
     decode: Callable[[object], tuple[int, ...]] = field(repr=False, default=tuple)
+    masks: tuple[int, int] = (0, 0)          # goal and fail bit masks (bitmask encoding)
 
     def trace(self, state: int) -> list[str]:
         """Transition ids of the shortest firing sequence from the initial marking."""
@@ -41,6 +42,18 @@ class StateSpace:
 
     def counts(self, state: int) -> tuple[int, ...]:
         return self.decode(self.markings[state])
+
+    def tokens(self, state: int, place: int) -> int:
+        m = self.markings[state]
+        return (m >> place) & 1 if self.bitmask else m[place]
+
+    def terminal(self, state: int) -> bool:
+        """Goal or fail marking (where the executor stops)."""
+        if self.bitmask:
+            m = self.markings[state]
+            return any(mask and m & mask == mask for mask in self.masks)
+        m = self.markings[state]
+        return self.plan.is_goal(m) or self.plan.is_fail(m)
 
     def marking_dict(self, state: int) -> dict[str, int]:
         ids = self.plan.place_ids
@@ -55,9 +68,11 @@ def _safe_candidate(plan: CompiledPlan) -> bool:
         w == 1 for t in plan.transitions for _, w in (*t.pre, *t.post))
 
 
-def explore(plan: CompiledPlan, max_states: int = 2_000_000, bound: int = 64) -> StateSpace:
-    """Breadth-first reachability; stops at `max_states` markings or `bound` tokens."""
-    if _safe_candidate(plan):
+def explore(plan: CompiledPlan, max_states: int = 2_000_000, bound: int = 64,
+            counts: bool = False) -> StateSpace:
+    """Breadth-first reachability; stops at `max_states` markings or `bound` tokens.
+    `counts` forces the tuple encoding (the baseline of the benchmark)."""
+    if not counts and _safe_candidate(plan):
         space = _explore_bits(plan, max_states)
         if space is not None:
             return space
@@ -119,7 +134,7 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
         return tuple((m >> p) & 1 for p in range(n_places))
 
     return StateSpace(plan, markings, parent, via, edges, enabled, ever, True, complete,
-                      decode=decode)
+                      decode=decode, masks=(goal, fail))
 
 
 def _bit_target(target: tuple[tuple[int, int], ...]) -> int:

@@ -54,7 +54,7 @@ class Report:
 
 
 def verify(net: PetriNet | CompiledPlan, resources: Mapping[str, frozenset[str]] | None = None,
-           max_states: int = 2_000_000, bound: int = 64) -> Report:
+           max_states: int = 2_000_000, bound: int = 64, counts: bool = False) -> Report:
     """All checks on one plan. `resources` maps action names (or their registered prefix, as
     in the registry: `gotopose` covers `gotopose_6_2_0`) to the robot parts they use."""
     if isinstance(net, PetriNet):
@@ -64,7 +64,7 @@ def verify(net: PetriNet | CompiledPlan, resources: Mapping[str, frozenset[str]]
             return Report(net.name, [Finding("ill-formed", err.message, err.element)])
     else:
         plan = net
-    space = explore(plan, max_states, bound)
+    space = explore(plan, max_states, bound, counts)
     report = Report(plan.name, markings=len(space), complete=space.complete)
     found = report.findings
     found += _bounds(space, bound)
@@ -102,14 +102,9 @@ def _bounds(space: StateSpace, bound: int) -> list[Finding]:
     return out
 
 
-def _terminal(space: StateSpace, state: int) -> bool:
-    counts = space.counts(state)
-    return space.plan.is_goal(counts) or space.plan.is_fail(counts)
-
-
 def _deadlocks(space: StateSpace) -> list[Finding]:
     for state, n in enumerate(space.enabled):
-        if n == 0 and not _terminal(space, state):
+        if n == 0 and not space.terminal(state):
             return [_finding(space, "deadlock", "no transition enabled, neither goal nor fail",
                              state)]
     return []
@@ -122,7 +117,7 @@ def _goal_reachability(space: StateSpace) -> list[Finding]:
     if not space.complete:
         return []
     # a plan's outcomes are its goal and, if it has one, its fail marking (e.g. fail_plan)
-    goal = [s for s in range(len(space)) if _terminal(space, s)]
+    goal = [s for s in range(len(space)) if space.terminal(s)]
     back: list[list[int]] = [[] for _ in range(len(space))]
     for a, b in space.edges:
         back[b].append(a)
@@ -151,7 +146,7 @@ def _dead_transitions(space: StateSpace) -> list[Finding]:
 
 
 def _first_marking_with(space: StateSpace, place: int) -> int | None:
-    return next((s for s in range(len(space)) if space.counts(s)[place]), None)
+    return next((s for s in range(len(space)) if space.tokens(s, place)), None)
 
 
 def _well_formedness(space: StateSpace) -> list[Finding]:
@@ -222,7 +217,7 @@ def _resource_conflicts(space: StateSpace, resources: Mapping[str, frozenset[str
     out = []
     for p, q, shared in pairs:
         state = next((s for s in range(len(space))
-                      if space.counts(s)[p] and space.counts(s)[q]), None)
+                      if space.tokens(s, p) and space.tokens(s, q)), None)
         if state is not None:
             a, b = plan.place_action[p], plan.place_action[q]
             out.append(_finding(space, "resource-conflict", f"{a} and {b} run together and both "
