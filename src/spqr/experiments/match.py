@@ -92,13 +92,14 @@ class Match:
         config.check()
         self.config = config
         root = np.random.default_rng(config.seed)
-        self.world_rng, oracle_rng = (np.random.default_rng(s) for s in root.integers(2**63, size=2))
+        self.world_rng, self.oracle_rng = (np.random.default_rng(s)
+                                           for s in root.integers(2**63, size=2))
         colors = (TeamColor.RED, TeamColor.BLUE)
         roster = [(c, n) for c in colors for n in range(1, config.players_per_team + 1)]
         self.world = World(roster, self.world_rng, SimParams.load(config.sim_params))
         self.referee = Referee(self.world, Rules(half_duration=config.half_duration,
                                                  halves=config.halves))
-        self.oracle = Oracle(rng=oracle_rng)
+        self.oracle = Oracle()
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
         self.stats = MatchStats.for_world(self.world)
         self.frame = 0
@@ -165,10 +166,11 @@ class Match:
         penalized = world.posture(i) is Posture.PENALIZED
         percepts = Percepts()  # a penalized robot is off the field and sees nothing useful
         if not penalized:
-            others = [j for j in range(len(world)) if j != i]
-            percepts = self.oracle.perceive(
-                true_pose, world.head_angles(i), world.robots[others][:, [S.X, S.Y, S.TH]],
-                [world.slots[j].team for j in others], world.ball_position)
+            on_field = world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED
+            on_field[i] = False
+            rows = world.robots[on_field]
+            percepts = self.oracle.perceive(true_pose, world.head_angles(i), world.ball_position,
+                                            rows, rows[:, S.TEAM].astype(np.int64), self.oracle_rng)
         team_pose = to_team(true_pose, flip)
         inputs = [game, FrameInfo(self.frame, now), world.odometry(i), world.motion_info(i),
                   GroundTruthPose(team_pose.x, team_pose.y, team_pose.theta)]

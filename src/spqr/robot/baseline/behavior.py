@@ -9,6 +9,7 @@ from spqr.field import FIELD, Pose2D, normalize_angle
 from spqr.representations.game import GamePhase
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import BlockType, KickType, MotionRequest, MotionType
+from spqr.robot.baseline.head import look_at
 from spqr.robot.baseline.walk import walk_to
 
 OPPONENT_GOAL = (FIELD.half_length, 0.0)
@@ -19,14 +20,18 @@ OWN_GOAL = (-FIELD.half_length, 0.0)
 class BaselineParams:
     """Distances in mm, angles in rad."""
 
-    approach_distance: float = 130.0  # ball centre to robot centre when lined up to kick
+    approach_distance: float = 260.0  # ball centre to robot centre where the final approach starts
+    kick_x_min: float = 150.0  # kick when the ball centre is this far ahead (mm, robot frame)
+    kick_x_max: float = 215.0
+    kick_memory: float = 1.5  # s: kick only at a ball seen this recently
     kick_alignment: float = 0.25  # heading error to the goal accepted for a kick
     kick_lateral: float = 35.0  # ball offset from the robot's axis accepted for a kick
     keeper_radius: float = 350.0  # goalkeeper's arc around its goal centre
     keeper_clear_distance: float = 400.0  # ball this close to the keeper: clear it
     block_distance: float = 700.0  # a fast ball this close: block
     block_speed: float = 600.0  # mm/s towards the goal that counts as a shot
-    box_margin: float = 80.0  # field players keep out of their own penalty area
+    box_margin: float = 220.0  # field players keep this far out of their own penalty area
+    line_margin: float = 120.0  # and this far inside the field lines
 
 
 KICKOFF_OWN = {1: (-2550.0, 0.0), 2: (-250.0, 0.0), 3: (-1300.0, -500.0), 4: (-700.0, 800.0)}
@@ -58,20 +63,37 @@ def walk_to_position(pose: Pose2D, x: float, y: float, heading: float, gait: str
 
 def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionRequest:
     if not ball.known:
-        return MotionRequest(MotionType.WALK, 0.0, 0.0, 1.2)  # turn on the spot to find it
+        return search(pose, ball)
     if not chases(number, ball):
         x, y = home_position(number, ball)
-        return walk_to(pose, *outside_own_box(x, y, params), heading=math.atan2(ball.y - y, ball.x - x))
+        return walk_to(pose, *legal_target(x, y, params), heading=math.atan2(ball.y - y, ball.x - x))
     goal_dir = math.atan2(OPPONENT_GOAL[1] - ball.y, OPPONENT_GOAL[0] - ball.x)
     lx, ly = pose.to_local(ball.x, ball.y)
-    aligned = abs(normalize_angle(goal_dir - pose.theta)) < params.kick_alignment
-    if aligned and 60.0 < lx < 175.0 and abs(ly) < params.kick_lateral:
+    heading_error = normalize_angle(goal_dir - pose.theta)
+    lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
+    fresh = ball.age < params.kick_memory
+    if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
         near_goal = math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
         return MotionRequest(MotionType.KICK, kick=KickType.SHORT if near_goal else KickType.FORWARD)
+    if lined_up and 0.0 < lx < params.approach_distance + 60.0:  # final approach, slowly
+        return MotionRequest(MotionType.WALK, 160.0, 2.0 * ly, 1.5 * heading_error)
     x, y = approach_point(pose, ball, goal_dir, params)
-    if number != 2:
-        x, y = outside_own_box(x, y, params)
-    return walk_to(pose, x, y, heading=goal_dir)
+    return walk_to(pose, *legal_target(x, y, params), heading=goal_dir)
+
+
+def search(pose: Pose2D, ball: BallModel) -> MotionRequest:
+    """Lost ball: back off (it is often at the feet), turn a full circle, then walk to where
+    it was last seen, or to the centre once that memory is old."""
+    if ball.age < 5.5:
+        return MotionRequest(MotionType.WALK, -120.0, 0.0, 0.0)
+    if ball.age < 13.0:
+        lx, ly = pose.to_local(ball.x, ball.y)
+        clockwise = math.atan2(ly, lx) < -0.5  # keep one direction unless it was clearly right
+        return MotionRequest(MotionType.WALK, 0.0, 0.0, -0.8 if clockwise else 0.8)
+    x, y = (ball.x, ball.y) if ball.age < 25.0 else (0.0, 0.0)
+    if math.hypot(x - pose.x, y - pose.y) < 300.0:
+        return MotionRequest(MotionType.WALK, 0.0, 0.0, 0.8)
+    return walk_to(pose, x, y)
 
 
 def chases(number: int, ball: BallModel) -> bool:
@@ -83,7 +105,7 @@ def chases(number: int, ball: BallModel) -> bool:
 
 def home_position(number: int, ball: BallModel) -> tuple[float, float]:
     if number == 3:  # defender: between ball and own goal
-        return max(-2000.0, min(-400.0, ball.x - 1200.0)), 0.4 * ball.y
+        return max(-1700.0, min(-400.0, ball.x - 1200.0)), 0.4 * ball.y
     return max(-600.0, ball.x - 800.0), (-700.0 if ball.y > 0 else 700.0)  # supporter
 
 
@@ -93,14 +115,18 @@ def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float,
     behind_x = ball.x - math.cos(goal_dir) * params.approach_distance
     behind_y = ball.y - math.sin(goal_dir) * params.approach_distance
     ahead = (pose.x - ball.x) * math.cos(goal_dir) + (pose.y - ball.y) * math.sin(goal_dir)
-    if ahead > -40.0:  # robot level with or in front of the ball: go around it
+    if ahead > -120.0:  # robot level with or in front of the ball: go around it
         side = 1.0 if (pose.y - ball.y) * math.cos(goal_dir) - (pose.x - ball.x) * math.sin(goal_dir) > 0 else -1.0
         behind_x -= math.sin(goal_dir) * side * 250.0 + math.cos(goal_dir) * 150.0
         behind_y += math.cos(goal_dir) * side * 250.0 - math.sin(goal_dir) * 150.0
     return behind_x, behind_y
 
 
-def outside_own_box(x: float, y: float, params: BaselineParams) -> tuple[float, float]:
+def legal_target(x: float, y: float, params: BaselineParams) -> tuple[float, float]:
+    """A field player's target kept inside the lines and out of its own penalty area
+    (leaving the field and a third defender in the box are penalties)."""
+    x = max(-FIELD.half_length + params.line_margin, min(FIELD.half_length - params.line_margin, x))
+    y = max(-FIELD.half_width + params.line_margin, min(FIELD.half_width - params.line_margin, y))
     front = -FIELD.half_length + FIELD.penalty_area_depth + params.box_margin
     if x < front and abs(y) < FIELD.penalty_area_width / 2 + params.box_margin:
         return front, y
@@ -117,7 +143,8 @@ def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionR
         block = BlockType.LEFT if cross_y - pose.y > 120 else (
             BlockType.RIGHT if cross_y - pose.y < -120 else BlockType.CENTER)
         return MotionRequest(MotionType.BLOCK, block=block, gait="goalkeeper")
-    if math.hypot(lx, ly) < params.keeper_clear_distance and 60.0 < lx < 175.0 and abs(ly) < 50.0:
+    if (math.hypot(lx, ly) < params.keeper_clear_distance
+            and params.kick_x_min < lx < params.kick_x_max and abs(ly) < 50.0):
         return MotionRequest(MotionType.KICK, kick=KickType.FORWARD, gait="goalkeeper")
     angle = math.atan2(ball.y - gy, ball.x - gx)
     angle = max(-1.2, min(1.2, angle))
@@ -129,12 +156,11 @@ def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionR
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:
-    """Track the ball when it is known, else scan side to side."""
+    """Look at the ball when it is known; else sweep side to side, alternating far and near."""
     if ball.known:
-        lx, ly = pose.to_local(ball.x, ball.y)
-        request.head_pan = max(-1.5, min(1.5, math.atan2(ly, lx)))
-        request.head_tilt = -0.9 if math.hypot(lx, ly) < 500.0 else -0.3
+        request.head_tilt, request.head_pan, request.head_nod = look_at(*pose.to_local(ball.x, ball.y))
     else:
+        far = math.sin(time) > 0
         request.head_pan = 1.4 * math.sin(2.0 * time)
-        request.head_tilt = -0.3
+        request.head_tilt, request.head_nod = (0.0, 0.15) if far else (-0.5, 0.0)
     return request
