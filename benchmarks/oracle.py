@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 import os
+import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
@@ -48,6 +49,16 @@ def frame_runner(oracle: Oracle, frames: list, rng: np.random.Generator):
     return run
 
 
+def cpu_seconds(run, repeats: int = 5) -> float:
+    """Least process CPU time of `run` over repeats: robust when other jobs share the cores."""
+    samples = []
+    for _ in range(repeats):
+        start = time.process_time()
+        run()
+        samples.append(time.process_time() - start)
+    return min(samples)
+
+
 def main() -> None:
     rng = np.random.default_rng(SEED)
     frames = scenes(rng)
@@ -55,6 +66,7 @@ def main() -> None:
     fast = measure(frame_runner(Oracle(), frames, rng), repeats=9, warmup=2)
     slow = measure(frame_runner(ReferenceOracle(), frames, rng), repeats=3, warmup=1)
     fast_us, slow_us = fast.median / calls * 1e6, slow.median / calls * 1e6
+    cpu_us = cpu_seconds(frame_runner(Oracle(), frames, rng)) / calls * 1e6
     per_second_ms = fast_us * PERCEIVES_PER_SECOND / 1e3
     figures = [
         Figure("perceive, 8 robots on the field", fast_us, "us",
@@ -65,7 +77,9 @@ def main() -> None:
                "real time", 1000.0, target="<< 0.01 (the whole match at >= 100x)"),
     ]
     report("oracle", figures, seed=SEED, extra={"scenes": SCENES, "robots": ROBOTS,
-                                                "calls_per_sample": calls})
+                                                "calls_per_sample": calls,
+                                                "perceive_cpu_us_min": cpu_us})
+    print(f"perceive: {cpu_us:.1f} us of CPU time per call (least of 5, shared machine)")
 
 
 if __name__ == "__main__":
