@@ -23,6 +23,8 @@ from spqr.sim.state import (
     VY, X, Y,
 )
 
+SEPARATION_PASSES = 12  # resolution passes per tick at most (crowds and pinned robots)
+
 
 @njit(cache=True)
 def _approach(current: float, target: float, step: float) -> float:
@@ -136,9 +138,13 @@ def _kick_contact(robots: np.ndarray, i: int, ball: np.ndarray) -> bool:
 
 
 @njit(cache=True)
-def _separate_robots(robots: np.ndarray, p: np.ndarray, push: np.ndarray) -> None:
+def _separate_robots(robots: np.ndarray, p: np.ndarray, push: np.ndarray, first: bool) -> bool:
+    """One pass over the robot pairs; True if it had to separate any. The first pass of a
+    tick counts pushes and splits by speed; later passes (crowds, a robot pinned against a
+    post or the carpet edge) split evenly so that the remaining overlap halves each pass."""
     n = robots.shape[0]
     reach = 2.0 * p[P_RADIUS]
+    separated = False
     for i in range(n):
         if robots[i, POSTURE] == POSTURE_PENALIZED:
             continue
@@ -152,26 +158,30 @@ def _separate_robots(robots: np.ndarray, p: np.ndarray, push: np.ndarray) -> Non
             pax, pay, pbx, pby = _segment_closest_pair(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y)
             dx, dy = pbx - pax, pby - pay
             d = math.sqrt(dx * dx + dy * dy)
-            if d >= reach:
+            if d >= reach - 1e-6:
                 continue
+            separated = True
             if d < 1e-9:
                 dx, dy, d = 1.0, 0.0, 1.0
             nx, ny = dx / d, dy / d
-            # Who pushes whom: the robot whose own velocity points into the contact.
-            vi = _global_velocity_along(robots, i, nx, ny)
-            vj = -_global_velocity_along(robots, j, nx, ny)
-            if vi > vj and vi > 20.0:
-                push[i, j] += 1
-            elif vj > vi and vj > 20.0:
-                push[j, i] += 1
-            # The faster pusher moves less: split the overlap by the other's share of speed.
-            total = max(vi, 0.0) + max(vj, 0.0)
-            share_i = 0.5 if total < 1e-6 else max(vj, 0.0) / total
+            share_i = 0.5
+            if first:
+                # Who pushes whom: the robot whose own velocity points into the contact.
+                vi = _global_velocity_along(robots, i, nx, ny)
+                vj = -_global_velocity_along(robots, j, nx, ny)
+                if vi > vj and vi > 20.0:
+                    push[i, j] += 1
+                elif vj > vi and vj > 20.0:
+                    push[j, i] += 1
+                # The faster pusher moves less: split the overlap by the other's share of speed.
+                total = max(vi, 0.0) + max(vj, 0.0)
+                share_i = 0.5 if total < 1e-6 else max(vj, 0.0) / total
             overlap = reach - d
             robots[i, X] -= nx * overlap * share_i
             robots[i, Y] -= ny * overlap * share_i
             robots[j, X] += nx * overlap * (1.0 - share_i)
             robots[j, Y] += ny * overlap * (1.0 - share_i)
+    return separated
 
 
 @njit(cache=True)
@@ -222,13 +232,32 @@ def _robot_vs_statics(robots: np.ndarray, p: np.ndarray, statics: np.ndarray) ->
 
 
 @njit(cache=True)
-def _clamp_to_carpet(robots: np.ndarray, ball: np.ndarray, p: np.ndarray) -> None:
+def _clamp_robots(robots: np.ndarray, p: np.ndarray) -> None:
     r = p[P_RADIUS] + p[P_HALF_LENGTH]
     for i in range(robots.shape[0]):
         if robots[i, POSTURE] == POSTURE_PENALIZED:
             continue
         robots[i, X] = min(p[P_CARPET_X] - r, max(-p[P_CARPET_X] + r, robots[i, X]))
         robots[i, Y] = min(p[P_CARPET_Y] - r, max(-p[P_CARPET_Y] + r, robots[i, Y]))
+
+
+@njit(cache=True)
+def _resolve_robots(robots: np.ndarray, p: np.ndarray, push: np.ndarray,
+                    statics: np.ndarray) -> None:
+    """Robot-robot, robot-goal and carpet-edge contacts, repeated until the robots are apart."""
+    for k in range(SEPARATION_PASSES):
+        separated = _separate_robots(robots, p, push, k == 0)
+        if k > 0 and not separated:
+            break
+        _robot_vs_statics(robots, p, statics)
+        _clamp_robots(robots, p)
+        if not separated:
+            break
+
+
+@njit(cache=True)
+def _clamp_to_carpet(robots: np.ndarray, ball: np.ndarray, p: np.ndarray) -> None:
+    _clamp_robots(robots, p)
     br = p[P_BALL_R]
     for axis, limit, vaxis in ((BX, p[P_CARPET_X] - br, BVX), (BY, p[P_CARPET_Y] - br, BVY)):
         if ball[axis] > limit:
@@ -299,8 +328,7 @@ def step_world(robots: np.ndarray, ball: np.ndarray, p: np.ndarray, n_ticks: int
                 kicks[i] += 1
                 touches[i] += 1
                 events[E_LAST_TOUCH] = i
-        _separate_robots(robots, p, push)
-        _robot_vs_statics(robots, p, statics)
+        _resolve_robots(robots, p, push, statics)
         _roll_ball(ball, p, dt)
         for i in range(n):
             if robots[i, POSTURE] == POSTURE_PENALIZED:
