@@ -1,0 +1,209 @@
+"""`spqr gait ...`: optimise, validate, calibrate and show the ERS-7 walk in MuJoCo."""
+
+from __future__ import annotations
+
+import functools
+import json
+import os
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, TypeVar
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; must precede `import mujoco`
+
+import typer  # noqa: E402
+from rich.console import Console  # noqa: E402
+from rich.markup import escape  # noqa: E402
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn  # noqa: E402
+from rich.table import Table  # noqa: E402
+
+from spqr.control.errors import ControlError  # noqa: E402
+from spqr.control.gait import CONFIG_DIR, load_gait, load_gaits  # noqa: E402
+
+app = typer.Typer(help="ERS-7 gaits in MuJoCo: optimise, validate, calibrate, show.",
+                  no_args_is_help=True, pretty_exceptions_enable=False)
+console = Console()
+F = TypeVar("F", bound=Callable[..., Any])
+OPTIMIZED_CONFIG = CONFIG_DIR / "motion_optimized.toml"
+IMG_DIR = Path(__file__).resolve().parents[3] / "docs" / "img"
+
+
+def _errors(fn: F) -> F:
+    """Control (and any spqr) error → one line on stderr, exit code 2."""
+
+    @functools.wraps(fn)
+    def wrapper(*args: Any, **kwargs: Any) -> Any:
+        try:
+            return fn(*args, **kwargs)
+        except (ControlError, OSError) as err:
+            Console(stderr=True).print(f"[red]error:[/red] {escape(str(err))}", highlight=False,
+                                       soft_wrap=True)
+            raise typer.Exit(2) from None
+
+    return wrapper  # type: ignore[return-value]
+
+
+def _merge_gait_table(path: Path, toml_table: str, name: str) -> None:
+    """Replace (or add) `[gait.<name>]` in a TOML file of gait tables, keep the others."""
+    from spqr.control.optimize import to_toml
+
+    gaits = load_gaits(path) if path.exists() else {}
+    text = "".join(to_toml(g) + "\n" for n, g in gaits.items() if n != name)
+    path.write_text("# Gaits found by `spqr gait optimize` (CMA-ES in MuJoCo).\n\n" + text
+                    + toml_table)
+
+
+@app.command()
+@_errors
+def optimize(
+    gait: Annotated[str, typer.Option(help="Starting gait (configs/motion.toml).")] = "normal_handset",
+    generations: Annotated[int, typer.Option(min=1)] = 20,
+    population: Annotated[int, typer.Option(min=2)] = 10,
+    request: Annotated[float, typer.Option(help="Forward request (mm/s) while scoring.")] = 420.0,
+    stability_weight: Annotated[float, typer.Option(
+        help="mm/s of speed traded per degree of roll+pitch std.")] = 10.0,
+    keep_pose: Annotated[bool, typer.Option(
+        help="Hold front height and width fixed (the goalkeeper pose).")] = False,
+    workers: Annotated[int, typer.Option(min=1, help="Local worker processes.")] = 1,
+    ray: Annotated[str | None, typer.Option("--ray", help="Ray cluster address.")] = None,
+    seed: int = 1,
+    out: Annotated[Path, typer.Option(help="TOML the best gait is written to.")] = OPTIMIZED_CONFIG,
+    plot: Annotated[Path | None, typer.Option(help="Learning-curve PNG.")] = None,
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """CMA-ES over walk parameters in MuJoCo, for speed subject to stability."""
+    from spqr.control import optimize as opt
+
+    base = load_gait(gait)
+    objective = opt.Objective(request=request, stability_weight=stability_weight)
+    mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
+        "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())
+    try:
+        with Progress(*columns, console=console, disable=as_json) as bar:
+            task = bar.add_task(f"optimising {gait}", total=generations, best=float("nan"))
+            result = opt.optimize(base, generations, population, seed=seed, objective=objective,
+                                  keep_pose=keep_pose, mapper=mapper,
+                                  progress=lambda g, b: bar.update(task, completed=g, best=b))
+    finally:
+        shutdown()
+    _merge_gait_table(out, opt.to_toml(result.best), result.best.name)
+    figure = plot or IMG_DIR / f"gait_learning_{gait}.png"
+    _learning_curve(result.curve, result.start_score, figure, gait)
+    if as_json:
+        print(json.dumps(result.as_dict() | {"toml": str(out), "plot": str(figure)}))
+        return
+    table = Table(title=f"{gait} → {result.best.name}")
+    for col in ("", "score", "forward mm/s", "roll std deg", "pitch std deg", "falls"):
+        table.add_column(col)
+    best = result.best_trials
+    table.add_row("start", f"{result.start_score:.1f}", "", "", "", "")
+    table.add_row("best", f"{result.best_score:.1f}",
+                  f"{sum(t.forward for t in best) / len(best):.0f}",
+                  f"{sum(t.roll_std for t in best) / len(best):.2f}",
+                  f"{sum(t.pitch_std for t in best) / len(best):.2f}",
+                  str(sum(t.falls for t in best)))
+    console.print(table)
+    console.print(f"best gait written to {out}; learning curve {figure}")
+
+
+def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, name: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    gens = [c["generation"] for c in curve]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.plot(gens, [c["best"] for c in curve], label="best so far")
+    ax.plot(gens, [c["median"] for c in curve], label="generation median", alpha=0.7)
+    ax.axhline(start, color="grey", ls="--", label=f"start ({name})")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("score (mm/s - stability penalty)")
+    ax.set_title(f"CMA-ES gait optimisation from {name}")
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+@app.command()
+@_errors
+def validate(
+    gait: Annotated[list[str] | None, typer.Option(help="Gaits to walk (repeatable).")] = None,
+    seconds: Annotated[float, typer.Option(min=3.0)] = 30.0,
+    as_json: Annotated[bool, typer.Option("--json")] = False,
+) -> None:
+    """Walk each gait forward, backward, sideways and turning in MuJoCo; print the figures."""
+    from spqr.control.calibration import DIRECTIONS
+    from spqr.control.mujoco.harness import walk_trial
+
+    names = gait or ["normal", "goalkeeper"]
+    rows = []
+    for name in names:
+        g = load_gait(name)
+        for d in DIRECTIONS:
+            m = walk_trial(g, d.request(g), seconds)
+            rows.append({"gait": name, "direction": d.name} | m.as_dict())
+    if as_json:
+        print(json.dumps(rows))
+        return
+    table = Table(title=f"MuJoCo walk validation, {seconds:.0f} s per trial")
+    cols = ("gait", "direction", "forward", "side", "turn", "roll_std", "pitch_std",
+            "camera_height_std", "falls", "slip")
+    for c in cols:
+        table.add_column(c)
+    for r in rows:
+        table.add_row(*(str(r[c]) if isinstance(r[c], str | int) else f"{r[c]:.2f}"
+                        for c in cols))
+    console.print(table)
+    console.print("units: mm/s, rad/s, deg, mm")
+
+
+@app.command()
+@_errors
+def calibrate(
+    out: Annotated[Path | None, typer.Option(help="Simulator calibration TOML.")] = None,
+) -> None:
+    """Measure speeds, accelerations, odometry, kicks and blocks; write the calibration."""
+    from spqr.control import calibration
+
+    with console.status("measuring in MuJoCo..."):
+        measured = calibration.write(out or calibration.CALIBRATION_CONFIG)
+    table = Table(title="calibration")
+    for c in ("table", "figures"):
+        table.add_column(c)
+    for name, t in measured.items():
+        table.add_row(name, ", ".join(f"{k}={v:.3g}" for k, v in t.items()
+                                      if isinstance(v, float))[:110])
+    console.print(table)
+    console.print(f"written {out or calibration.CALIBRATION_CONFIG} and "
+                  f"{calibration.MEASURED_CONFIG}")
+
+
+@app.command()
+@_errors
+def show(
+    gait: str = "normal",
+    speed: Annotated[float, typer.Option(help="Forward request, mm/s.")] = 300.0,
+    frames: Annotated[int, typer.Option(min=2, max=12)] = 6,
+    out: Annotated[Path | None, typer.Option(help="PNG to write.")] = None,
+    plot: Annotated[bool, typer.Option(help="Foot-trajectory plot instead of a render.")] = False,
+) -> None:
+    """An image strip of the walk from MuJoCo's offscreen renderer (or a foot plot)."""
+    from spqr.control import show as render
+
+    g = load_gait(gait)
+    if not plot:
+        path = out or IMG_DIR / f"gait_{gait}.png"
+        try:
+            render.render_strip(g, speed, frames, path)
+            console.print(f"render strip written to {path}")
+            return
+        except Exception as err:  # noqa: BLE001 - no GL here: fall back to the plot
+            console.print(f"offscreen rendering unavailable ({err}); plotting foot paths")
+    path = out or IMG_DIR / f"gait_{gait}_feet.png"
+    render.foot_plot(g, speed, path)
+    console.print(f"foot-trajectory plot written to {path}")
+
+
