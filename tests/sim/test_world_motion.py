@@ -1,0 +1,171 @@
+"""The motion model, kicks and the ball: limits per gait, kick windows, friction, goal frame."""
+
+import math
+
+import numpy as np
+import pytest
+
+from spqr.representations.game import TeamColor
+from spqr.representations.motion import KickType, MotionRequest, MotionType, Posture
+from spqr.sim import state as S
+from spqr.sim.params import SimParams
+from spqr.sim.world import TICK, World
+
+PARAMS = SimParams()
+RED = TeamColor.RED
+
+
+def one_robot(x=0.0, y=0.0, theta=0.0, seed=0):
+    world = World([(RED, 2)], np.random.default_rng(seed))
+    world.place_robot(0, x, y, theta)
+    world.place_ball(0.0, 1500.0)
+    return world
+
+
+def hold(world, request, ticks):
+    for _ in range(ticks):
+        world.command(0, request, TICK)
+        world.step(1)
+
+
+# --- walking -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("gait", ["normal", "goalkeeper"])
+def test_a_walk_speeds_up_at_the_gaits_acceleration(gait):
+    limits, world = PARAMS.gaits[gait], one_robot()
+    hold(world, MotionRequest(MotionType.WALK, 1000.0, gait=gait), 10)
+    assert math.isclose(world.robots[0, S.VX], 10 * limits.acceleration * TICK)
+
+
+@pytest.mark.parametrize("gait", ["normal", "goalkeeper"])
+@pytest.mark.parametrize("axis, command, limit", [
+    (S.VX, (2000.0, 0.0, 0.0), "max_forward"), (S.VX, (-2000.0, 0.0, 0.0), "max_backward"),
+    (S.VY, (0.0, 2000.0, 0.0), "max_sideways"), (S.VW, (0.0, 0.0, 20.0), "max_turn"),
+])
+def test_a_walk_never_exceeds_the_gaits_speed_limits(gait, axis, command, limit):
+    world = one_robot()
+    hold(world, MotionRequest(MotionType.WALK, *command, gait=gait), 250)
+    assert math.isclose(abs(world.robots[0, axis]), getattr(PARAMS.gaits[gait], limit))
+
+
+def test_turning_speeds_up_at_the_turn_acceleration():
+    world = one_robot()
+    hold(world, MotionRequest(MotionType.WALK, omega=5.0), 10)
+    assert math.isclose(world.robots[0, S.VW], 10 * PARAMS.gaits["normal"].turn_acceleration * TICK)
+
+
+def test_a_robot_walks_where_it_faces():
+    world = one_robot(theta=math.pi / 2)
+    hold(world, MotionRequest(MotionType.WALK, 200.0), 250)  # 2 s
+    pose = world.pose(0)
+    assert abs(pose.x) < 1e-6 and 350.0 < pose.y < 400.0
+
+
+def test_a_fallen_robot_lies_still_and_gets_up_after_the_getup_time():
+    world = one_robot()
+    world.fall(0)
+    hold(world, MotionRequest(MotionType.WALK, 300.0), round(PARAMS.body.getup_duration / TICK) - 2)
+    assert world.posture(0) is Posture.FALLEN and world.pose(0).x == 0.0
+    hold(world, MotionRequest(), 3)
+    assert world.posture(0) is Posture.STANDING
+
+
+# --- kicks ---------------------------------------------------------------------------------
+
+def kick(kick_type, ball_local, seed=0):
+    """Robot at the origin facing +x kicks with the ball at `ball_local`; ball velocity just
+    after contact and the kick count."""
+    world = one_robot(seed=seed)
+    world.place_ball(*ball_local)
+    world.command(0, MotionRequest(MotionType.KICK, kick=kick_type), TICK)
+    model = PARAMS.kicks[kick_type.value]
+    for _ in range(round(model.duration / TICK) + 2):
+        world.step(1)
+        if world.kick_count[0]:
+            break
+    return np.array(world.ball_velocity), int(world.kick_count[0])
+
+
+def in_window(kick_type):
+    model = PARAMS.kicks[kick_type.value]
+    touching = PARAMS.body.half_length + PARAMS.body.radius + 42.0 + 1.0
+    return max(touching, (model.x_min + model.x_max) / 2), (model.y_min + model.y_max) / 2
+
+
+@pytest.mark.parametrize("kick_type", list(KickType))
+def test_a_kick_sends_the_ball_in_its_direction_at_about_its_speed(kick_type):
+    model = PARAMS.kicks[kick_type.value]
+    for seed in range(5):
+        velocity, kicks = kick(kick_type, in_window(kick_type), seed)
+        assert kicks == 1
+        speed, heading = np.hypot(*velocity), math.atan2(velocity[1], velocity[0])
+        assert abs(speed - model.speed) < 4 * model.speed_std + 10.0
+        assert abs(math.remainder(heading - model.direction, math.tau)) < 4 * model.direction_std
+
+
+@pytest.mark.parametrize("ball_local", [(400.0, 0.0), (160.0, 250.0), (-200.0, 0.0)])
+def test_a_kick_without_the_ball_in_its_window_does_nothing_to_the_ball(ball_local):
+    velocity, kicks = kick(KickType.FORWARD, ball_local)
+    assert kicks == 0 and not velocity.any()
+
+
+def test_a_kick_is_reported_in_the_step_events():
+    world = one_robot()
+    world.place_ball(*in_window(KickType.FORWARD))
+    world.command(0, MotionRequest(MotionType.KICK), TICK)
+    kicks = [world.step(5).kicks for _ in range(30)]
+    assert [k for k in kicks if k] == [[0]]
+
+
+# --- the ball ------------------------------------------------------------------------------
+
+def free_ball(x, y, vx, vy):
+    world = World([(RED, 2)], np.random.default_rng(0))
+    world.place_robot(0, -2500.0, -1500.0, 0.0)
+    world.place_ball(x, y, vx, vy)
+    return world
+
+
+def test_a_rolling_ball_slows_down_at_the_friction_rate():
+    world = free_ball(-2000.0, 0.0, 1500.0, 0.0)
+    for n in (25, 50, 100):
+        world.step(25 if n == 25 else n // 2)
+        expected = 1500.0 - PARAMS.ball.deceleration * n * TICK
+        assert math.isclose(world.ball_velocity[0], expected, rel_tol=1e-9)
+
+
+def test_a_ball_comes_to_rest_and_stays_there():
+    world = free_ball(-2000.0, 0.0, 900.0, 0.0)
+    world.step(round(900.0 / PARAMS.ball.deceleration / TICK) + 5)
+    rest = world.ball_position
+    world.step(50)
+    assert world.ball_velocity == (0.0, 0.0) and world.ball_position == rest
+
+
+def test_the_ball_bounces_off_a_goal_post():
+    world = free_ball(2300.0, 400.0, 2500.0, 0.0)  # straight at the left post of the +x goal
+    closest = math.inf
+    for _ in range(60):
+        world.step(1)
+        closest = min(closest, math.dist(world.ball_position, (2700.0, 400.0)))
+    assert world.ball_velocity[0] < 0.0
+    assert closest >= 25.0 + 42.0 - 1.0
+
+
+@pytest.mark.parametrize("speed", [1000.0, 4000.0])
+def test_the_ball_cannot_pass_through_the_side_net_of_a_goal(speed):
+    world = free_ball(2850.0, 1000.0, 0.0, -speed)  # behind the goal line, beside the goal
+    lowest = math.inf
+    for _ in range(100):
+        events = world.step(1)
+        assert events.goal == 0
+        lowest = min(lowest, world.ball_position[1])
+    assert lowest >= 400.0 + 8.0 + 42.0 - 1.0
+    assert world.ball_velocity[1] > 0.0
+
+
+def test_a_ball_rolling_into_the_goal_is_a_goal_and_stops_the_step():
+    world = free_ball(2400.0, 0.0, 2000.0, 0.0)
+    events = world.step(100)
+    assert events.goal == 1 and events.ticks < 100
+    assert world.ball_position[0] > 2700.0 + 42.0
