@@ -113,3 +113,19 @@ def test_noisy_landmarks_scatter_around_the_truth():
     assert 100 < len(goals) < 200  # some misses at 2.7 m
     assert np.mean([g.distance for g in goals]) == pytest.approx(2700.0, rel=0.05)
     assert np.std([g.bearing for g in goals]) == pytest.approx(0.025, rel=0.3)
+
+
+def test_a_robot_standing_on_a_line_hides_the_part_behind_it():
+    pose, head = Pose2D(1000.0, 0.0, 0.0), (-0.3, 0.0, 0.0)
+    (whole,) = percepts(pose, head).lines.segments
+    (piece,) = percepts(pose, head, others=[(1950.0, 60.0, math.pi / 2)]).lines.segments
+    assert piece.x1 == pytest.approx(1050.0) and piece.x2 == pytest.approx(1050.0)
+    assert abs(piece.y2 - piece.y1) < abs(whole.y2 - whole.y1) / 2 + 1.0
+    # the longer visible piece is the right one (-y), beyond the robot's shadow
+    assert max(piece.y1, piece.y2) < 0.0
+
+
+def test_a_robot_beside_the_view_does_not_shorten_lines():
+    pose, head = Pose2D(1000.0, 0.0, 0.0), (-0.3, 0.0, 0.0)
+    assert (percepts(pose, head).lines.segments
+            == percepts(pose, head, others=[(1500.0, 900.0, 0.0)]).lines.segments)

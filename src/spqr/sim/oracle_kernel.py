@@ -22,6 +22,7 @@ from spqr.sim.visibility import (
     clip_segment,
     ground_half_planes,
     in_image,
+    longest_unshadowed,
     may_be_in_image,
     sighted,
     to_camera,
@@ -242,11 +243,16 @@ def _hesse(x1: float, y1: float, x2: float, y2: float) -> tuple[float, float]:
 
 
 @njit(cache=True)
-def _lines(out, world, pose, lines, lens, noise, misc, u, g):
+def _lines(out, world, pose, lines, lens, robots, trig, observer, box, noise, misc, u, g):
+    """Each field line's longest piece in the visible ground polygon, in range and not in a
+    robot's shadow."""
     planes = ground_half_planes(world, lens)
     for i in range(lines.shape[0]):
         x1, y1, x2, y2 = lines[i, 0], lines[i, 1], lines[i, 2], lines[i, 3]
         t0, t1 = clip_segment(x1, y1, x2, y2, planes, pose[0], pose[1], noise[N_RANGE])
+        if t0 < t1:
+            t0, t1 = longest_unshadowed(x1, y1, x2, y2, t0, t1, world[0, 3], world[1, 3],
+                                        robots, trig, observer, box)
         length = (t1 - t0) * math.hypot(x2 - x1, y2 - y1)
         if length < misc[M_MIN_LINE]:
             continue
@@ -334,6 +340,7 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
     _posts(out[p0:g0], counts, world, pose, posts, lens, noise[K_GOAL], misc, u, g)
     _goals(out[g0:l0], counts, world, pose, goal_x, lens, robots, trig, observer, box,
            noise[K_GOAL], misc, u, g)
-    _lines(out[l0:r0], world, pose, lines, lens, noise[K_LINE], misc, u, g)
+    _lines(out[l0:r0], world, pose, lines, lens, robots, trig, observer, box, noise[K_LINE],
+           misc, u, g)
     _robots(out[r0:r0 + n], world, pose, robots, lens, trig, observer, box, noise[K_ROBOT],
             misc, u, g, lines.shape[0])

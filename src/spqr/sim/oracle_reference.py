@@ -77,6 +77,58 @@ class _Camera:
         norm = math.hypot(sx, sy) + 1e-9
         return half * sx / norm, half * sy / norm
 
+    def shadow(self, a: tuple[float, float], b: tuple[float, float], k: int
+               ) -> tuple[float, float] | None:
+        """The interval of segment a-b hidden behind robot k's box (the ground behind a box
+        is hidden from the camera whatever its distance: the camera is no higher than it)."""
+        length, width, _ = self.box
+        hl, hw = length / 2, width / 2
+        frame = Pose2D(*self.robots[k])
+        (ax, ay), (bx, by) = frame.to_local(*a), frame.to_local(*b)
+        qx, qy = frame.to_local(self.origin[0], self.origin[1])
+        if abs(qx) <= hl and abs(qy) <= hw:
+            return None
+        corners = [(sx * hl - qx, sy * hw - qy) for sx in (-1.0, 1.0) for sy in (-1.0, 1.0)]
+        angles = [math.atan2(-qx * wy + qy * wx, -qx * wx - qy * wy) for wx, wy in corners]
+        (rx, ry), (lx, ly) = corners[angles.index(min(angles))], corners[angles.index(max(angles))]
+        dx, dy = bx - ax, by - ay
+        halves = [(rx * (ay - qy) - ry * (ax - qx), rx * dy - ry * dx),
+                  (ly * (ax - qx) - lx * (ay - qy), ly * dx - lx * dy)]
+        halves += [h for cond, h in ((qx > hl, (hl - ax, -dx)), (qx < -hl, (ax + hl, dx)),
+                                     (qy > hw, (hw - ay, -dy)), (qy < -hw, (ay + hw, dy)))
+                   if cond]
+        t0, t1 = 0.0, 1.0
+        for f0, df in halves:
+            if abs(df) < 1e-12:
+                if f0 < 0.0:
+                    return None
+            elif df > 0.0:
+                t0 = max(t0, -f0 / df)
+            else:
+                t1 = min(t1, -f0 / df)
+        return (t0, t1) if t0 < t1 else None
+
+    def unshadowed(self, a: tuple[float, float], b: tuple[float, float], t0: float,
+                   t1: float) -> tuple[float, float]:
+        """The longest piece of [t0, t1] of segment a-b that no robot's shadow hides."""
+        pieces = [(t0, t1)]
+        for k in range(len(self.robots)):
+            hidden = None if k == self.observer else self.shadow(a, b, k)
+            if hidden is None:
+                continue
+            h0, h1 = hidden
+            cut = []
+            for s, e in pieces:
+                if h1 <= s or h0 >= e:
+                    cut.append((s, e))
+                    continue
+                if h0 > s:
+                    cut.append((s, h0))
+                if h1 < e:
+                    cut.append((h1, e))
+            pieces = cut
+        return max(pieces, key=lambda p: p[1] - p[0], default=(1.0, 0.0))
+
     def ground_half_planes(self) -> list[tuple[float, float, float]]:
         rot, (cx, cy, cz) = self.rotation, self.origin
         planes = []
@@ -234,6 +286,8 @@ class ReferenceOracle(Oracle):
             rows.append([0.0] * 7)
             s = line.segment
             span = _clip(s.x1, s.y1, s.x2, s.y2, planes, body.x, body.y, noise.max_range)
+            if span is not None:
+                span = cam.unshadowed((s.x1, s.y1), (s.x2, s.y2), *span)
             if span is None or (span[1] - span[0]) * s.length < self.config.min_line_length:
                 continue
             ends = [body.to_local(s.x1 + t * (s.x2 - s.x1), s.y1 + t * (s.y2 - s.y1))

@@ -202,3 +202,92 @@ def clip_segment(x1: float, y1: float, x2: float, y2: float, planes: np.ndarray,
         return 1.0, 0.0
     root = math.sqrt(disc)
     return max(t0, (-b - root) / a), min(t1, (-b + root) / a)
+
+
+@njit(cache=True)
+def _clip_half(f0: float, df: float, t0: float, t1: float) -> tuple[float, float]:
+    """Clip [t0, t1] to f0 + t df >= 0."""
+    if abs(df) < 1e-12:
+        return (t0, t1) if f0 >= 0.0 else (1.0, 0.0)
+    if df > 0.0:
+        return max(t0, -f0 / df), t1
+    return t0, min(t1, -f0 / df)
+
+
+@njit(cache=True)
+def ground_shadow(x1: float, y1: float, x2: float, y2: float, cx: float, cy: float,
+                  rx: float, ry: float, co: float, si: float, hl: float, hw: float
+                  ) -> tuple[float, float]:
+    """Parameter interval of a ground segment hidden behind one robot's box from a camera
+    above (cx, cy): the segment clipped to the box's shadow, the cone of sight lines through
+    the box beyond its camera-facing sides (empty when t0 > t1).
+
+    The whole shadow is hidden because the ERS-7 camera (at most ~260 mm, head raised) is no
+    higher than a robot box (250 mm): a sight line down to the ground behind a box meets it.
+    """
+    ox, oy = x1 - rx, y1 - ry
+    ax, ay = co * ox + si * oy, -si * ox + co * oy
+    ex, ey = x2 - rx, y2 - ry
+    dx, dy = co * ex + si * ey - ax, -si * ex + co * ey - ay
+    qx, qy = co * (cx - rx) + si * (cy - ry), -si * (cx - rx) + co * (cy - ry)
+    if abs(qx) <= hl and abs(qy) <= hw:
+        return 1.0, 0.0
+    # the tangent corners: least and greatest angle about the line of sight to the centre
+    lo, hi = math.inf, -math.inf
+    rx_, ry_, lx_, ly_ = 0.0, 0.0, 0.0, 0.0
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            wx, wy = sx * hl - qx, sy * hw - qy
+            angle = math.atan2(-qx * wy + qy * wx, -qx * wx - qy * wy)
+            if angle < lo:
+                lo, rx_, ry_ = angle, wx, wy
+            if angle > hi:
+                hi, lx_, ly_ = angle, wx, wy
+    t0, t1 = 0.0, 1.0
+    t0, t1 = _clip_half(rx_ * (ay - qy) - ry_ * (ax - qx), rx_ * dy - ry_ * dx, t0, t1)
+    t0, t1 = _clip_half(ly_ * (ax - qx) - lx_ * (ay - qy), ly_ * dx - lx_ * dy, t0, t1)
+    if qx > hl:
+        t0, t1 = _clip_half(hl - ax, -dx, t0, t1)
+    if qx < -hl:
+        t0, t1 = _clip_half(ax + hl, dx, t0, t1)
+    if qy > hw:
+        t0, t1 = _clip_half(hw - ay, -dy, t0, t1)
+    if qy < -hw:
+        t0, t1 = _clip_half(ay + hw, dy, t0, t1)
+    return t0, t1
+
+
+@njit(cache=True)
+def longest_unshadowed(x1: float, y1: float, x2: float, y2: float, t0: float, t1: float,
+                       cx: float, cy: float, robots: np.ndarray, trig: np.ndarray,
+                       observer: int, box: np.ndarray) -> tuple[float, float]:
+    """The longest piece of [t0, t1] of a ground segment that no robot's shadow hides."""
+    n = robots.shape[0]
+    starts, ends = np.empty(n + 2), np.empty(n + 2)
+    starts[0], ends[0], pieces = t0, t1, 1
+    for k in range(n):
+        if k == observer:
+            continue
+        h0, h1 = ground_shadow(x1, y1, x2, y2, cx, cy, robots[k, 0], robots[k, 1],
+                               trig[k, 0], trig[k, 1], box[0] / 2, box[1] / 2)
+        if h0 >= h1:
+            continue
+        for j in range(pieces):
+            s, e = starts[j], ends[j]
+            if h1 <= s or h0 >= e:
+                continue
+            if h0 > s and h1 < e:  # the shadow splits the piece in two
+                ends[j] = h0
+                starts[pieces], ends[pieces] = h1, e
+                pieces += 1
+            elif h0 > s:
+                ends[j] = h0
+            elif h1 < e:
+                starts[j] = h1
+            else:
+                starts[j], ends[j] = 1.0, 0.0
+    best = 0
+    for j in range(1, pieces):
+        if ends[j] - starts[j] > ends[best] - starts[best]:
+            best = j
+    return starts[best], ends[best]
