@@ -2,7 +2,7 @@
 
 import math
 
-from harness import BLUE, RED, go_to, make_world, of_kind, phase_is, run
+from harness import BLUE, RED, go_to, make_world, of_kind, phase_is, run, walk
 
 from spqr.representations.game import GamePhase
 from spqr.sim.placement import legal_for_kickoff
@@ -80,3 +80,18 @@ def test_initial_carries_each_team_to_the_side_line_of_its_own_half():
         pose = world.pose(i)
         assert (pose.x < 0) == (slot.team is RED)
         assert 1600 < pose.y < 1800 and math.isclose(pose.theta, -math.pi / 2)
+
+
+def test_ready_ends_early_once_every_robot_stands_in_a_legal_position():
+    world = make_world(LEGAL)
+    referee = Referee(world, Rules(ready_time=30.0), phase=GamePhase.READY)
+    events = run(world, referee, None, 30.0, until=phase_is(GamePhase.SET))
+    assert [(e.time, e.detail) for e in of_kind(events, "phase")] == [(2.0, "set")]
+
+
+def test_ready_runs_its_full_time_while_a_robot_is_still_walking():
+    world = make_world(LEGAL)
+    referee = Referee(world, Rules(ready_time=10.0), phase=GamePhase.READY)
+    circling = {3: walk(vx=100.0, omega=0.8)}
+    events = run(world, referee, circling, 12.0, until=phase_is(GamePhase.SET))
+    assert [(e.time, e.detail) for e in of_kind(events, "phase")] == [(10.0, "set")]

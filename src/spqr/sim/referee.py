@@ -19,6 +19,7 @@ from spqr.representations.game import (
     TeamColor,
     TeamInfo,
 )
+from spqr.representations.motion import Posture
 from spqr.sim.fouls import FoulWatch
 from spqr.sim.penalties import PenaltyBox
 from spqr.sim.placement import (
@@ -68,6 +69,7 @@ class Referee:
         self._limits = {GamePhase.INITIAL: round(self.rules.initial_time / TICK),
                         GamePhase.READY: round(self.rules.ready_time / TICK),
                         GamePhase.SET: round(self.rules.set_time / TICK)}
+        self._ready_min = round(self.rules.ready_min_time / TICK)
         self._defends = self._defends_sign()
         self._enter(phase)
         self._publish()
@@ -110,7 +112,7 @@ class Referee:
         self._phase_ticks += ticks
         if phase is GamePhase.PLAYING:
             self._play(events, ticks)
-        elif self._phase_ticks >= self._limits[phase]:
+        elif self._phase_ticks >= self._limits[phase] or self._all_placed(phase):
             self._enter({GamePhase.INITIAL: GamePhase.READY, GamePhase.READY: GamePhase.SET,
                          GamePhase.SET: GamePhase.PLAYING}[phase])
         self._publish()
@@ -144,6 +146,20 @@ class Referee:
             self._place_for_kickoff()
         if phase is GamePhase.PLAYING:
             self.fouls.reset()
+
+    def _all_placed(self, phase: GamePhase) -> bool:
+        """READY may end early: every robot on the field stands in a legal kick-off position."""
+        if (phase is not GamePhase.READY or not self.rules.ready_ends_when_placed
+                or self._phase_ticks < self._ready_min):
+            return False
+        kicking = self.state.kickoff_team
+        for i, slot in enumerate(self.world.slots):
+            if self.box.is_out(i):
+                continue
+            if self.world.posture(i) is not Posture.STANDING or not legal_for_kickoff(
+                    self.world, i, self.attack_sign(i), slot.team is kicking):
+                return False
+        return True
 
     def _place_initial(self) -> None:
         """Before a half the robots are carried to the side line of their own half."""

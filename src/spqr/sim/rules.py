@@ -21,6 +21,8 @@ class Rules:
     halves: int = 2
     initial_time: float = 1.0  # INITIAL before the first READY of each half
     ready_time: float = 30.0  # READY: time the robots have to walk to kick-off positions
+    ready_ends_when_placed: bool = True  # ...or less, once all stand legally placed
+    ready_min_time: float = 2.0  # READY lasts at least this long
     set_time: float = 3.0  # SET: placement done, robots stand until the whistle
     first_kickoff: str = "red"  # team colour with the first kick-off; alternates each half
     penalty_time: float = 30.0  # a penalised robot stays out this long
