@@ -21,8 +21,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import py_trees  # noqa: E402
 
 from benchmarks.common import Figure, measure, report  # noqa: E402
-from spqr.deliberation.pnp import (Action, Executor, Instant, PetriNet, Registry,  # noqa: E402
-                                   compile_plan)
+from spqr.deliberation.pnp import Action, Executor, Instant, PetriNet, Registry, compile_plan  # noqa: E402
 from spqr.deliberation.pnp.builder import action, build, goto, label, parallel, seq  # noqa: E402
 from spqr.deliberation.pnp.statespace import _explore_counts, explore  # noqa: E402
 from spqr.deliberation.pnp.verify import verify  # noqa: E402
@@ -129,8 +128,9 @@ def verify_figures() -> tuple[list[Figure], dict]:
         plan = compile_plan(toggles(n))
         space = explore(plan)
         assert len(space) == 2 ** n
-        ours = measure(lambda: explore(plan), repeats=3, warmup=0).median
-        base = measure(lambda: _explore_counts(plan, 2_000_000, 64), repeats=1, warmup=0).median
+        ours = measure(lambda plan=plan: explore(plan), repeats=3, warmup=0).median
+        base = measure(lambda plan=plan: _explore_counts(plan, 2_000_000, 64), repeats=1,
+                       warmup=0).median
         sizes[n] = {"markings": len(space), "edges": len(space.edges), "seconds": ours}
         figures.append(Figure(f"reachability {len(space)} markings", ours * 1e3, "ms",
                               "tuple-of-counts markings", base * 1e3))
@@ -138,8 +138,8 @@ def verify_figures() -> tuple[list[Figure], dict]:
         net = build(f"parallel{n}", parallel(*(action(f"a{i}") for i in range(n))))
         report_ = verify(net)
         assert report_.ok
-        ours = measure(lambda: verify(net), repeats=3, warmup=0).median
-        base = measure(lambda: verify(net, counts=True), repeats=1, warmup=0).median
+        ours = measure(lambda net=net: verify(net), repeats=3, warmup=0).median
+        base = measure(lambda net=net: verify(net, counts=True), repeats=1, warmup=0).median
         sizes[f"verify parallel{n}"] = {"markings": report_.markings, "seconds": ours}
         figures.append(Figure(f"plan check {report_.markings} markings (all analyses)",
                               ours * 1e3, "ms", "tuple-of-counts markings", base * 1e3))

@@ -7,9 +7,24 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spqr.deliberation.pnp import Action, Executor, Instant, Registry, Status, dumps, loads
-from spqr.deliberation.pnp.builder import (action, build, call, fail, goal, goto, if_, interrupt,
-                                           label, parallel, resources, seq, sense, timed, while_)
+from spqr.deliberation.pnp import Action, Executor, Registry, Status, dumps, loads
+from spqr.deliberation.pnp.builder import (
+    action,
+    build,
+    call,
+    fail,
+    goal,
+    goto,
+    if_,
+    interrupt,
+    label,
+    parallel,
+    resources,
+    sense,
+    seq,
+    timed,
+    while_,
+)
 from spqr.deliberation.pnp.library import PlanLibrary
 from spqr.deliberation.pnp.verify import verify
 
@@ -56,7 +71,8 @@ def test_sequence_runs_in_order_and_reaches_goal():
 
 @pytest.mark.parametrize("seen,expected", [(True, ["look", "kick"]), (False, ["look", "search"])])
 def test_sensing_outcomes(seen, expected):
-    net = build("s", sense("look", {"ball_seen": action("kick"), "not ball_seen": action("search")}))
+    net = build("s", sense("look", {"ball_seen": action("kick"),
+                                    "not ball_seen": action("search")}))
     assert starts(trace_of(net, {"ball_seen": seen})[0]) == expected
 
 
@@ -75,7 +91,8 @@ def test_while_loops_until_its_condition_fails():
 def test_parallel_forks_and_joins():
     net = build("s", seq(parallel(action("walk"), action("track")), action("kick")))
     calls, status = trace_of(net, ticks={"walk": 3})
-    assert starts(calls)[:2] == ["walk", "track"] and calls[-2:] == [("kick", "start"), ("kick", "end")]
+    assert starts(calls)[:2] == ["walk", "track"]
+    assert calls[-2:] == [("kick", "start"), ("kick", "end")]
 
 
 @pytest.mark.parametrize("then,expected_status,expected_starts", [
@@ -85,7 +102,8 @@ def test_parallel_forks_and_joins():
     ("goal", Status.GOAL, ["go", "avoid"]),
 ])
 def test_interrupt_recovery_then_continuations(then, expected_status, expected_starts):
-    net = build("s", seq(interrupt(action("go"), "obstacle", action("avoid"), then), action("kick")))
+    net = build("s", seq(interrupt(action("go"), "obstacle", action("avoid"), then),
+                         action("kick")))
     obstacle = iter([False, True] + [False] * 50)
     calls, status = trace_of(net, lambda n: next(obstacle) if n == "obstacle" else False,
                              ticks={"go": 3})
@@ -107,8 +125,9 @@ def test_timed_action_is_interrupted_after_its_time():
 
 
 def test_labels_and_goto_make_loops():
+    retry = seq(action("turn"), goto("top"))
     net = build("s", seq(label("top"), sense("look", {"ball_seen": action("kick"),
-                                                      "not ball_seen": seq(action("turn"), goto("top"))})))
+                                                      "not ball_seen": retry})))
     seen = iter([False, True])
     calls, status = trace_of(net, lambda n: next(seen) if n == "ball_seen" else False)
     assert status is Status.GOAL and starts(calls) == ["look", "turn", "look", "kick"]
@@ -128,7 +147,8 @@ def test_call_runs_a_subplan_from_the_library():
 
 
 def test_built_plans_are_real_pnml():
-    net = build("s", sense("look", {"ball_seen": action("kick"), "not ball_seen": action("search")}))
+    net = build("s", sense("look", {"ball_seen": action("kick"),
+                                    "not ball_seen": action("search")}))
     again = loads(dumps(net), "s.pnml")
     assert again.name == "s" and again.places.keys() == net.places.keys()
     assert all(p.position is not None for p in again.places.values())
@@ -167,7 +187,8 @@ def test_jumping_out_of_a_parallel_branch_is_refused():
     with pytest.raises(ValueError, match="restart_plan leaves a parallel branch"):
         build("s", parallel(interrupt(action("a"), "c", None, "restart_plan"), action("b")))
     with pytest.raises(ValueError, match="goto 'top' leaves a parallel branch"):
-        build("s", seq(label("top"), parallel(sense("a", {"c": goto("top"), "not c": action("d")}), action("b"))))
+        branch = sense("a", {"c": goto("top"), "not c": action("d")})
+        build("s", seq(label("top"), parallel(branch, action("b"))))
 
 
 @settings(max_examples=50, deadline=None, derandomize=True)

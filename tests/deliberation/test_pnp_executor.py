@@ -5,8 +5,16 @@ import itertools
 
 import pytest
 
-from spqr.deliberation.pnp import (Action, Executor, Instant, PlanError, Registry, Scripted,
-                                   Status, load)
+from spqr.deliberation.pnp import (
+    Action,
+    Executor,
+    Instant,
+    PlanError,
+    Registry,
+    Scripted,
+    Status,
+    load,
+)
 from spqr.deliberation.pnp.library import PlanLibrary
 
 
@@ -67,12 +75,14 @@ def lifecycle(calls):
 def test_sequence_runs_each_action_start_step_end_in_order(data):
     ex, status, calls = run(data, "sequence")
     assert status is Status.GOAL
-    assert calls == [(a, f) for a in ("gotoball", "kick", "say_goal") for f in ("start", "step", "end")]
+    assert calls == [(a, f) for a in ("gotoball", "kick", "say_goal")
+                     for f in ("start", "step", "end")]
 
 
 def test_a_new_action_gets_its_first_step_on_the_tick_after_its_start(data):
     ex, status, calls = run(data, "sequence", ticks={"kick": 3})
-    assert status is Status.GOAL and ex.ticks == 2 + (1 + 3) + 2   # a start tick, then one step per tick
+    # a start tick, then one step per tick
+    assert status is Status.GOAL and ex.ticks == 2 + (1 + 3) + 2
     assert calls.count(("kick", "step")) == 3
 
 
@@ -80,7 +90,8 @@ def test_a_new_action_gets_its_first_step_on_the_tick_after_its_start(data):
 def test_sensing_takes_the_branch_of_the_sampled_condition(data, seen, branch):
     ex, status, calls = run(data, "sensing", {"ball_seen": seen})
     assert status is Status.GOAL
-    assert lifecycle(calls) == [("look", "start"), ("look", "end"), (branch, "start"), (branch, "end")]
+    assert lifecycle(calls) == [("look", "start"), ("look", "end"),
+                                (branch, "start"), (branch, "end")]
 
 
 def test_fork_join_runs_branches_concurrently_and_joins_after_both(data):

@@ -4,7 +4,15 @@ import json
 
 import pytest
 
-from spqr.deliberation.pnp import ExecutionLog, Executor, Instant, LogError, Registry, load, read_log
+from spqr.deliberation.pnp import (
+    ExecutionLog,
+    Executor,
+    Instant,
+    LogError,
+    Registry,
+    load,
+    read_log,
+)
 from spqr.deliberation.pnp.library import PlanLibrary
 
 

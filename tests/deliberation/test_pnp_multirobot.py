@@ -61,7 +61,8 @@ def test_team_reaches_the_goal_and_robots_run_only_their_actions(data):
 def test_the_sync_point_waits_for_the_slower_robot(data):
     registries, journal = recording_registries({"pathLeft": 6})
     Team(load(data / "multirobot.pnml"), InProcessChannel(), registries).run(100)
-    assert journal.index(("robot_1", "home", "start")) > journal.index(("robot_0", "pathLeft", "end"))
+    home = journal.index(("robot_1", "home", "start"))
+    assert home > journal.index(("robot_0", "pathLeft", "end"))
 
 
 @pytest.mark.parametrize("loss,seed", [(0.3, 1), (0.5, 7)])

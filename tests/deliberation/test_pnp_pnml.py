@@ -58,7 +58,8 @@ def test_dialects_convert_both_ways_without_loss(data):
     ("not_xml", r"not_xml.pnml line 5: not well-formed XML"),
     ("wrong_root", r"wrong_root.pnml line 2: root element is <petrinet>"),
     ("place_to_place", r"place_to_place.pnml line 6: arc a1: joins two places"),
-    ("unknown_function", r"unknown_function.pnml line 6: transition t1: .*unknown label function 'begin'"),
+    ("unknown_function",
+     r"unknown_function.pnml line 6: transition t1: .*unknown label function 'begin'"),
     ("dangling", r"dangling.pnml line 7: arc a2: refers to unknown node 'p9'"),
     ("bad_guard", r"bad_guard.pnml line 6: transition t1: guard \[and ball_seen\]"),
 ])

@@ -9,8 +9,15 @@ plan language, verified, executed tick by tick and logged. Standalone: no soccer
 
 from .action import Action, Instant, Scripted, StepFunction
 from .compiled import CompiledPlan, compile_plan
-from .errors import (GuardSyntaxError, LabelError, LogError, PlanError, PlanLanguageError,
-                     PNMLError, PNPError)
+from .errors import (
+                     GuardSyntaxError,
+                     LabelError,
+                     LogError,
+                     PlanError,
+                     PlanLanguageError,
+                     PNMLError,
+                     PNPError,
+)
 from .executor import Executor, Status
 from .guard import And, Atom, Guard, Not, Or, parse_guard
 from .label import ActionName, parse_place_label, parse_transition_label

@@ -55,8 +55,10 @@ def _read_toml(path: Path | None, what: str) -> dict:
 @app.command()
 def check(
     file: Annotated[Path, typer.Argument(help="plan file (.pnml or .plan)")],
-    resources: Annotated[Path | None, typer.Option(help="TOML: [resources] action = [parts]")] = None,
-    max_states: Annotated[int, typer.Option(help="stop exploring after this many markings")] = 2_000_000,
+    resources: Annotated[Path | None, typer.Option(help="TOML: [resources] action = [parts]")]
+    = None,
+    max_states: Annotated[int, typer.Option(help="stop exploring after this many markings")]
+    = 2_000_000,
 ) -> None:
     """Verify a plan: safeness, deadlocks, goal reachability, dead transitions,
     well-formedness, sensing coverage, resource conflicts. Exit 0 ok, 1 findings, 2 unreadable."""

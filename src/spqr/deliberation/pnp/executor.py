@@ -13,7 +13,7 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Callable, Mapping
-from enum import Enum
+from enum import StrEnum
 
 from .action import Action
 from .compiled import CompiledPlan, CompiledTransition, compile_plan
@@ -26,7 +26,7 @@ _TIMEOUT = re.compile(r"^timeout_(\d+(?:\.\d+)?)$")
 Conditions = Mapping[str, object] | Callable[[str], bool] | None
 
 
-class Status(str, Enum):
+class Status(StrEnum):
     RUNNING = "running"
     GOAL = "goal"
     FAIL = "fail"

@@ -17,6 +17,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from typing import ClassVar
 
 from .errors import GuardSyntaxError
 
@@ -86,36 +87,34 @@ class Not(Guard):
         return lambda sample: not inner(sample)
 
 
-@dataclass(frozen=True, slots=True)
-class And(Guard):
+class _Junction(Guard):
+    """What `and` and `or` share: a tuple of operands folded with all/any."""
+
     operands: tuple[Guard, ...]
+    fold: ClassVar[Callable[[Iterator[bool]], bool]]
 
     def evaluate(self, sample: Sample) -> bool:
-        return all(op.evaluate(sample) for op in self.operands)
+        return type(self).fold(op.evaluate(sample) for op in self.operands)
 
     def atoms(self) -> Iterator[str]:
         for op in self.operands:
             yield from op.atoms()
 
     def compile(self) -> Callable[[Sample], bool]:
-        parts = tuple(op.compile() for op in self.operands)
-        return lambda sample: all(p(sample) for p in parts)
+        parts, fold = tuple(op.compile() for op in self.operands), type(self).fold
+        return lambda sample: fold(p(sample) for p in parts)
 
 
 @dataclass(frozen=True, slots=True)
-class Or(Guard):
+class And(_Junction):
     operands: tuple[Guard, ...]
+    fold: ClassVar = all
 
-    def evaluate(self, sample: Sample) -> bool:
-        return any(op.evaluate(sample) for op in self.operands)
 
-    def atoms(self) -> Iterator[str]:
-        for op in self.operands:
-            yield from op.atoms()
-
-    def compile(self) -> Callable[[Sample], bool]:
-        parts = tuple(op.compile() for op in self.operands)
-        return lambda sample: any(p(sample) for p in parts)
+@dataclass(frozen=True, slots=True)
+class Or(_Junction):
+    operands: tuple[Guard, ...]
+    fold: ClassVar = any
 
 
 TRUE = TrueGuard()
@@ -128,7 +127,8 @@ def _tokens(text: str) -> list[str]:
             break
         m = _TOKEN_RE.match(text, pos)
         if not m:
-            raise GuardSyntaxError(f"guard [{text}]: unexpected character {text[pos:].strip()[0]!r}")
+            bad = text[pos:].strip()[0]
+            raise GuardSyntaxError(f"guard [{text}]: unexpected character {bad!r}")
         tokens.append(m.group(1))
         pos = m.end()
     return tokens

@@ -19,9 +19,30 @@ from __future__ import annotations
 
 import re
 
-from .builder import (THEN, Choose, Do, Interrupt, Jump, Loop, Parallel, Seq, Sense, Step,
-                      _action_of, _children, build, call, fail, goal, goto, interrupt, label, parallel, seq,
-                      timed)
+from .builder import (
+    THEN,
+    Choose,
+    Do,
+    Interrupt,
+    Jump,
+    Loop,
+    Parallel,
+    Sense,
+    Seq,
+    Step,
+    _action_of,
+    _children,
+    build,
+    call,
+    fail,
+    goal,
+    goto,
+    interrupt,
+    label,
+    parallel,
+    seq,
+    timed,
+)
 from .errors import LocatedError, PlanLanguageError
 from .guard import Guard, parse_guard
 from .net import PetriNet

@@ -41,9 +41,8 @@ class ExecutionLog:
         self.write({
             "type": "header", "format": FORMAT, "version": VERSION, "plan": executor.path,
             "name": plan.name, "time": executor.clock(),
-            "places": [[i, label] for i, label in zip(plan.place_ids, plan.place_labels)],
-            "transitions": [[t.id, t.label] for t in
-                            sorted(plan.transitions, key=lambda t: _doc_order(plan, t.id))],
+            "places": [[p.id, p.label] for p in plan.net.places.values()],
+            "transitions": [[t.id, t.label] for t in plan.net.transitions.values()],
             "marking": executor.marked(),
         })
 
@@ -54,10 +53,6 @@ class ExecutionLog:
             "fired": [t.id for t in fired], "events": [list(e) for e in executor.take_events()],
             "guards": dict(guards), "status": executor.status.value,
         })
-
-
-def _doc_order(plan, transition_id: str) -> int:
-    return list(plan.net.transitions).index(transition_id)
 
 
 def read_log(path: str | Path) -> list[dict]:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
 from functools import cached_property
+from typing import ClassVar
 
 from .errors import LocatedError, PNMLError
 from .label import PlaceLabel, TransitionLabel, parse_place_label, parse_transition_label
@@ -28,18 +29,27 @@ class Node:
     label_offset: Point | None = None
     extra: tuple[str, ...] = ()          # unknown child elements, raw XML, written back as is
     line: int | None = field(default=None, compare=False)
+    kind: ClassVar[str] = "node"
+
+    def _parse(self):
+        raise NotImplementedError
+
+    @cached_property
+    def parsed(self):
+        """The label's meaning; a LabelError/GuardSyntaxError names this node and its line."""
+        try:
+            return self._parse()
+        except LocatedError as err:
+            raise err.located(line=self.line, element=f"{self.kind} {self.id}") from None
 
 
 @dataclass(frozen=True)
 class Place(Node):
     initial: int = 0
+    kind: ClassVar[str] = "place"
 
-    @cached_property
-    def parsed(self) -> PlaceLabel:
-        try:
-            return parse_place_label(self.label)
-        except LocatedError as err:
-            raise err.located(line=self.line, element=f"place {self.id}") from None
+    def _parse(self) -> PlaceLabel:
+        return parse_place_label(self.label)
 
     @property
     def action(self) -> str | None:
@@ -48,12 +58,10 @@ class Place(Node):
 
 @dataclass(frozen=True)
 class Transition(Node):
-    @cached_property
-    def parsed(self) -> TransitionLabel:
-        try:
-            return parse_transition_label(self.label)
-        except LocatedError as err:
-            raise err.located(line=self.line, element=f"transition {self.id}") from None
+    kind: ClassVar[str] = "transition"
+
+    def _parse(self) -> TransitionLabel:
+        return parse_transition_label(self.label)
 
 
 @dataclass(frozen=True)

@@ -146,7 +146,8 @@ def loads(data: bytes | str, file: str | None = None) -> PetriNet:
     if isinstance(data, str):
         data = data.encode("utf-8")
     try:
-        root = etree.fromstring(data, etree.XMLParser(remove_comments=False, resolve_entities=False))
+        parser = etree.XMLParser(remove_comments=False, resolve_entities=False)
+        root = etree.fromstring(data, parser)
     except etree.XMLSyntaxError as err:
         raise PNMLError(f"not well-formed XML: {err.msg}", file, err.lineno or None) from None
     if root is None or etree.QName(root).localname != "pnml":

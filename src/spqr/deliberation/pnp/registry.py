@@ -72,3 +72,7 @@ class Registry:
     def resources(self, full_name: str) -> frozenset[str]:
         factory, _ = self.lookup(full_name)
         return frozenset(getattr(factory, "resources", ()))
+
+    def resource_map(self, actions) -> dict[str, frozenset[str]]:
+        """Action name → resources of its registered class, the input `verify` wants."""
+        return {a: r for a in actions if (r := self.resources(a))}

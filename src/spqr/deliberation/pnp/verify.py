@@ -189,7 +189,7 @@ def _sensing_coverage(space: StateSpace) -> list[Finding]:
         if len(atoms) > 16:
             continue
         for values in itertools.product((False, True), repeat=len(atoms)):
-            sample = dict(zip(atoms, values))
+            sample = dict(zip(atoms, values, strict=True))
             if not cover.evaluate(sample.__getitem__):
                 out.append(_finding(space, "uncovered-sensing", f"no end of {action} holds when "
                                     f"{sample}: the token would stay forever",
