@@ -9,6 +9,7 @@ distance noise and bearing noise (`OracleConfig`). All percepts are in the robot
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import astuple
 
 import numpy as np
 
@@ -57,9 +58,8 @@ class Oracle:
         cfg = self.config
         self._chain = chain_array(robot, body_height, body_pitch)
         self._lens = lens_array(robot, cfg.near_clip)
-        self._noise = np.array([[getattr(cfg, kind).max_range, getattr(cfg, kind).distance_ratio,
-                                 getattr(cfg, kind).bearing_sigma, getattr(cfg, kind).miss_near,
-                                 getattr(cfg, kind).miss_far] for kind in KINDS])
+        # one row per kind, columns in PerceptNoise field order (oracle_kernel.N_*)
+        self._noise = np.array([astuple(getattr(cfg, kind)) for kind in KINDS])
         goals = list(field.goals.values())
         misc = np.zeros(kernel.MISC_COUNT)
         misc[kernel.M_PARTIAL] = cfg.partial_power
@@ -97,8 +97,11 @@ class Oracle:
         else:
             x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
         bz = float(ball[2]) if len(ball) > 2 else self.field.ball_radius
-        if robots.dtype != np.float64 or not robots.flags.c_contiguous or robots.ndim != 2:
-            robots = np.ascontiguousarray(robots, dtype=np.float64).reshape(len(robots), -1)
+        robots = np.asarray(robots, dtype=np.float64)
+        if robots.ndim != 2:
+            robots = robots.reshape(-1, 3)
+        if not robots.flags.c_contiguous:
+            robots = np.ascontiguousarray(robots)
         n_uniform, n_normal = kernel.draw_counts(len(self._lines), len(robots))
         u, g = rng.random(n_uniform), rng.standard_normal(n_normal)
         rows = self._observe((x, y, theta), (float(head[0]), float(head[1]), float(head[2])),
