@@ -87,7 +87,7 @@ def report(name: str, figures: list[Figure], seed: int | None = None, extra: dic
             f.name, f"{f.value:.4g} {f.unit}", f.baseline_name, f"{f.baseline:.4g} {f.unit}",
             f"{f.ratio:.3g}", f.target,
         )
-    Console().print(table)
+    Console(width=160).print(table)
     RESULTS_DIR.mkdir(parents=True, exist_ok=True)
     path = RESULTS_DIR / f"{name}.json"
     payload = {

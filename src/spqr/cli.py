@@ -12,6 +12,7 @@ from typing import Annotated, Any, TypeVar
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -32,7 +33,7 @@ def user_errors(fn: F) -> F:
         try:
             return fn(*args, **kwargs)
         except SpqrError as err:
-            err_console.print(f"[red]error:[/red] {err}", highlight=False, soft_wrap=True)
+            err_console.print(f"[red]error:[/red] {escape(str(err))}", highlight=False, soft_wrap=True)
             raise typer.Exit(2) from None
 
     return wrapper  # type: ignore[return-value]
@@ -137,6 +138,18 @@ def replay(path: Annotated[Path, typer.Argument(help="A replay file (.jsonl.gz).
         console.print(f"last frame t={last['time']:.1f} s, score {score}")
     if r.truncated:
         console.print(f"[yellow]truncated:[/yellow] {r.problem}")
+
+
+def _mount_packages() -> None:
+    """Each package's own commands: `spqr plan ...` (Petri Net Plans), `spqr gait ...` (walk)."""
+    from spqr.control.cli import app as gait_app
+    from spqr.deliberation.pnp.cli import app as plan_app
+
+    app.add_typer(plan_app, name="plan", help="Petri Net Plans: check, show, run, debug.")
+    app.add_typer(gait_app, name="gait", help="The walk in MuJoCo: validate, optimize, show.")
+
+
+_mount_packages()
 
 
 def main() -> None:

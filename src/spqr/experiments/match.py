@@ -19,14 +19,14 @@ import numpy as np
 from spqr.core import ConfigError
 from spqr.experiments.frames import point_to_global, to_global, to_team
 from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
-from spqr.experiments.stats import MatchStats
+from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, Pose2D
 from spqr.replay import ReplayWriter
 from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import (
     BallModel, FrameInfo, GroundTruthPose, PlayerIdentity, RobotPose,
 )
-from spqr.representations.motion import MotionRequest, Posture
+from spqr.representations.motion import MotionRequest
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
 from spqr.sim import state as S
@@ -36,6 +36,7 @@ from spqr.sim.referee import Referee, Rules
 from spqr.sim.world import TICK, World
 
 PERCEPTION_SOURCES = ("oracle", "camera")
+NOTHING_SEEN = Percepts()
 
 
 @dataclass(slots=True)
@@ -138,45 +139,42 @@ class Match:
     def step(self) -> dict[str, Any]:
         """One cognition frame; returns its replay record."""
         game = self.referee.state
-        now = self.world.tick * TICK
-        views = []
+        world = self.world
+        now = world.tick * TICK
         dt = ticks_in_frame(self.frame) * TICK
+        flips = {t.color: t.defends_positive_x for t in game.teams}
+        on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
+        bodies = np.ascontiguousarray(world.robots[on_field][:, [S.X, S.Y, S.TH]])
+        teams = world.robots[on_field, S.TEAM].astype(np.int64)
+        odometry = world.odometry_all()
+        views = []
         for i, agent in enumerate(self.agents):
-            request, view = self.think(i, agent, game, now)
-            self.world.command(i, request, dt)
-            views.append(view)
+            flip = flips[world.slots[i].team]
+            seen = np.searchsorted(on_field, i)
+            observer = int(seen) if seen < len(on_field) and on_field[seen] == i else -1
+            percepts = (self.oracle.perceive(bodies[observer], world.head_angles(i),
+                                             world.ball_position, bodies, teams,
+                                             self.oracle_rng, observer)
+                        if observer >= 0 else NOTHING_SEEN)  # a penalized robot is off the field
+            team_pose = to_team(world.pose(i), flip)
+            request = agent.think([
+                game, FrameInfo(self.frame, now), odometry[i], world.motion_info(i),
+                GroundTruthPose(team_pose.x, team_pose.y, team_pose.theta),
+                percepts.ball, percepts.landmarks, percepts.lines, percepts.robots,
+            ])
+            world.command(i, request, dt)
+            views.append(self.view(agent, flip, request, observer < 0))
         n_before = len(self.referee.events)
-        events = self.world.step(ticks_in_frame(self.frame))
+        events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)
-        self.stats.record(self.world, game, events, events.ticks * TICK)
+        self.stats.record(world, game, events.ticks * TICK)
         record = {
-            "frame": self.frame, "tick": self.world.tick, "time": round(self.world.tick * TICK, 3),
-            "game": game.to_dict(), "truth": self.truth(), "robots": views,
+            "frame": self.frame, "tick": world.tick, "time": round(world.tick * TICK, 3),
+            "game": game_record(game), "truth": self.truth(), "robots": views,
             "events": [e.to_dict() for e in self.referee.events[n_before:]],
         }
         self.frame += 1
         return record
-
-    def think(self, i: int, agent: Agent, game: GameState, now: float
-              ) -> tuple[MotionRequest, dict[str, Any]]:
-        """Robot i's sensor inputs (in its team frame), its cognition, and its replay view."""
-        world, slot = self.world, self.world.slots[i]
-        flip = game.team(slot.team).defends_positive_x
-        true_pose = world.pose(i)
-        penalized = world.posture(i) is Posture.PENALIZED
-        percepts = Percepts()  # a penalized robot is off the field and sees nothing useful
-        if not penalized:
-            on_field = world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED
-            on_field[i] = False
-            rows = world.robots[on_field]
-            percepts = self.oracle.perceive(true_pose, world.head_angles(i), world.ball_position,
-                                            rows, rows[:, S.TEAM].astype(np.int64), self.oracle_rng)
-        team_pose = to_team(true_pose, flip)
-        inputs = [game, FrameInfo(self.frame, now), world.odometry(i), world.motion_info(i),
-                  GroundTruthPose(team_pose.x, team_pose.y, team_pose.theta)]
-        inputs += [percepts.ball, percepts.landmarks, percepts.lines, percepts.robots]
-        request = agent.think(inputs)
-        return request, self.view(agent, flip, request, penalized)
 
     @staticmethod
     def view(agent: Agent, flip: bool, request: MotionRequest, penalized: bool) -> dict[str, Any]:
@@ -184,24 +182,24 @@ class Match:
         bb = agent.blackboard
         pose, ball = bb.get(RobotPose), bb.get(BallModel)
         out: dict[str, Any] = {"motion": request.motion.value,
-                               "walk": [round(request.vx), round(request.vy), round(request.omega, 2)],
+                               "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
                                "penalized": penalized}
         if pose is not None:
             g = to_global(Pose2D(pose.x, pose.y, pose.theta), flip)
-            out["pose"] = [round(g.x, 1), round(g.y, 1), round(g.theta, 3), round(pose.deviation, 1)]
+            out["pose"] = [int(g.x), int(g.y), round(g.theta, 3), int(pose.deviation)]
         if ball is not None and ball.known:
             bx, by = point_to_global(ball.x, ball.y, flip)
-            out["ball"] = [round(bx, 1), round(by, 1), round(ball.age, 2)]
+            out["ball"] = [int(bx), int(by), round(ball.age, 2)]
         return out
 
     def truth(self) -> dict[str, Any]:
+        """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""
         w = self.world
-        robots = [[round(float(r[S.X]), 1), round(float(r[S.Y]), 1), round(float(r[S.TH]), 3),
-                   w.posture(i).value, [round(a, 3) for a in w.head_angles(i)]]
-                  for i, r in enumerate(w.robots)]
-        bx, by = w.ball_position
-        bvx, bvy = w.ball_velocity
-        return {"robots": robots, "ball": [round(bx, 1), round(by, 1), round(bvx, 1), round(bvy, 1)]}
+        bodies = np.round(w.robots[:, [S.X, S.Y, S.TH]], 3).tolist()
+        heads = np.round(np.array([s.head for s in w.slots]), 3).tolist()
+        robots = [[*body, w.posture(i).value, head]
+                  for i, (body, head) in enumerate(zip(bodies, heads, strict=True))]
+        return {"robots": robots, "ball": np.round(w.ball, 1).tolist()}
 
     def result(self, wall: float) -> MatchResult:
         game = self.referee.state

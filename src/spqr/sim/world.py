@@ -48,7 +48,6 @@ class RobotSlot:
     team: TeamColor
     number: int  # 1..4, 1 is the goalkeeper
     head: np.ndarray = field(default_factory=lambda: np.zeros(3))  # tilt, pan, nod (rad)
-    head_target: np.ndarray = field(default_factory=lambda: np.zeros(3))
     odometry: OdometryData = field(default_factory=OdometryData)
     last_pose: Pose2D = field(default_factory=Pose2D)
     gait: str = "normal"
@@ -76,12 +75,10 @@ class World:
         for i, slot in enumerate(self.slots):
             self.robots[i, S.TEAM] = TEAM_CODE[slot.team]
             self._set_gait(i, "normal")
-        self._head_speed = np.array([ROBOT.joint_limits[j].max_speed
-                                     for j in ("head_tilt", "head_pan", "head_nod")])
-        self._head_low = np.array([ROBOT.joint_limits[j].low
-                                   for j in ("head_tilt", "head_pan", "head_nod")])
-        self._head_high = np.array([ROBOT.joint_limits[j].high
-                                    for j in ("head_tilt", "head_pan", "head_nod")])
+        head = [ROBOT.joint_limits[j] for j in ("head_tilt", "head_pan", "head_nod")]
+        self._head_speed = [j.max_speed for j in head]
+        self._head_low = [j.low for j in head]
+        self._head_high = [j.high for j in head]
 
     def _kernel_params(self) -> np.ndarray:
         f, b, ball = self.field, self.params.body, self.params.ball
@@ -179,12 +176,12 @@ class World:
             r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
 
     def _move_head(self, i: int, request: MotionRequest, dt: float) -> None:
-        slot = self.slots[i]
-        target = np.clip([request.head_tilt, request.head_pan, request.head_nod],
-                         self._head_low, self._head_high)
-        slot.head_target = target
-        step = self._head_speed * dt
-        slot.head = slot.head + np.clip(target - slot.head, -step, step)
+        """Head joints move towards the request at most at their maximum speeds."""
+        head = self.slots[i].head
+        for k, target in enumerate((request.head_tilt, request.head_pan, request.head_nod)):
+            target = min(self._head_high[k], max(self._head_low[k], target))
+            step = self._head_speed[k] * dt
+            head[k] += min(step, max(-step, target - head[k]))
 
     def _set_gait(self, i: int, gait: str) -> None:
         try:
@@ -228,20 +225,27 @@ class World:
             touches=np.flatnonzero(self.touch_count > touches).tolist(),
         )
 
-    def odometry(self, i: int) -> OdometryData:
+    def odometry(self, i: int, noise: tuple[float, float, float] | None = None) -> OdometryData:
         """Noisy accumulated odometry: the true displacement since the last call, in the robot
         frame, scaled by (1 + noise) per axis, as the walk engine's step counting reports it."""
         slot = self.slots[i]
-        now, last = self.pose(i), slot.last_pose
-        dx, dy = last.to_local(now.x, now.y)
-        dth = normalize_angle(now.theta - last.theta)
+        if noise is None:
+            noise = tuple(self.rng.normal(0.0, 1.0, 3))
+        r, last = self.robots[i], slot.last_pose
+        dx, dy = last.to_local(float(r[S.X]), float(r[S.Y]))
+        dth = normalize_angle(float(r[S.TH]) - last.theta)
         sigma = self.params.gaits[slot.gait].odometry_noise
-        nx, ny, nth = 1.0 + self.rng.normal(0.0, sigma, 3)
         odo = slot.odometry
-        ox, oy = Pose2D(odo.x, odo.y, odo.theta).to_global(dx * nx, dy * ny)
-        slot.odometry = OdometryData(ox, oy, normalize_angle(odo.theta + dth * nth))
-        slot.last_pose = now
+        ox, oy = Pose2D(odo.x, odo.y, odo.theta).to_global(dx * (1.0 + sigma * noise[0]),
+                                                           dy * (1.0 + sigma * noise[1]))
+        slot.odometry = OdometryData(ox, oy, normalize_angle(odo.theta + dth * (1.0 + sigma * noise[2])))
+        slot.last_pose = Pose2D(float(r[S.X]), float(r[S.Y]), float(r[S.TH]))
         return slot.odometry
+
+    def odometry_all(self) -> list[OdometryData]:
+        """Every robot's odometry this frame, with the noise drawn in one call."""
+        noise = self.rng.normal(0.0, 1.0, (len(self.slots), 3)).tolist()
+        return [self.odometry(i, tuple(n)) for i, n in enumerate(noise)]
 
     def walk_speed(self, i: int) -> float:
         r = self.robots[i]

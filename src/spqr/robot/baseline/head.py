@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 from functools import cache
 
 import numpy as np
@@ -13,7 +14,7 @@ NECK_X = 67.5  # pan axis, mm forward of the body centre (FIELD.md neck tilt joi
 
 
 @cache
-def look_table() -> tuple[np.ndarray, np.ndarray]:
+def look_table() -> tuple[tuple[float, ...], tuple[tuple[float, float], ...]]:
     """Ball-centre distances (mm, increasing) whose point the optical axis hits, and the
     (tilt, nod) pairs that do it: the head goes down for near balls, the nod up for far ones."""
     pairs = [(t, 0.0) for t in np.linspace(-1.3, 0.0, 27)] + [(0.0, n) for n in np.linspace(0.02, 0.4, 20)]
@@ -26,13 +27,13 @@ def look_table() -> tuple[np.ndarray, np.ndarray]:
         distances.append(t[0, 3] + (height - FIELD.ball_radius) / -axis[2] * axis[0])
         angles.append((tilt, nod))
     order = np.argsort(distances)
-    return np.asarray(distances)[order], np.asarray(angles)[order]
+    return tuple(np.asarray(distances)[order].tolist()), tuple(map(tuple, np.asarray(angles)[order].tolist()))
 
 
 def look_at(lx: float, ly: float) -> tuple[float, float, float]:
     """(tilt, pan, nod) that centre a ball at (lx, ly) in the robot frame."""
     distances, angles = look_table()
-    k = int(np.clip(np.searchsorted(distances, math.hypot(lx, ly)), 0, len(distances) - 1))
+    k = min(bisect_left(distances, math.hypot(lx, ly)), len(distances) - 1)
     tilt, nod = angles[k]
     pan = max(-1.5, min(1.5, math.atan2(ly, lx - NECK_X)))
     return float(tilt), pan, float(nod)

@@ -1,0 +1,68 @@
+"""Real-time factor of the match simulator for 1, 4 and 8 robots (oracle percepts, baseline
+team), and the cost per cognition frame split into physics, referee, oracle and robot code.
+
+Target (issue 2): a 10-minute half of 4 v 4 at >= 100x real time on one core. The baseline
+for the ratio is real time itself (1 simulated second per wall second); the split shows where
+the time goes.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+
+from benchmarks.common import Figure, report
+from spqr.experiments.match import Match, MatchConfig
+
+SEED = 11
+
+
+class Timed:
+    """Wraps a bound method and accumulates its wall time under a label."""
+
+    def __init__(self, totals: dict[str, float], label: str, fn):
+        self.totals, self.label, self.fn = totals, label, fn
+
+    def __call__(self, *args, **kwargs):
+        start = time.perf_counter()
+        try:
+            return self.fn(*args, **kwargs)
+        finally:
+            self.totals[self.label] += time.perf_counter() - start
+
+
+def run(players: int, seconds: float, split: bool) -> tuple[float, dict[str, float], int]:
+    match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, players_per_team=players))
+    totals: dict[str, float] = defaultdict(float)
+    if split:
+        match.world.step = Timed(totals, "physics", match.world.step)
+        match.referee.update = Timed(totals, "referee", match.referee.update)
+        match.oracle.perceive = Timed(totals, "oracle", match.oracle.perceive)
+        for agent in match.agents:
+            agent.think = Timed(totals, "robot code", agent.think)
+    start = time.perf_counter()
+    result = match.run()
+    wall = time.perf_counter() - start
+    return result.sim_seconds / wall, dict(totals), result.frames
+
+
+def main() -> None:
+    run(1, 5.0, False)  # warm-up: numba compilation and caches
+    figures, extra = [], {}
+    for robots, players in ((2, 1), (4, 2), (8, 4)):
+        seconds = 600.0 if robots == 8 else 120.0
+        factor, _, _ = run(players, seconds, False)
+        figures.append(Figure(f"real-time factor, {robots} robots, {seconds:.0f} s half", factor, "x",
+                              "real time", 1.0, target=">= 100x for 8 robots"))
+    factor, totals, frames = run(4, 120.0, True)
+    per_frame = {k: v / frames * 1e6 for k, v in totals.items()}
+    accounted = sum(totals.values())
+    extra["split_us_per_frame_8_robots"] = per_frame
+    for label, us in per_frame.items():
+        figures.append(Figure(f"{label} per cognition frame (8 robots)", us, "us",
+                              "all accounted parts", accounted / frames * 1e6))
+    report("sim_speed", figures, seed=SEED, extra=extra)
+
+
+if __name__ == "__main__":
+    main()

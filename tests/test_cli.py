@@ -1,0 +1,65 @@
+"""The `spqr` command end to end: a short match, its replay, and one-line errors (exit 2)."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from spqr.replay import read_replay
+
+SPQR = [sys.executable, "-m", "spqr.cli"]
+
+
+def spqr(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([*SPQR, *args], capture_output=True, text=True, cwd=cwd, timeout=300)
+
+
+def test_short_match_prints_json_and_writes_a_complete_replay(tmp_path):
+    out = tmp_path / "m.jsonl.gz"
+    run = spqr("match", "--seed", "5", "--duration", "20", "--halves", "1", "--out", str(out), "--json")
+    assert run.returncode == 0, run.stderr
+    summary = json.loads(run.stdout)
+    assert set(summary["score"]) == {"red", "blue"}
+    assert len(summary["robots"]) == 8 and summary["replay"] == str(out)
+    replay = read_replay(out)
+    assert not replay.truncated and replay.summary["score"] == summary["score"]
+    assert len(replay.frames) == summary["frames"] > 20 * 30  # READY and SET come on top of play
+    assert replay.header["seed"] == 5 and len(replay.frames[0]["truth"]["robots"]) == 8
+
+
+def test_same_seed_same_match(tmp_path):
+    a = spqr("match", "--seed", "9", "--duration", "8", "--halves", "1", "--out", str(tmp_path / "a.gz"), "--json")
+    b = spqr("match", "--seed", "9", "--duration", "8", "--halves", "1", "--out", str(tmp_path / "b.gz"), "--json")
+    frames_a = read_replay(tmp_path / "a.gz").frames
+    frames_b = read_replay(tmp_path / "b.gz").frames
+    assert a.returncode == b.returncode == 0
+    assert [f["truth"] for f in frames_a] == [f["truth"] for f in frames_b]
+
+
+@pytest.mark.parametrize("args, message", [
+    (("match", "--teams", "nobody", "baseline"), "unknown team 'nobody'"),
+    (("match", "--perception", "sonar"), "--perception 'sonar'"),
+    (("replay", "missing.jsonl.gz"), "missing.jsonl.gz: no such replay"),
+    (("modules", "--team", "nobody"), "unknown team 'nobody'"),
+])
+def test_bad_input_is_one_line_exit_2_no_traceback(tmp_path, args, message):
+    run = spqr(*args, cwd=tmp_path)
+    assert run.returncode == 2
+    assert message in run.stderr and "Traceback" not in run.stderr
+    assert len(run.stderr.strip().splitlines()) == 1
+
+
+def test_bad_team_config_names_the_file_and_key(tmp_path):
+    team = tmp_path / "team.toml"
+    team.write_text('[modules]\nbehavior = "no_such_module"\n')
+    run = spqr("modules", "--team", str(team))
+    assert run.returncode == 2
+    assert "team.toml: [modules] behavior = 'no_such_module': unknown module" in run.stderr
+
+
+def test_modules_graph_prints_dot():
+    run = spqr("modules", "--team", "baseline", "--graph")
+    assert run.returncode == 0 and run.stdout.startswith("digraph")
+    assert '"BallModel" -> "baseline_behavior"' in run.stdout
