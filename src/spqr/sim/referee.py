@@ -2,7 +2,30 @@
 
 Called once per cognition frame after `World.step`. It owns the game clock, the score, ball
 replacement (kick-off, throw-in) and penalties; it moves robots only as human referees do
-(placement before a half, manual kick-off placement in SET, removal and return).
+(placement before a half, manual kick-off placement in SET, removal and return). The robots
+obey the published `GameState`: they walk to kick-off positions in READY, stand in INITIAL,
+SET and FINISHED, and play in PLAYING; the referee does not command them.
+
+The 2005 four-legged rules as we read them (numbers in `Rules`):
+- States: INITIAL, READY (at most `ready_time`, or until every robot stands legally placed),
+  SET (illegal robots are placed by hand at `placement.KICKOFF_SPOTS`), PLAYING, FINISHED.
+  Legal at kick-off: the whole body inside the field and in the own half; the defending team
+  also clear of the centre circle. Ball on the centre spot in READY and SET.
+- Goals score for the team attacking that goal; the conceding team kicks off after READY.
+  The half clock runs only in PLAYING; at half time the teams swap goals, penalties end, the
+  robots are carried to the side line of their new half and the other team kicks off.
+- Ball out: wholly beyond the outer edge of a side line, or of a goal line beside the goal.
+  It comes back at the throw-in point on the side (+y/-y) where it left, in the half of the
+  team that touched it last (towards that team's own goal); untouched, in the half it left.
+- Penalties (judged only in PLAYING; the robot is out `penalty_time`, counted in READY, SET
+  and PLAYING, then returns just inside the side line of its own half away from the ball,
+  `return_from_halfway` from the halfway line, facing into the field):
+  ball holding (ball in the chin region longer than `holding_time`), illegal defender (a
+  third robot's centre in its own penalty area: the field player who came in last), goalkeeper
+  pushing (an opponent pushing the keeper in its own area for `goalkeeper_push_time`), player
+  pushing (pushing an opponent for `player_push_time`, from `World.push`), leaving the field
+  (all four paws beyond one line, the goal's inside included), fallen (still down after
+  `fallen_time`: a robot that cannot get up, i.e. request for pick-up).
 """
 
 from __future__ import annotations
