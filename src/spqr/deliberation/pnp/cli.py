@@ -60,8 +60,12 @@ def check(
     max_states: Annotated[int, typer.Option(help="stop exploring after this many markings")]
     = 2_000_000,
 ) -> None:
-    """Verify a plan: safeness, deadlocks, goal reachability, dead transitions,
-    well-formedness, sensing coverage, resource conflicts. Exit 0 ok, 1 findings, 2 unreadable."""
+    """Verify a plan; each finding with a counterexample firing sequence.
+
+    Checks 1-safeness and boundedness, deadlocks, goal reachability, dead transitions,
+    well-formedness, sensing coverage and resource conflicts. Exit 0 ok, 1 findings,
+    2 unreadable.
+    """
     from .verify import verify
 
     try:
@@ -86,8 +90,10 @@ def show(
     dialect: Annotated[str, typer.Option(help="PNML dialect for .pnml output: jarp or iso")]
     = "jarp",
 ) -> None:
-    """Draw a plan with Graphviz (a .dot file if Graphviz is not installed), or write it
-    as PNML (compiling a .plan text)."""
+    """Draw a plan (Graphviz, else a .dot file), or write it as PNML.
+
+    A .plan text is compiled first; --out plan.pnml gives the editable PNML file.
+    """
     from .dot import render
     from .pnml import dump
 
@@ -122,8 +128,10 @@ def run(
     = None,
     quiet: Annotated[bool, typer.Option(help="only print the outcome")] = False,
 ) -> None:
-    """Execute a plan against scripted condition values and action durations.
-    Exit 0 at the goal, 1 at fail or when the tick limit is reached, 2 on errors."""
+    """Execute a plan against scripted conditions and action durations.
+
+    Exit 0 at the goal, 1 at fail or when the tick limit is reached, 2 on errors.
+    """
     from .executor import Executor, Status
     from .library import PlanLibrary
     from .log import ExecutionLog
@@ -163,8 +171,11 @@ def debug(
     = None,
     tick: Annotated[int | None, typer.Option(help="show only this tick")] = None,
 ) -> None:
-    """Replay a plan run: n/Enter next, p previous, f next firing, g<N> go to tick, q quit.
-    Without a terminal (or with --tick) the frames are printed one after the other."""
+    """Replay a plan run from its execution log.
+
+    Keys: n/Enter next, p previous, f next firing, g<N> go to tick, q quit. Without a
+    terminal (or with --tick) the frames are printed one after the other.
+    """
     import sys
 
     from .debugger import Replay, render
