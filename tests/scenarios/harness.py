@@ -47,10 +47,16 @@ def make_world(robots: list[tuple[TeamColor, int, float, float, float]],
     return world
 
 
-def run(world: World, referee: Referee, controllers: Mapping[int, Controller] | None,
-        seconds: float, until: Stop | None = None) -> list[RefereeEvent]:
-    """Run up to `seconds` of simulated time (robots without a controller stand); returns
-    the referee events of the run. Stops early when `until(world, referee)` holds."""
+def run(world: World, referee: Referee,
+        controllers: Mapping[int, Controller] | Controller | None, seconds: float,
+        until: Stop | None = None) -> list[RefereeEvent]:
+    """Run up to `seconds` of simulated time; returns the referee events of the run.
+
+    `controllers` maps robot indices to controllers (robots without one stand), or is one
+    controller for every robot. Stops early when `until(world, referee)` holds.
+    """
+    if callable(controllers):
+        controllers = dict.fromkeys(range(len(world)), controllers)
     controllers = controllers or {}
     first = len(referee.events)
     stand = MotionRequest()

@@ -150,3 +150,20 @@ def test_a_robot_that_gets_up_by_itself_is_not_penalised():
     world.fall(0)
     assert penalties(run(world, referee, None, 8.0)) == []
     assert world.posture(0) is Posture.STANDING
+
+
+def test_removal_and_return_are_a_kidnapping_that_odometry_does_not_see():
+    world, referee = playing([(RED, 2, 0, 400, 0)], ball=(165, 400))
+    before = world.odometry(0)
+    run(world, referee, None, 34.0)
+    assert of_kind(referee.events, "return")
+    after = world.odometry(0)
+    assert math.dist((before.x, before.y), (after.x, after.y)) < 1.0
+    assert math.dist((world.pose(0).x, world.pose(0).y), (0, 400)) > 1000.0
+
+
+def test_every_robot_obeying_one_controller_is_judged_alike():
+    world, referee = playing([(RED, 3, 500, 1500, math.pi / 2), (BLUE, 3, -500, 1500, math.pi / 2)],
+                             ball=(0, -1000))
+    events = run(world, referee, walk(vx=300), 3.0)
+    assert set(penalties(events)) == {(RED, 3, "leaving_the_field"), (BLUE, 3, "leaving_the_field")}

@@ -78,7 +78,7 @@ class Referee:
         kickoff = TeamColor(self.rules.first_kickoff)
         teams = [TeamInfo(c, 0, c is TeamColor.BLUE, [PlayerInfo() for _ in range(self._roster(c))])
                  for c in COLORS]
-        self.state = GameState(GamePhase.INITIAL, True, self.rules.half_duration, kickoff, teams)
+        self._state = GameState(GamePhase.INITIAL, True, self.rules.half_duration, kickoff, teams)
         self.events: list[RefereeEvent] = []
         self.fouls = FoulWatch(world, self.rules)
         self.box = PenaltyBox(world, self.rules)
@@ -103,8 +103,13 @@ class Referee:
     # --- reading -------------------------------------------------------------------------
 
     @property
+    def state(self) -> GameState:
+        """The current game state (one live object, updated in place every frame)."""
+        return self._state
+
+    @property
     def finished(self) -> bool:
-        return self.state.phase is GamePhase.FINISHED
+        return self._state.phase is GamePhase.FINISHED
 
     @property
     def time(self) -> float:
@@ -113,7 +118,7 @@ class Referee:
 
     def attack_sign(self, i: int) -> int:
         """+1 when robot i's team attacks the goal at +x this half."""
-        return self.state.teams[self._team_of[i]].attack_sign
+        return self._state.teams[self._team_of[i]].attack_sign
 
     def _defends_sign(self) -> np.ndarray:
         """Per robot, the sign of the goal its team defends (-1: the goal at -x)."""
@@ -127,9 +132,9 @@ class Referee:
         Returns the live `GameState` (the same object every frame, updated in place).
         """
         ticks = round(dt / TICK)
-        phase = self.state.phase
+        phase = self._state.phase
         if phase is GamePhase.FINISHED:
-            return self.state
+            return self._state
         if phase is not GamePhase.INITIAL:
             self._count_down_penalties(ticks)
         self._phase_ticks += ticks
@@ -139,7 +144,7 @@ class Referee:
             self._enter({GamePhase.INITIAL: GamePhase.READY, GamePhase.READY: GamePhase.SET,
                          GamePhase.SET: GamePhase.PLAYING}[phase])
         self._publish()
-        return self.state
+        return self._state
 
     def _play(self, events: StepEvents, ticks: int) -> None:
         self._half_ticks += ticks
@@ -159,7 +164,7 @@ class Referee:
     # --- game states ---------------------------------------------------------------------
 
     def _enter(self, phase: GamePhase) -> None:
-        self.state.phase, self._phase_ticks = phase, 0
+        self._state.phase, self._phase_ticks = phase, 0
         self._log(RefereeEventKind.PHASE, None, 0, phase.value)
         if phase is GamePhase.INITIAL:
             self._place_initial()
@@ -175,7 +180,7 @@ class Referee:
         if (phase is not GamePhase.READY or not self.rules.ready_ends_when_placed
                 or self._phase_ticks < self._ready_min):
             return False
-        kicking = self.state.kickoff_team
+        kicking = self._state.kickoff_team
         for i, slot in enumerate(self.world.slots):
             if self.box.is_out(i):
                 continue
@@ -192,7 +197,7 @@ class Referee:
 
     def _place_for_kickoff(self) -> None:
         """Manual placement: robots not in a legal kick-off position go to a legal spot."""
-        kicking = self.state.kickoff_team
+        kicking = self._state.kickoff_team
         on_field = [i for i in range(len(self.world)) if not self.box.is_out(i)]
         legal = {i: legal_for_kickoff(self.world, i, self.attack_sign(i),
                                       self.world.slots[i].team is kicking) for i in on_field}
@@ -207,15 +212,15 @@ class Referee:
             self._log_robot(RefereeEventKind.PLACEMENT, i, _pose_text(pose))
 
     def _goal(self, sign: int) -> None:
-        scorer = next(t for t in self.state.teams if t.attack_sign == sign)
+        scorer = next(t for t in self._state.teams if t.attack_sign == sign)
         scorer.score += 1
         toucher = self.world.last_touch
         by = "" if toucher < 0 else (
             f" by {self.world.slots[toucher].team.value} {self.world.slots[toucher].number}")
         self._log(RefereeEventKind.GOAL, scorer.color, 0,
                   f"{scorer.color.value} scores{by}: "
-                  f"{self.state.teams[0].score}-{self.state.teams[1].score}")
-        self.state.kickoff_team = _other(scorer.color)
+                  f"{self._state.teams[0].score}-{self._state.teams[1].score}")
+        self._state.kickoff_team = _other(scorer.color)
         self._enter(GamePhase.READY)
 
     def _end_half(self) -> None:
@@ -224,15 +229,15 @@ class Referee:
             return
         self._half += 1
         self._half_ticks, self._drop_in_ticks = 0, -1
-        self.state.first_half = False
-        self.state.drop_in_team = None
+        self._state.first_half = False
+        self._state.drop_in_team = None
         for i in self.box.clear():
             self.fouls.forget(i)
-        for team in self.state.teams:
+        for team in self._state.teams:
             team.defends_positive_x = not team.defends_positive_x
         self._defends = self._defends_sign()
         self._half_kickoff = _other(self._half_kickoff)
-        self.state.kickoff_team = self._half_kickoff
+        self._state.kickoff_team = self._half_kickoff
         self._log(RefereeEventKind.HALF_TIME, None, 0, f"half {self._half}: teams swap sides")
         self._enter(GamePhase.INITIAL)
 
@@ -244,7 +249,7 @@ class Referee:
         sign = None if toucher < 0 else self.attack_sign(toucher)
         x, y = throw_in_point(self.field, bx, by, sign)
         self.world.place_ball(x, y)
-        self.state.drop_in_team, self._drop_in_ticks = team, 0
+        self._state.drop_in_team, self._drop_in_ticks = team, 0
         number = 0 if toucher < 0 else self.world.slots[toucher].number
         self._log(RefereeEventKind.BALL_OUT, team, number,
                   f"out at ({bx:.0f}, {by:.0f}), throw-in at ({x:.0f}, {y:.0f})")
@@ -279,7 +284,7 @@ class Referee:
         event = RefereeEvent(round(self.time, 3), kind, team, player, detail)
         self.events.append(event)
         who = "" if team is None else f" {team.value}" + (f" {player}" if player else "")
-        self.state.last_event = f"{kind.value}{who}: {detail}"
+        self._state.last_event = f"{kind.value}{who}: {detail}"
 
 
 def _pose_text(pose: tuple[float, float, float]) -> str:
