@@ -201,3 +201,14 @@ def test_operator_built_plans_are_proved_safe_and_goal_reachable(tree):
     report = verify(net)
     assert report.ok, [str(f) for f in report.findings]
     assert report.complete
+
+
+def test_layout_gives_every_node_its_own_position():
+    tree = seq(action("a"), parallel(action("b"), seq(action("c"), action("d"))),
+               sense("e", {"x": action("f"), "not x": action("g")}))
+    net = build("s", tree)
+    positions = [n.position for n in [*net.places.values(), *net.transitions.values()]]
+    assert None not in positions and len(set(positions)) == len(positions)
+    init = net.places["p1"].position
+    goal = next(p for p in net.places.values() if p.label == "goal").position
+    assert goal[0] > init[0]                 # the plan reads left to right

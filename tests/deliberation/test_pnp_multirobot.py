@@ -120,3 +120,18 @@ def test_a_peer_that_comes_back_catches_up_and_the_plan_completes(data):
     channel.down.clear()
     assert team.run(100) == {r: Status.GOAL for r in ROBOTS}
     assert not team.agents["robot_1"].lost
+
+
+def test_each_robot_can_log_its_replica(data, tmp_path):
+    from spqr.deliberation.pnp import ExecutionLog, read_log
+    from spqr.deliberation.pnp.debugger import Replay
+
+    registries, _ = recording_registries({})
+    logs = {r: ExecutionLog.open(tmp_path / f"{r}.jsonl") for r in ROBOTS}
+    Team(load(data / "multirobot.pnml"), InProcessChannel(), registries, logs=logs).run(100)
+    for log in logs.values():
+        log.close()
+    replay = Replay(read_log(tmp_path / "robot_1.jsonl"))
+    assert replay.path == "multirobot@robot_1" and replay.frames[-1].status == "goal"
+    fired = [t for f in replay.frames for t in f.fired]
+    assert "t4" in fired and "t1" in fired       # its own start and the leader's fork

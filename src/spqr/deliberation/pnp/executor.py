@@ -46,6 +46,7 @@ class Executor:
         self.library, self.clock, self.log = library, clock, log
         self.path = path or self.plan.name
         self.marking = list(self.plan.initial)
+        self._plan_actions = frozenset(a for a in self.plan.place_action if a)
         self.instances: dict[str, Action] = {}
         self.started_at: dict[str, float] = {}
         self.ticks = 0
@@ -210,7 +211,7 @@ class Executor:
             if timeout:
                 return self.clock() - self.started_at.get(head, self.clock()) >= float(timeout[1])
             return inst.condition(cond)
-        if dot and head in self.plan.place_action:
+        if dot and head in self._plan_actions:
             return False            # an action of this plan that never started
         return self.external(atom)
 

@@ -93,6 +93,7 @@ class RobotAgent:
     conditions: Callable[[str], bool] = lambda name: False
     retry: int = 3
     timeout: int = 30
+    log: object = None                   # an ExecutionLog for this robot's replica, if any
     ticks: int = 0
     pending: Counter = field(default_factory=Counter)
     outbox: dict[int, _Outgoing] = field(default_factory=dict)
@@ -104,7 +105,8 @@ class RobotAgent:
     def __post_init__(self) -> None:
         self.heard = {peer: 0 for peer in self.peers}
         self.executor = Executor(self.plan, self.registry, self._condition,
-                                 clock=lambda: float(self.ticks), path=self.plan.name)
+                                 clock=lambda: float(self.ticks), log=self.log,
+                                 path=self.plan.name)
 
     def _condition(self, name: str) -> bool:
         if name.startswith("sync_"):
@@ -173,14 +175,15 @@ class Team:
 
     def __init__(self, net: PetriNet, transport, registries: dict[str, Registry],
                  conditions: Callable[[str, str], bool] = lambda robot, name: False,
-                 retry: int = 3, timeout: int = 30) -> None:
+                 retry: int = 3, timeout: int = 30, logs: dict | None = None) -> None:
         owner = owners(net)
         plans = split(net)
         robots = list(plans)
         self.transport = transport
         self.agents = {r: RobotAgent(r, plans[r], owner, [p for p in robots if p != r],
                                      transport, registries[r],
-                                     lambda name, r=r: conditions(r, name), retry, timeout)
+                                     lambda name, r=r: conditions(r, name), retry, timeout,
+                                     (logs or {}).get(r))
                        for r in robots}
 
     def tick(self) -> dict[str, Status]:
