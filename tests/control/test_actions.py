@@ -42,7 +42,7 @@ def test_keyframes_are_reached_and_unnamed_joints_hold():
 def test_mirrored_motion_swaps_sides_and_pans():
     right = ACTIONS["kick", "side_right"].motion
     left = ACTIONS["kick", "side_left"].motion
-    assert right.frames[1].joints["rf_elevator"] == left.frames[1].joints["lf_elevator"]
+    assert right.frames[2].joints["rf_elevator"] == left.frames[2].joints["lf_elevator"]
     block_r, block_l = ACTIONS["block", "right"].motion, ACTIONS["block", "left"].motion
     assert block_r.frames[0].joints["head_pan"] == -block_l.frames[0].joints["head_pan"]
 

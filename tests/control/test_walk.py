@@ -110,3 +110,11 @@ def test_unknown_key_in_a_gait_table_is_named(tmp_path):
     path.write_text("[gait.fast]\nstep_frequncy = 3.0\n")
     with pytest.raises(GaitConfigError, match="step_frequncy"):
         load_gaits(path)
+
+
+def test_an_overreaching_gait_is_held_inside_the_joint_ranges():
+    wild = GAITS["normal"].replace(stride_gain=3.0, max_forward=900.0, max_turn=5.0)
+    engine = WalkEngine(wild)
+    frames = np.concatenate([engine.trajectory(WalkRequest(900, 0, 0), 1.0),
+                             engine.trajectory(WalkRequest(0, 0, 5.0), 1.0)])
+    assert joint.within_limits(frames)

@@ -16,7 +16,8 @@ import numpy as np
 
 from spqr.control import kinematics
 from spqr.control.gait import GaitParameters
-from spqr.control.joint import FRAME, REST, leg_slice
+from spqr.control.errors import GaitConfigError, UnreachableError
+from spqr.control.joint import FRAME, HIGH, LOW, REST, leg_slice
 from spqr.control.locus import locus
 from spqr.control.robot import LEGS, ROBOT
 
@@ -137,12 +138,43 @@ class WalkEngine:
         """The 20-joint frame for the current state (head, tail, mouth, ears at rest)."""
         frame = REST.copy()
         for leg, paw in self.paw_targets().items():
-            frame[leg_slice(leg)] = kinematics.inverse(leg, ground_to_trunk(self.gait, paw))
+            frame[leg_slice(leg)] = self._leg_angles(leg, paw)
         return frame
+
+    def _leg_angles(self, leg: str, paw: np.ndarray) -> np.ndarray:
+        """IK of one paw; a target outside the joint ranges is pulled towards the neutral
+        point (bisection) until it fits, so no request or gait can command past a limit."""
+        angles = _feasible(leg, ground_to_trunk(self.gait, paw))
+        if angles is not None:
+            return angles
+        neutral = self._neutral[leg]
+        best = _feasible(leg, ground_to_trunk(self.gait, neutral))
+        if best is None:
+            raise GaitConfigError(f"gait {self.gait.name}: neutral stance of leg {leg} is "
+                                  f"outside its joint ranges")
+        lo, hi = 0.0, 1.0
+        for _ in range(10):
+            mid = (lo + hi) / 2
+            trial = _feasible(leg, ground_to_trunk(self.gait, neutral + mid * (paw - neutral)))
+            if trial is None:
+                hi = mid
+            else:
+                lo, best = mid, trial
+        return best
 
     def trajectory(self, request: WalkRequest, seconds: float) -> np.ndarray:
         """(T, 20) joint frames walking `request` for `seconds` from the current state."""
         return np.array([self.step(request) for _ in range(round(seconds / self.dt))])
+
+
+def _feasible(leg: str, paw_trunk: np.ndarray) -> np.ndarray | None:
+    """Joint angles for a trunk-frame paw target, or None if unreachable or out of range."""
+    try:
+        angles = kinematics.inverse(leg, paw_trunk)
+    except UnreachableError:
+        return None
+    sl = leg_slice(leg)
+    return angles if np.all(angles >= LOW[sl]) and np.all(angles <= HIGH[sl]) else None
 
 
 def stance(gait: GaitParameters) -> np.ndarray:
