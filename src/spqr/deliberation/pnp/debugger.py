@@ -1,14 +1,11 @@
 """Replay of an execution log: step forward and back through the ticks of one plan, see the
 marking on the net's places and the guards that decided each step. The stepping (`Replay`)
-is plain logic; `render` turns a frame into rich text for the terminal."""
+is plain logic; `render` turns a frame into rich text for the terminal (the only use of rich
+outside the command line)."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-
-from rich.console import Group
-from rich.table import Table
-from rich.text import Text
 
 from .errors import LogError
 from .net import PetriNet
@@ -97,7 +94,12 @@ class Replay:
         return True
 
 
-def render(replay: Replay) -> Group:
+def render(replay: Replay):
+    """A rich renderable of the current frame (rich is only needed here, for the terminal)."""
+    from rich.console import Group
+    from rich.table import Table
+    from rich.text import Text
+
     f = replay.frame
     title = Text(f"{replay.path}  tick {f.tick}  t={f.time:.2f}s  [{f.status}]  "
                  f"frame {f.index}/{len(replay.frames) - 1}", style="bold")
