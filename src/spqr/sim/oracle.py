@@ -39,7 +39,7 @@ SIDES = {0: PostSide.LEFT, 1: PostSide.RIGHT, -1: PostSide.UNKNOWN}
 POST_PROBE = 100.0  # mm inside a post: goal colour there in the image tells which post it is
 
 Rows = list[list[float]]
-"""The percept table of one frame: one row per object (layout of `oracle_kernel.observe`)."""
+"""The perceived objects of one frame, one row each (layout of `oracle_kernel.observe`)."""
 
 
 class Oracle:
@@ -81,7 +81,8 @@ class Oracle:
         self._goal_colors: list[Color] = [goal.color for goal in goals]
         self._post_goals = [goal.color for goal in goals for _ in goal.posts]
         self._tables: dict[int, np.ndarray] = {}  # reused output buffer per robot count
-        self._fixed_rows = self._starts(0)[-1]  # table rows before the robots' rows
+        self._layout = kernel.table_rows(len(self._beacons), len(self._posts),
+                                         len(self._goal_x), len(self._lines), 0)
 
     def perceive(self, pose: Pose2D | Sequence[float], head: Sequence[float],
                  ball: Sequence[float], robots: np.ndarray, teams: np.ndarray,
@@ -114,31 +115,32 @@ class Oracle:
         n = len(robots)
         table = self._tables.get(n)
         if table is None:
-            table = self._tables[n] = np.zeros((self._fixed_rows + n, kernel.ROW_WIDTH))
-        kernel.observe(*pose, *head, *ball, robots, observer, self._chain, self._lens,
-                       self._beacons, self._posts, self._goal_x, self._lines, self._box,
-                       self._noise, self._misc, u, g, table)
-        return table.tolist()
-
-    def _starts(self, n_robots: int) -> tuple[int, ...]:
-        return kernel.table_rows(len(self._beacons), len(self._posts), len(self._goal_x),
-                                 len(self._lines), n_robots)
+            table = self._tables[n] = np.zeros((self._layout[-1] + n, kernel.ROW_WIDTH))
+        seen = kernel.observe(*pose, *head, *ball, robots, observer, self._chain, self._lens,
+                              self._beacons, self._posts, self._goal_x, self._lines,
+                              self._box, self._noise, self._misc, u, g, table)
+        return table[:seen].tolist()
 
     def _assemble(self, rows: Rows, teams: np.ndarray) -> Percepts:
-        _, b0, p0, g0, l0, r0, end = self._starts(len(rows) - self._fixed_rows)
-        ball = rows[0]
-        landmarks = LandmarkPercept(
-            [BeaconPercept(name, top, bottom, r[1], r[2])
-             for (name, top, bottom), r in zip(self._beacon_ids, rows[b0:p0], strict=True) if r[0]],
-            [GoalPostPercept(color, SIDES[int(r[1])], r[2], r[3])
-             for color, r in zip(self._post_goals, rows[p0:g0], strict=True) if r[0]],
-            [GoalPercept(color, r[1], r[2], r[3], r[4], r[5] > 0.0)
-             for color, r in zip(self._goal_colors, rows[g0:l0], strict=True) if r[0]],
-        )
-        return Percepts(
-            BallPercept(ball[0] > 0.0, *ball[1:]),
-            landmarks,
-            LinePercept([LineSegmentPercept(*r[1:7]) for r in rows[l0:r0] if r[0]]),
-            RobotPercept([SeenRobot(TEAM_CODES[int(teams[k])], *r[1:5])
-                          for k, r in enumerate(rows[r0:end]) if r[0]]),
-        )
+        """Percept records from the perceived rows, each tagged with its object's row."""
+        _, b0, p0, g0, l0, r0, _ = self._layout
+        ball, beacons, posts, goals, lines, robots = BallPercept(), [], [], [], [], []
+        for row in rows:
+            i = int(row[0])
+            if i == 0:
+                ball = BallPercept(True, *row[1:])
+            elif i < p0:
+                name, top, bottom = self._beacon_ids[i - b0]
+                beacons.append(BeaconPercept(name, top, bottom, row[1], row[2]))
+            elif i < g0:
+                posts.append(GoalPostPercept(self._post_goals[i - p0], SIDES[int(row[1])],
+                                             row[2], row[3]))
+            elif i < l0:
+                goals.append(GoalPercept(self._goal_colors[i - g0], row[1], row[2], row[3],
+                                         row[4], row[5] > 0.0))
+            elif i < r0:
+                lines.append(LineSegmentPercept(*row[1:7]))
+            else:
+                robots.append(SeenRobot(TEAM_CODES[int(teams[i - r0])], *row[1:5]))
+        return Percepts(ball, LandmarkPercept(beacons, posts, goals), LinePercept(lines),
+                        RobotPercept(robots))

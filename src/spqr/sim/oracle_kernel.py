@@ -310,14 +310,15 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
             ball_x: float, ball_y: float, ball_z: float, robots: np.ndarray, observer: int,
             chain: np.ndarray, lens: np.ndarray, beacons: np.ndarray, posts: np.ndarray,
             goal_x: np.ndarray, lines: np.ndarray, box: np.ndarray, noise: np.ndarray,
-            misc: np.ndarray, u: np.ndarray, g: np.ndarray, out: np.ndarray) -> None:
-    """Fill the percept table `out` (rows as in `table_rows`, ROW_WIDTH columns) for the robot
-    at global pose (x, y, theta) with head angles (tilt, pan, nod).
+            misc: np.ndarray, u: np.ndarray, g: np.ndarray, out: np.ndarray) -> int:
+    """The objects perceived by the robot at global pose (x, y, theta) with head angles
+    (tilt, pan, nod): their count n, and their rows at the top of `out`.
 
-    Column 0 of every row is 1 when the object is perceived. Ball: seen, distance, bearing,
-    x, y, u, v, radius px; beacon: seen, distance, bearing; post: seen, side (0 left,
-    1 right, -1 unknown), distance, bearing; goal: seen, distance, bearing, left, right,
-    complete; line: seen, x1, y1, x2, y2, theta, rho; robot: seen, distance, bearing, x, y.
+    `out` has a row for every object (rows as in `table_rows`, ROW_WIDTH columns); the first
+    n rows on return are the perceived ones, column 0 their object row. Ball: row, distance,
+    bearing, x, y, u, v, radius px; beacon: row, distance, bearing; post: row, side (0 left,
+    1 right, -1 unknown), distance, bearing; goal: row, distance, bearing, left, right,
+    complete; line: row, x1, y1, x2, y2, theta, rho; robot: row, distance, bearing, x, y.
     """
     pose = np.array((x, y, theta))
     ball = np.array((ball_x, ball_y, ball_z))
@@ -344,3 +345,16 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
            misc, u, g)
     _robots(out[r0:r0 + n], world, pose, robots, lens, trig, observer, box, noise[K_ROBOT],
             misc, u, g, lines.shape[0])
+    return compact(out)
+
+
+@njit(cache=True)
+def compact(out: np.ndarray) -> int:
+    """Move the rows flagged seen (column 0) to the top, in order, tagged with their row."""
+    n = 0
+    for i in range(out.shape[0]):
+        if out[i, 0] != 0.0:
+            out[n, 1:] = out[i, 1:]
+            out[n, 0] = i
+            n += 1
+    return n

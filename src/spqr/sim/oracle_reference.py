@@ -173,7 +173,8 @@ class ReferenceOracle(Oracle):
                 *self._goal_rows(cam, body, post_counts, noise["goal"], u_list, g_list),
                 *self._line_rows(cam, body, noise["line"], u_list, g_list),
                 *self._robot_rows(cam, body, robots, noise["robot"], u_list, g_list)]
-        return [row + [0.0] * (K.ROW_WIDTH - len(row)) for row in rows]
+        return [[float(i), *row[1:], *[0.0] * (K.ROW_WIDTH - len(row))]
+                for i, row in enumerate(rows) if row[0]]
 
     def _ball(self, cam, body, ball, noise, u, g):
         bx, by, bz = ball
