@@ -248,3 +248,30 @@ def test_library_selects_the_first_applicable_plan_for_a_goal(data):
     assert library.select("score", {}).name == "attack"
     with pytest.raises(PlanError, match="no applicable plan for goal 'defend'"):
         library.select("defend")
+
+
+def test_interrupt_then_resume_keeps_the_action_state(data):
+    progress = []
+
+    class Walk(Action):
+        def start(self):
+            self.done = 0
+
+        def step(self):
+            self.done += 1
+            progress.append(self.done)
+            self.finished = self.done >= 4
+
+        def interrupt(self):
+            progress.append("paused")
+
+        def resume(self):
+            progress.append("resumed")
+
+    registry = Registry()
+    registry.action("walk", Walk)
+    hidden = iter([False, False, True, True, False] + [False] * 20)
+    ex = Executor(load(data / "resume.pnml"), registry,
+                  lambda name: next(hidden) if name == "ball_hidden" else False)
+    assert ex.run(30) is Status.GOAL
+    assert progress == [1, 2, 3, "paused", "resumed", 4]   # the count goes on from 3
