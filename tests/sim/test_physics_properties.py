@@ -22,9 +22,13 @@ HALF_LENGTH, RADIUS, BLOCK_HALF = 53.0, 67.2, 190.0
 
 poses = st.tuples(st.floats(-2870, 2870), st.floats(-1870, 1870), st.floats(-math.pi, math.pi))
 # robots crowded around one spot, so that most examples end in contact
-crowds = st.tuples(st.floats(-2500, 2500), st.floats(-1500, 1500)).flatmap(
-    lambda c: st.lists(st.tuples(st.floats(c[0] - 350, c[0] + 350), st.floats(c[1] - 350, c[1] + 350),
-                                 st.floats(-math.pi, math.pi)), min_size=2, max_size=7))
+def _crowd(c):
+    near = st.tuples(st.floats(c[0] - 350, c[0] + 350), st.floats(c[1] - 350, c[1] + 350),
+                     st.floats(-math.pi, math.pi))
+    return st.lists(near, min_size=2, max_size=7)
+
+
+crowds = st.tuples(st.floats(-2500, 2500), st.floats(-1500, 1500)).flatmap(_crowd)
 walks = st.tuples(st.floats(-600, 600), st.floats(-400, 400), st.floats(-4, 4))
 motions = st.one_of(
     walks.map(lambda w: MotionRequest(MotionType.WALK, *w)),
@@ -71,7 +75,8 @@ def min_gap(world):
 
 
 def build(start, seed=0):
-    teams = [(TeamColor.RED if k % 2 == 0 else TeamColor.BLUE, k // 2 + 1) for k in range(len(start))]
+    teams = [(TeamColor.RED if k % 2 == 0 else TeamColor.BLUE, k // 2 + 1)
+             for k in range(len(start))]
     world = World(teams, np.random.default_rng(seed))
     for i, (x, y, th) in enumerate(start):
         world.place_robot(i, x, y, th)

@@ -10,7 +10,14 @@ from spqr.field import FIELD
 from spqr.representations.game import GamePhase, GameState, RefereeEvent, TeamColor
 from spqr.representations.motion import MotionRequest, MotionType
 from spqr.sim.fouls import FoulWatch
-from spqr.sim.placement import ball_out, throw_in_point
+from spqr.sim.placement import (
+    ball_out,
+    in_field,
+    kickoff_spot,
+    legal_for_kickoff,
+    return_spot,
+    throw_in_point,
+)
 from spqr.sim.referee import Referee, Rules
 from spqr.sim.world import TICK, StepEvents, World
 
@@ -119,7 +126,8 @@ def test_the_referee_is_deterministic():
         for k in range(1200):
             n = (k + 1) * 25 // 6 - k * 25 // 6
             for i, speed in enumerate((350.0, 250.0)):
-                world.command(i, MotionRequest(MotionType.WALK, speed, 0.0, 0.4 * (i - 0.5)), n * TICK)
+                request = MotionRequest(MotionType.WALK, speed, 0.0, 0.4 * (i - 0.5))
+                world.command(i, request, n * TICK)
             referee.update(world.step(n), n * TICK)
         return [e.to_dict() for e in referee.events], referee.state.to_dict()
     assert play(4) == play(4)
@@ -130,3 +138,23 @@ def test_a_goal_outside_playing_does_not_count():
     referee = Referee(world, Rules(), phase=GamePhase.READY)
     referee.update(StepEvents(goal=1, ticks=4), 4 * TICK)
     assert [t.score for t in referee.state.teams] == [0, 0]
+
+
+# --- placement spots -----------------------------------------------------------------------
+
+@pytest.mark.parametrize("sign", [1, -1])
+@pytest.mark.parametrize("kicking", [True, False])
+@pytest.mark.parametrize("number", [1, 2, 3, 4])
+def test_every_manual_kickoff_spot_is_legal(sign, kicking, number):
+    world = world_of((RED, number, 0, 0, 0))
+    world.place_robot(0, *kickoff_spot(world, 0, sign, kicking, [], Rules()))
+    assert legal_for_kickoff(world, 0, sign, kicking)
+
+
+@pytest.mark.parametrize("sign", [1, -1])
+def test_a_returned_robot_stands_legally_inside_the_field(sign):
+    world = world_of((BLUE, 3, 0, 0, 0))
+    world.place_ball(800.0, 900.0)
+    world.place_robot(0, *return_spot(world, 0, sign, Rules(), []))
+    assert in_field(world, 0) and legal_for_kickoff(world, 0, sign, False)
+    assert not FoulWatch(world, Rules()).judge(np.array([-float(sign)]), 0, 4)
