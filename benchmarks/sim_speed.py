@@ -2,8 +2,9 @@
 team), and the cost per cognition frame split into physics, referee, oracle and robot code.
 
 Target (issue 2): a 10-minute half of 4 v 4 at >= 100x real time on one core. The baseline
-for the ratio is real time itself (1 simulated second per wall second); the split shows where
-the time goes.
+for the ratio is real time itself (1 simulated second per second); the factor is given by
+process CPU time (one core, robust to other load on a shared machine) and by wall clock. The
+split (wall clock) shows where the time goes.
 """
 
 from __future__ import annotations
@@ -31,7 +32,8 @@ class Timed:
             self.totals[self.label] += time.perf_counter() - start
 
 
-def run(players: int, seconds: float, split: bool) -> tuple[float, dict[str, float], int]:
+def run(players: int, seconds: float, split: bool) -> tuple[float, float, dict[str, float], int]:
+    """(real-time factor by CPU time, by wall time, per-part seconds, frames)."""
     match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, players_per_team=players))
     totals: dict[str, float] = defaultdict(float)
     if split:
@@ -40,10 +42,10 @@ def run(players: int, seconds: float, split: bool) -> tuple[float, dict[str, flo
         match.oracle.perceive = Timed(totals, "oracle", match.oracle.perceive)
         for agent in match.agents:
             agent.think = Timed(totals, "robot code", agent.think)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     result = match.run()
-    wall = time.perf_counter() - start
-    return result.sim_seconds / wall, dict(totals), result.frames
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
+    return result.sim_seconds / cpu, result.sim_seconds / wall, dict(totals), result.frames
 
 
 def main() -> None:
@@ -51,10 +53,12 @@ def main() -> None:
     figures, extra = [], {}
     for robots, players in ((2, 1), (4, 2), (8, 4)):
         seconds = 600.0 if robots == 8 else 120.0
-        factor, _, _ = run(players, seconds, False)
-        figures.append(Figure(f"real-time factor, {robots} robots, {seconds:.0f} s half", factor, "x",
-                              "real time", 1.0, target=">= 100x for 8 robots"))
-    factor, totals, frames = run(4, 120.0, True)
+        by_cpu, by_wall, _, _ = run(players, seconds, False)
+        figures.append(Figure(f"real-time factor (CPU time), {robots} robots, {seconds:.0f} s half",
+                              by_cpu, "x", "real time", 1.0, target=">= 100x for 8 robots"))
+        figures.append(Figure(f"real-time factor (wall clock), {robots} robots", by_wall, "x",
+                              "real time", 1.0))
+    _, _, totals, frames = run(4, 120.0, True)
     per_frame = {k: v / frames * 1e6 for k, v in totals.items()}
     accounted = sum(totals.values())
     extra["split_us_per_frame_8_robots"] = per_frame

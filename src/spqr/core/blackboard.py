@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import TypeVar
 
 from spqr.core.representation import Representation
@@ -34,6 +35,10 @@ class Blackboard:
 
     def set(self, value: Representation) -> None:
         self._items[type(value)] = value
+
+    def update(self, values: Iterable[Representation]) -> None:
+        """Put several representations at once (a frame's sensor inputs)."""
+        self._items.update((type(v), v) for v in values)
 
     def snapshot(self, kinds: list[type[Representation]] | None = None) -> dict[str, dict]:
         """Serialised copies of the chosen representations (all if None), keyed by name."""

@@ -8,6 +8,7 @@ goes to the replay, flushed at once.
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -17,10 +18,9 @@ from typing import Any
 import numpy as np
 
 from spqr.core import ConfigError
-from spqr.experiments.frames import point_to_global, to_global, to_team
 from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
 from spqr.experiments.stats import MatchStats, game_record
-from spqr.field import FIELD, Pose2D
+from spqr.field import FIELD, normalize_angle
 from spqr.replay import ReplayWriter
 from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import (
@@ -146,24 +146,27 @@ class Match:
         on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
         bodies = np.ascontiguousarray(world.robots[on_field][:, [S.X, S.Y, S.TH]])
         teams = world.robots[on_field, S.TEAM].astype(np.int64)
+        row_of = {int(i): row for row, i in enumerate(on_field)}
+        poses = world.robots[:, [S.X, S.Y, S.TH]].tolist()
         odometry = world.odometry_all()
+        frame_info = FrameInfo(self.frame, now)
+        ball = world.ball_position
         views = []
         for i, agent in enumerate(self.agents):
             flip = flips[world.slots[i].team]
-            seen = np.searchsorted(on_field, i)
-            observer = int(seen) if seen < len(on_field) and on_field[seen] == i else -1
-            percepts = (self.oracle.perceive(bodies[observer], world.head_angles(i),
-                                             world.ball_position, bodies, teams,
-                                             self.oracle_rng, observer)
-                        if observer >= 0 else NOTHING_SEEN)  # a penalized robot is off the field
-            team_pose = to_team(world.pose(i), flip)
-            request = agent.think([
-                game, FrameInfo(self.frame, now), odometry[i], world.motion_info(i),
-                GroundTruthPose(team_pose.x, team_pose.y, team_pose.theta),
+            row = row_of.get(i, -1)
+            percepts = (self.oracle.perceive(poses[i], world.head_angles(i), ball, bodies, teams,
+                                             self.oracle_rng, row)
+                        if row >= 0 else NOTHING_SEEN)  # a penalized robot is off the field
+            x, y, theta = poses[i]
+            truth = (GroundTruthPose(-x, -y, normalize_angle(theta + math.pi)) if flip
+                     else GroundTruthPose(x, y, theta))
+            request = agent.think((
+                game, frame_info, odometry[i], world.motion_info(i), truth,
                 percepts.ball, percepts.landmarks, percepts.lines, percepts.robots,
-            ])
+            ))
             world.command(i, request, dt)
-            views.append(self.view(agent, flip, request, observer < 0))
+            views.append(self.view(agent, flip, request, row < 0))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)
@@ -181,15 +184,15 @@ class Match:
         """What the robot believes, in the global frame for viewers."""
         bb = agent.blackboard
         pose, ball = bb.get(RobotPose), bb.get(BallModel)
+        sign = -1.0 if flip else 1.0
         out: dict[str, Any] = {"motion": request.motion.value,
                                "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
                                "penalized": penalized}
         if pose is not None:
-            g = to_global(Pose2D(pose.x, pose.y, pose.theta), flip)
-            out["pose"] = [int(g.x), int(g.y), round(g.theta, 3), int(pose.deviation)]
+            theta = normalize_angle(pose.theta + math.pi) if flip else pose.theta
+            out["pose"] = [int(sign * pose.x), int(sign * pose.y), round(theta, 3), int(pose.deviation)]
         if ball is not None and ball.known:
-            bx, by = point_to_global(ball.x, ball.y, flip)
-            out["ball"] = [int(bx), int(by), round(ball.age, 2)]
+            out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
         return out
 
     def truth(self) -> dict[str, Any]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from importlib import import_module
 from pathlib import Path
 from typing import Any
@@ -64,10 +65,9 @@ class Agent:
         self.blackboard = Blackboard()
         self.blackboard[PlayerIdentity] = identity
 
-    def think(self, inputs: list[Representation]) -> MotionRequest:
+    def think(self, inputs: Iterable[Representation]) -> MotionRequest:
         """Put this frame's sensor inputs on the blackboard, run every module, return the request."""
         bb = self.blackboard
-        for item in inputs:
-            bb.set(item)
+        bb.update(inputs)
         self.manager.run(bb)
         return bb[MotionRequest]
