@@ -101,17 +101,21 @@ def test_ball_miss_rate_grows_with_distance():
 
     near, middle, far = miss_rate(500.0), miss_rate(1500.0), miss_rate(3000.0)
     assert near < middle < far
-    assert near < 0.15 and far > 0.3
+    assert near < 0.15 and far > 0.2
 
 
 def test_partly_visible_ball_is_missed_more_often_than_a_fully_visible_one():
-    # At the left image border half the ball is outside the image.
-    edge = math.atan(math.tan(NOISY.robot.fov_horizontal / 2) * 0.999)
-    border = (1000.0 * math.cos(edge), 1000.0 * math.sin(edge))
-    centre = ball_percept(NOISY, (1000.0, 0.0), seed=1)
-    rate = sum(ball_percept(NOISY, border, seed=s).seen for s in range(400)) / 400
-    full = sum(ball_percept(NOISY, (1000.0, 0.0), seed=s).seen for s in range(400)) / 400
-    assert centre.seen and rate < full - 0.1
+    linear = Oracle(OracleConfig(partial_power=1.0))
+    inside, outside = 0.0, 1000.0  # y of a ball 1 m ahead: bisect the left image border
+    for _ in range(40):
+        middle = (inside + outside) / 2
+        inside, outside = ((middle, outside) if ball_percept(EXACT, (1000.0, middle)).seen
+                           else (inside, middle))
+    border = (1000.0, inside - 5.0)  # centre in the image, its left side not
+    assert ball_percept(EXACT, border).seen
+    rate = sum(ball_percept(linear, border, seed=s).seen for s in range(400)) / 400
+    full = sum(ball_percept(linear, (1000.0, 0.0), seed=s).seen for s in range(400)) / 400
+    assert rate > 0.3 and rate < full - 0.1
 
 
 def test_same_seed_gives_the_same_percepts_and_other_seeds_differ():

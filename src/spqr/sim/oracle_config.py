@@ -41,7 +41,7 @@ class OracleConfig:
     """
 
     ball: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        3500.0, 0.08, 0.02, 0.02, 0.6))
+        3500.0, 0.08, 0.02, 0.02, 0.4))
     beacon: PerceptNoise = field(default_factory=lambda: PerceptNoise(
         6000.0, 0.10, 0.02, 0.02, 0.5))
     goal: PerceptNoise = field(default_factory=lambda: PerceptNoise(
@@ -49,8 +49,8 @@ class OracleConfig:
     line: PerceptNoise = field(default_factory=lambda: PerceptNoise(
         2500.0, 0.05, 0.02, 0.05, 0.6))
     robot: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        2500.0, 0.15, 0.04, 0.10, 0.8))
-    partial_power: float = 1.0
+        2500.0, 0.15, 0.04, 0.05, 0.6))
+    partial_power: float = 0.5  # half an object in view is still found 71 % as often
     ball_false_positive_rate: float = 0.0  # per frame, only when no real ball is seen
     min_line_length: float = 100.0  # shorter visible pieces of line are not reported (mm)
     near_clip: float = 10.0  # nothing closer than this to the lens (mm, along the optical axis)
