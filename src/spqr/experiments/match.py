@@ -51,6 +51,8 @@ class MatchConfig:
     out: Path | None = None
     sim_params: Path | None = None
     players_per_team: int = 4
+    numbers: tuple[tuple[int, ...], tuple[int, ...]] | None = None  # red, blue; else 1..players
+    rules: Path | None = None  # TOML with a [rules] table (durations, penalties)
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -63,6 +65,9 @@ class MatchConfig:
             raise ConfigError("match duration: --duration must be > 0 s and --halves >= 1")
         if not 1 <= self.players_per_team <= 4:
             raise ConfigError("players per team must be 1..4")
+        for numbers in self.numbers or ():
+            if len(set(numbers)) != len(numbers) or not all(1 <= n <= 4 for n in numbers):
+                raise ConfigError(f"player numbers {numbers}: expected distinct numbers 1..4")
         for team in self.teams:
             team_config_path(team)
 
@@ -96,10 +101,12 @@ class Match:
         self.world_rng, self.oracle_rng = (np.random.default_rng(s)
                                            for s in root.integers(2**63, size=2))
         colors = (TeamColor.RED, TeamColor.BLUE)
-        roster = [(c, n) for c in colors for n in range(1, config.players_per_team + 1)]
+        numbers = config.numbers or (tuple(range(1, config.players_per_team + 1)),) * 2
+        roster = [(c, n) for c, team in zip(colors, numbers, strict=True) for n in team]
         self.world = World(roster, self.world_rng, SimParams.load(config.sim_params))
-        self.referee = Referee(self.world, Rules(half_duration=config.half_duration,
-                                                 halves=config.halves))
+        rules = Rules.load(config.rules) if config.rules else Rules()
+        self.referee = Referee(self.world, dataclasses.replace(
+            rules, half_duration=config.half_duration, halves=config.halves))
         self.oracle = Oracle()
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
         self.stats = MatchStats.for_world(self.world)

@@ -146,13 +146,18 @@ def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionR
     if (math.hypot(lx, ly) < params.keeper_clear_distance
             and params.kick_x_min < lx < params.kick_x_max and abs(ly) < 50.0):
         return MotionRequest(MotionType.KICK, kick=KickType.FORWARD, gait="goalkeeper")
-    angle = math.atan2(ball.y - gy, ball.x - gx)
-    angle = max(-1.2, min(1.2, angle))
-    x, y = gx + params.keeper_radius * math.cos(angle), gy + params.keeper_radius * math.sin(angle)
+    x, y = guard_position(ball, params)
     if math.hypot(ball.x - gx, ball.y - gy) < 900.0 and ball.x > pose.x:  # go out and clear
         x, y = approach_point(pose, ball, 0.0, params)
     return walk_to(pose, x, y, heading=math.atan2(ball.y - pose.y, ball.x - pose.x),
                    gait="goalkeeper")
+
+
+def guard_position(ball: BallModel, params: BaselineParams) -> tuple[float, float]:
+    """The goalkeeper's spot: on the line from its goal centre to the ball, on an arc."""
+    gx, gy = OWN_GOAL
+    angle = max(-1.2, min(1.2, math.atan2(ball.y - gy, ball.x - gx)))
+    return gx + params.keeper_radius * math.cos(angle), gy + params.keeper_radius * math.sin(angle)
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:

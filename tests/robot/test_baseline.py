@@ -1,0 +1,88 @@
+"""The baseline team: what it decides in set situations, and what it achieves on the field."""
+
+import math
+
+import pytest
+
+from spqr.experiments.match import Match, MatchConfig
+from spqr.field import FIELD, Pose2D
+from spqr.representations.game import GamePhase
+from spqr.representations.modeling import BallModel
+from spqr.representations.motion import MotionType
+from spqr.robot.baseline.behavior import (
+    KICKOFF_OWN, KICKOFF_THEIRS, BaselineParams, decide, guard_position, legal_target,
+)
+from spqr.robot.baseline.head import look_at
+
+BALL_AHEAD = BallModel(180.0, 0.0, age=0.0)
+
+
+def test_lined_up_behind_a_fresh_ball_it_kicks():
+    request = decide(2, GamePhase.PLAYING, True, Pose2D(0.0, 0.0, 0.0), BALL_AHEAD, 1.0)
+    assert request.motion is MotionType.KICK
+
+
+def test_it_does_not_kick_a_ball_it_has_not_seen_for_long():
+    stale = BallModel(180.0, 0.0, age=3.0)
+    assert decide(2, GamePhase.PLAYING, True, Pose2D(), stale, 1.0).motion is not MotionType.KICK
+
+
+def test_it_does_not_kick_towards_its_own_goal():
+    facing_own_goal = Pose2D(360.0, 0.0, math.pi)
+    request = decide(2, GamePhase.PLAYING, True, facing_own_goal, BALL_AHEAD, 1.0)
+    assert request.motion is MotionType.WALK
+
+
+def test_stands_still_outside_play():
+    for phase in (GamePhase.INITIAL, GamePhase.SET, GamePhase.FINISHED):
+        assert decide(3, phase, False, Pose2D(), BALL_AHEAD, 1.0).motion is MotionType.STAND
+
+
+@pytest.mark.parametrize("positions", [KICKOFF_OWN, KICKOFF_THEIRS])
+def test_kickoff_positions_are_in_the_own_half_and_off_the_centre_circle(positions):
+    for number, (x, y) in positions.items():
+        assert x < 0 and FIELD.inside_field(x, y)
+        if positions is KICKOFF_THEIRS:
+            assert math.hypot(x, y) > FIELD.center_circle_radius
+
+
+def test_field_player_targets_stay_inside_the_lines_and_out_of_the_own_box():
+    box = FIELD.penalty_area(next(c for c, g in FIELD.goals.items() if g.sign < 0))
+    for x in range(-3000, 3001, 250):
+        for y in range(-2000, 2001, 250):
+            tx, ty = legal_target(float(x), float(y), BaselineParams())
+            assert FIELD.inside_field(tx, ty) and not box.contains(tx, ty)
+
+
+def test_goalkeeper_stays_between_ball_and_goal():
+    params = BaselineParams()
+    goal_x = -FIELD.half_length
+    for ball_y in (-1200.0, 0.0, 1200.0):
+        ball = BallModel(0.0, ball_y, age=0.0)
+        x, y = guard_position(ball, params)
+        # on the segment goal centre -> ball: collinear and between them
+        cross = (x - goal_x) * (ball.y - 0.0) - y * (ball.x - goal_x)
+        assert abs(cross) < 1e-6 and goal_x < x < ball.x
+        assert decide(1, GamePhase.PLAYING, False, Pose2D(x, y, 0.0), ball, 1.0).gait == "goalkeeper"
+
+
+def test_head_looks_down_at_near_balls_and_up_at_far_ones():
+    near, far = look_at(200.0, 0.0), look_at(2500.0, 0.0)
+    assert near[0] < far[0] - 0.5 and far[2] >= near[2]
+    assert look_at(500.0, 500.0)[1] > 0.5 > look_at(500.0, -500.0)[1]
+
+
+def test_a_lone_striker_scores_past_a_keeper():
+    """Scenario: baseline player 2 against a baseline goalkeeper, from kick-off."""
+    match = Match(MatchConfig(seed=4, half_duration=90.0, halves=1, numbers=((2,), (1,))))
+    result = match.run()
+    assert result.score["red"] >= 1
+    assert result.stats.kicks[0] >= 1
+
+
+def test_baseline_needs_no_manual_placement_at_kickoff():
+    """After READY the baseline team is at legal kick-off positions by itself."""
+    match = Match(MatchConfig(seed=2, half_duration=5.0, halves=1))
+    result = match.run()
+    placements = [e for e in result.events if e["kind"] == "placement"]
+    assert placements == []
