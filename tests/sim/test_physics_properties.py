@@ -165,3 +165,23 @@ def test_a_seed_fixes_the_whole_run(start, data, seed):
     (ra, ba, oa, pa), (rb, bb, ob, pb) = runs
     assert np.array_equal(ra, rb) and np.array_equal(ba, bb) and oa == ob
     assert np.array_equal(pa, pb)
+
+
+# balls anywhere on the carpet outside the two goals' interiors
+balls = st.tuples(st.floats(-2950, 2950), st.floats(-1950, 1950), st.floats(-math.pi, math.pi),
+                  st.floats(0, 4000)).filter(lambda b: abs(b[0]) < 2700 or abs(b[1]) > 460)
+
+
+@SETTINGS
+@given(st.lists(poses, min_size=0, max_size=6), balls, st.lists(walks, min_size=6, max_size=6))
+def test_a_goal_is_only_scored_through_the_goal_mouth(start, ball, walk):
+    world = build(start)
+    x, y, heading, speed = ball
+    world.place_ball(x, y, speed * math.cos(heading), speed * math.sin(heading))
+    for i in range(len(start)):
+        world.command(i, MotionRequest(MotionType.WALK, *walk[i]), TICK)
+    for _ in range(250):
+        before = world.ball_position
+        if world.step(1).goal:
+            assert abs(before[1]) < world.field.goal_width / 2
+            break
