@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from spqr.field import Field
 from spqr.sim import state as S
@@ -41,26 +42,36 @@ def in_field(world: World, i: int) -> bool:
     return abs(x) + ex <= world.field.half_length and abs(y) + ey <= world.field.half_width
 
 
+def kickoff_legality(world: World, attack_sign: np.ndarray, kicking: np.ndarray) -> np.ndarray:
+    """Per robot: the whole body inside the field and in the own half, and for the defending
+    team clear of the centre circle (capsule axis at least radius + circle radius from it)."""
+    b, f = world.params.body, world.field
+    legal = np.zeros(len(world), np.bool_)
+    _kickoff_legality(world.robots, attack_sign, kicking, b.half_length, b.radius,
+                      f.half_length, f.half_width, f.center_circle_radius, legal)
+    return legal
+
+
+@njit(cache=True)
+def _kickoff_legality(robots: np.ndarray, attack_sign: np.ndarray, kicking: np.ndarray,
+                      half: float, radius: float, field_x: float, field_y: float,
+                      circle: float, legal: np.ndarray) -> None:
+    for i in range(robots.shape[0]):
+        x, y = robots[i, S.X], robots[i, S.Y]
+        c, s = math.cos(robots[i, S.TH]), math.sin(robots[i, S.TH])
+        ex, ey = half * abs(c) + radius, half * abs(s) + radius
+        inside = abs(x) + ex <= field_x and abs(y) + ey <= field_y
+        own_half = attack_sign[i] * x + ex <= 0.0
+        t = min(1.0, max(-1.0, -(x * c + y * s) / half))  # the centre spot onto the axis
+        clear = math.hypot(x + t * half * c, y + t * half * s) >= radius + circle
+        legal[i] = inside and own_half and (kicking[i] or clear)
+
+
 def legal_for_kickoff(world: World, i: int, attack_sign: int, kicking: bool) -> bool:
-    """Inside the field and wholly in the own half; the defending side outside the circle."""
-    x, th = world.robots[i, S.X], world.robots[i, S.TH]
-    ex, _ = body_extent(th, world)
-    if not in_field(world, i) or attack_sign * x + ex > 0.0:
-        return False
-    if kicking:
-        return True
-    clear = world.params.body.radius + world.field.center_circle_radius
-    return _capsule_to_point(world, i, 0.0, 0.0) >= clear
-
-
-def _capsule_to_point(world: World, i: int, px: float, py: float) -> float:
-    """Distance from a point to robot i's capsule axis (mm)."""
-    x, y, th = world.robots[i, S.X], world.robots[i, S.Y], world.robots[i, S.TH]
-    h = world.params.body.half_length
-    ax, ay = math.cos(th) * h, math.sin(th) * h
-    t = ((px - x) * ax + (py - y) * ay) / (h * h)
-    t = min(1.0, max(-1.0, t))
-    return math.hypot(px - x - t * ax, py - y - t * ay)
+    """Robot i alone: see `kickoff_legality`."""
+    n = len(world)
+    legal = kickoff_legality(world, np.full(n, float(attack_sign)), np.full(n, kicking))
+    return bool(legal[i])
 
 
 def to_global(spot: tuple[float, float], attack_sign: int) -> tuple[float, float]:

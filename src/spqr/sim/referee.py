@@ -42,18 +42,18 @@ from spqr.representations.game import (
     TeamColor,
     TeamInfo,
 )
-from spqr.representations.motion import Posture
+from spqr.sim import state as S
 from spqr.sim.fouls import FoulWatch
 from spqr.sim.penalties import PenaltyBox
 from spqr.sim.placement import (
     ball_out,
     initial_spot,
+    kickoff_legality,
     kickoff_spot,
-    legal_for_kickoff,
     throw_in_point,
 )
 from spqr.sim.rules import Rules
-from spqr.sim.world import TICK, StepEvents, World
+from spqr.sim.world import TEAM_CODE, TICK, StepEvents, World
 
 __all__ = ["Referee", "Rules"]
 
@@ -180,14 +180,15 @@ class Referee:
         if (phase is not GamePhase.READY or not self.rules.ready_ends_when_placed
                 or self._phase_ticks < self._ready_min):
             return False
-        kicking = self._state.kickoff_team
-        for i, slot in enumerate(self.world.slots):
-            if self.box.is_out(i):
-                continue
-            if self.world.posture(i) is not Posture.STANDING or not legal_for_kickoff(
-                    self.world, i, self.attack_sign(i), slot.team is kicking):
-                return False
-        return True
+        posture = self.world.robots[:, S.POSTURE]
+        on_field = posture != S.POSTURE_PENALIZED
+        if np.any(on_field & (posture != S.POSTURE_STANDING)):
+            return False
+        return bool(np.all(self._kickoff_legality()[on_field]))
+
+    def _kickoff_legality(self) -> np.ndarray:
+        kicking = self.world.robots[:, S.TEAM] == TEAM_CODE[self._state.kickoff_team]
+        return kickoff_legality(self.world, -self._defends, kicking)
 
     def _place_initial(self) -> None:
         """Before a half the robots are carried to the side line of their own half."""
@@ -199,8 +200,7 @@ class Referee:
         """Manual placement: robots not in a legal kick-off position go to a legal spot."""
         kicking = self._state.kickoff_team
         on_field = [i for i in range(len(self.world)) if not self.box.is_out(i)]
-        legal = {i: legal_for_kickoff(self.world, i, self.attack_sign(i),
-                                      self.world.slots[i].team is kicking) for i in on_field}
+        legal = self._kickoff_legality()
         placed = [i for i in on_field if legal[i]]
         for i in on_field:
             if legal[i]:
