@@ -97,16 +97,8 @@ class _Camera:
         halves += [h for cond, h in ((qx > hl, (hl - ax, -dx)), (qx < -hl, (ax + hl, dx)),
                                      (qy > hw, (hw - ay, -dy)), (qy < -hw, (ay + hw, dy)))
                    if cond]
-        t0, t1 = 0.0, 1.0
-        for f0, df in halves:
-            if abs(df) < 1e-12:
-                if f0 < 0.0:
-                    return None
-            elif df > 0.0:
-                t0 = max(t0, -f0 / df)
-            else:
-                t1 = min(t1, -f0 / df)
-        return (t0, t1) if t0 < t1 else None
+        span = _narrow(halves)
+        return span if span is not None and span[0] < span[1] else None
 
     def unshadowed(self, a: tuple[float, float], b: tuple[float, float], t0: float,
                    t1: float) -> tuple[float, float]:
@@ -329,12 +321,11 @@ class ReferenceOracle(Oracle):
         return rows
 
 
-def _clip(x1, y1, x2, y2, planes, ox, oy, max_range) -> tuple[float, float] | None:
-    """Liang-Barsky clip of a segment to half-planes a x + b y + k >= 0 and a disc."""
-    dx, dy = x2 - x1, y2 - y1
+def _narrow(constraints) -> tuple[float, float] | None:
+    """[0, 1] narrowed to f0 + t df >= 0 for every (f0, df) (Liang-Barsky); None when one
+    constraint excludes every t."""
     t0, t1 = 0.0, 1.0
-    for a, b, k in planes:
-        f0, df = a * x1 + b * y1 + k, a * dx + b * dy
+    for f0, df in constraints:
         if abs(df) < 1e-12:
             if f0 < 0.0:
                 return None
@@ -342,6 +333,16 @@ def _clip(x1, y1, x2, y2, planes, ox, oy, max_range) -> tuple[float, float] | No
             t0 = max(t0, -f0 / df)
         else:
             t1 = min(t1, -f0 / df)
+    return t0, t1
+
+
+def _clip(x1, y1, x2, y2, planes, ox, oy, max_range) -> tuple[float, float] | None:
+    """Clip of a segment to half-planes a x + b y + k >= 0 and a disc."""
+    dx, dy = x2 - x1, y2 - y1
+    span = _narrow((a * x1 + b * y1 + k, a * dx + b * dy) for a, b, k in planes)
+    if span is None:
+        return None
+    t0, t1 = span
     qa = dx * dx + dy * dy
     qb = (x1 - ox) * dx + (y1 - oy) * dy
     qc = (x1 - ox) ** 2 + (y1 - oy) ** 2 - max_range * max_range
