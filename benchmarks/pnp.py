@@ -4,9 +4,14 @@ state-space size. Run: python -m benchmarks pnp.
 Tick: a plan forking into n running actions (3n+2 places: 11, 101, 1001) against a py_trees
 Parallel of n RUNNING leaves, and a sequence of n actions (2n+1 places) against a py_trees
 Sequence with memory; both ticked in steady state in the same run. A patrol loop whose
-instant actions make one transition fire every tick measures the firing path. The PetriNetPlans C++
-executor is not built here: its 2.3-2.6 us per tick on its own small plans (issue 4, measured
-on this machine class) is printed as a published baseline for the small-plan figure.
+instant actions make one transition fire every tick measures the firing path.
+
+C++: with PNP_CPP_SRC pointing at a PetriNetPlans checkout's PNP folder, the original
+executor is compiled here (g++, libxml2; a small hand-written stand-in replaces the
+flex-generated condition scanner, flex not being installed) and ticked on our own
+PetriNetPlans-dialect test plans in the same run; without it the issue's published figure
+(2.3-2.6 us) is shown instead. The PetriNetPlans C++
+executor figures: see below.
 Verification: n independent two-place cycles (2^n reachable markings) with the bit-encoded
 explorer against the same search on tuple-of-counts markings, and the whole `plan check`
 (all analyses) on builder plans forking into n actions (3^n + 2 markings).
@@ -15,19 +20,25 @@ explorer against the same search on tuple-of-counts markings, and the whole `pla
 from __future__ import annotations
 
 import os
+import shutil
+import statistics
+import subprocess
+import tempfile
+from pathlib import Path
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import py_trees  # noqa: E402
 
 from benchmarks.common import Figure, measure, report  # noqa: E402
-from spqr.deliberation.pnp import Action, Executor, Instant, PetriNet, Registry, compile_plan  # noqa: E402
+from spqr.deliberation.pnp import Action, Executor, Instant, PetriNet, Registry, compile_plan, load  # noqa: E402
 from spqr.deliberation.pnp.builder import action, build, goto, label, parallel, seq  # noqa: E402
 from spqr.deliberation.pnp.statespace import _explore_counts, explore  # noqa: E402
 from spqr.deliberation.pnp.verify import verify  # noqa: E402
 
 CPP_TICK_US = 2.45       # PetriNetPlans C++ executor, its own small plans (issue 4: 2.3-2.6 us)
 TICKS = 200
+CPP_TICKS = 20_000
 
 
 class Running(Action):
@@ -108,6 +119,143 @@ def tick_figures() -> list[Figure]:
     return figures
 
 
+CPP_SCANNER = r"""
+// Stand-in for the flex-generated scanner: the tokens of PNP/src/parser/ConditionScanner.yy.
+#include <string>
+#include <cctype>
+#include <pnp/parser/ConditionScanner.h>
+#include <pnp/parser/ConditionParser.hpp>
+#undef yylex
+namespace { std::string text; size_t pos; }
+static bool word_char(char c) {
+  static const std::string extra("-@._#{,}<>\"+^/");
+  return std::isalnum((unsigned char)c) || extra.find(c) != std::string::npos;
+}
+PetriNetPlans::ConditionScanner::ConditionScanner(std::istream* in, std::ostream*)
+  : inputStream(in), lexer(0) {}
+PetriNetPlans::ConditionScanner::~ConditionScanner() { delete inputStream; }
+void PetriNetPlans::ConditionScanner::setString(const std::string& s) { text = s; pos = 0; }
+int PetriNetPlans::ConditionScanner::yylex(yy::parser::semantic_type* v) {
+  while (pos < text.size() && std::isspace((unsigned char)text[pos])) pos++;
+  if (pos >= text.size()) return 0;
+  char c = text[pos];
+  if (c == '(') { pos++; return yy::parser::token::OP_BRACKET; }
+  if (c == ')') { pos++; return yy::parser::token::CL_BRACKET; }
+  if (!std::isalpha((unsigned char)c)) { pos++; return yylex(v); }
+  size_t start = pos++;
+  while (pos < text.size() && word_char(text[pos])) pos++;
+  std::string w = text.substr(start, pos - start);
+  if (w == "and" || w == "AND") return yy::parser::token::AND;
+  if (w == "or" || w == "OR") return yy::parser::token::OR;
+  if (w == "not" || w == "NOT") return yy::parser::token::NOT;
+  v->sval = new std::string(w);
+  return yy::parser::token::ATOMIC_COND;
+}
+"""
+
+CPP_HARNESS = r"""
+// Microseconds per executeStep() of a plan whose actions finish after `steps` steps.
+#include <pnp/pnp_plan.h>
+#include <pnp/pnp_action.h>
+#include <pnp/pnp_instantiators.h>
+#include <pnp/externalconditionchecker.h>
+#include <pnp/basic_plan/xml_plan_instantiator.h>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+using namespace PetriNetPlans;
+static long STEPS = 1;
+struct Act : PnpAction {
+  long n = 0;
+  void start() override { n = 0; }
+  void executeStep() override { n++; }
+  bool finished() override { return n >= STEPS; }
+};
+struct Inst : ExecutableInstantiator {
+  PnpExecutable* createExecutable(const std::string&) override { return new Act(); }
+};
+struct Cond : ExternalConditionChecker {
+  bool evaluateAtomicExternalCondition(const std::string& a) override { return a == "ball_seen"; }
+};
+int main(int argc, char** argv) {
+  STEPS = atol(argv[2]);
+  long ticks = atol(argv[3]);
+  Inst inst; Cond cond;
+  PnpPlan plan(&inst, &cond);
+  XMLPnpPlanInstantiator loader;
+  loader.loadFromPNML(argv[1], &plan);
+  plan.start();
+  for (long i = 0; i < 1000; i++) plan.executeStep();
+  auto t0 = std::chrono::steady_clock::now();
+  for (long i = 0; i < ticks; i++) plan.executeStep();
+  auto t1 = std::chrono::steady_clock::now();
+  printf("%.6f\n", std::chrono::duration<double, std::micro>(t1 - t0).count() / ticks);
+}
+"""
+CPP_SOURCES = ["conditionchecker.cpp", "petrinet.cpp", "pnp_action.cpp", "pnp_executable.cpp",
+               "pnp_executer.cpp", "pnp_instantiators.cpp", "pnp_plan.cpp", "utils.cpp",
+               "basic_plan/xml_plan_instantiator.cpp", "parser/ConditionParser.cpp",
+               "connection_observer.cpp"]
+DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "pnp"
+NEVER = 10 ** 9
+
+
+def build_cpp() -> Path | None:
+    """Compile the PetriNetPlans executor and our harness; None if not possible here."""
+    root = os.environ.get("PNP_CPP_SRC")
+    if not root or not (Path(root) / "src" / "pnp_plan.cpp").exists() or not shutil.which("g++"):
+        return None
+    work = Path(tempfile.mkdtemp(prefix="pnp_cpp_"))
+    (work / "scanner.cpp").write_text(CPP_SCANNER)
+    (work / "harness.cpp").write_text(CPP_HARNESS)
+    src = Path(root) / "src"
+    cmd = ["g++", "-O2", "-std=c++11", "-w", f"-I{root}/include", "-I/usr/include/libxml2",
+           *(str(src / f) for f in CPP_SOURCES), str(work / "scanner.cpp"),
+           str(work / "harness.cpp"), "-lxml2", "-o", str(work / "bench")]
+    if subprocess.run(cmd, capture_output=True).returncode != 0:
+        return None
+    return work / "bench"
+
+
+def cpp_figures() -> tuple[list[Figure], str]:
+    """Our executor and the C++ one ticking the same PNML plans, in this run."""
+    binary = build_cpp()
+    if binary is None:
+        return [], "C++ executor not built (set PNP_CPP_SRC to a PetriNetPlans PNP folder)"
+    figures = []
+    cases = [("patrol_loop", 1, "a firing every tick"), ("patrol_loop", NEVER, "action running"),
+             ("sensing", NEVER, "sensing running"), ("interrupt", NEVER, "interrupt guard"),
+             ("fork_join", NEVER, "fork/join")]
+    for plan, steps, what in cases:
+        path = DATA / f"{plan}.pnml"
+        ex = Executor(load(path), Registry(default=_finishing(steps)), {"ball_seen": True})
+
+        def run(ex=ex) -> None:
+            for _ in range(CPP_TICKS):
+                ex.tick()
+        ours, cpp = [], []
+        for _ in range(5):           # interleaved, each sample ~50 ms: the machine is shared
+            ours.append(measure(run, repeats=1).median / CPP_TICKS * 1e6)
+            cpp.append(float(subprocess.run([str(binary), str(path), str(steps),
+                                             str(10 * CPP_TICKS)], capture_output=True,
+                                            text=True, check=True).stdout))
+        ours, cpp = statistics.median(ours), statistics.median(cpp)
+        figures.append(Figure(f"tick {plan}.pnml ({what})", ours, "us",
+                              "PetriNetPlans C++ executor, same plan", cpp, target="<= 2"))
+    return figures, "C++ executor built from PNP_CPP_SRC and run in this benchmark"
+
+
+def _finishing(steps: int) -> type[Action]:
+    class Finishing(Action):
+        def start(self) -> None:
+            self.n = 0
+
+        def step(self) -> None:
+            self.n += 1
+            self.finished = self.n >= steps
+    return Finishing
+
+
 def toggles(n: int) -> PetriNet:
     net = PetriNet(f"toggles{n}")
     for i in range(n):
@@ -148,9 +296,11 @@ def verify_figures() -> tuple[list[Figure], dict]:
 
 def main() -> None:
     figures = tick_figures()
+    cpp, cpp_note = cpp_figures()
     verify, sizes = verify_figures()
-    report("pnp", figures + verify, seed=0, extra={"state_space": sizes, "ticks_per_sample": TICKS,
-                                                     "py_trees": "2.6.0"})
+    report("pnp", figures + cpp + verify, seed=0,
+           extra={"state_space": sizes, "ticks_per_sample": TICKS, "py_trees": "2.6.0",
+                  "cpp": cpp_note})
 
 
 if __name__ == "__main__":

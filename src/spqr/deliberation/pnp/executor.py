@@ -51,7 +51,7 @@ class Executor:
         self.started_at: dict[str, float] = {}
         self.ticks = 0
         self.status = Status.RUNNING
-        self.last_fired: list[str] | tuple[()] = ()
+        self._fired: list[_Ready] | tuple[()] = ()
         self._events: list[tuple[str, str]] = []
         self._refresh()
         for name in self._active_names:
@@ -62,24 +62,39 @@ class Executor:
     # -- the tick --------------------------------------------------------------------------
     def tick(self) -> Status:
         """Advance the plan by one tick; returns the status after it."""
-        self.last_fired = ()
+        self._fired = ()
         if self.status is not Status.RUNNING:
             return self.status
         self.ticks += 1
         for step in self._steps:
             step()
         cache: dict[str, bool] = {}
-        ready = self._ready_transitions(cache)
-        fired = [t for t in ready if self._fire(t)] if ready else ready
+        ready = self._ready_transitions(cache) if self._checks else ()
+        fired = [t for t in ready if self._fire(t)] if ready else ()
         if fired:
-            self.last_fired = [t.id for t in fired]
-            self._refresh()
-            self._settle()
+            self._advance(fired)
         if self.log is not None:
             self.log.tick(self, fired, cache)
-        if self._events:
             self._events.clear()
         return self.status
+
+    def _advance(self, fired: list[_Ready]) -> None:
+        """After firing: the new views, then goal/fail. The marking after firing depends only
+        on the marking before and what fired, so successor views are memoised too."""
+        self._fired = fired
+        succ = (self._view, fired[0].index) if len(fired) == 1 else (
+            self._view, *[t.index for t in fired])
+        view = self._successor.get(succ) if self._view >= 0 else None
+        if view is None:
+            self._refresh()
+            if succ[0] >= 0 and self._view >= 0:
+                self._successor[succ] = self._view
+        else:
+            self._view = view
+            self._active_names, self._steps, self._enabled, self._checks = self._views[view]
+        plan, m = self.plan, self.marking
+        if (plan.goal and _covers(m, plan.goal)) or (plan.fail and _covers(m, plan.fail)):
+            self._settle()
 
     def run(self, max_ticks: int = 10_000) -> Status:
         while self.status is Status.RUNNING and self.ticks < max_ticks:
@@ -135,11 +150,13 @@ class Executor:
         m, plan = self.marking, self.plan
         if not hasattr(self, "_marked"):
             self._marked, self._memo = {p for p, n in enumerate(m) if n}, {}
+            self._views, self._successor = [], {}
         marked = sorted(self._marked)
         key = tuple([(p, m[p]) for p in marked])
-        memo = self._memo.get(key)
-        if memo is not None:     # markings recur (loops): their views are the same
-            self._active_names, self._steps, self._enabled, self._checks = memo
+        view = self._memo.get(key)
+        if view is not None:     # markings recur (loops): their views are the same
+            self._view = view
+            self._active_names, self._steps, self._enabled, self._checks = self._views[view]
             return
         self._active_names = list(dict.fromkeys(
             plan.place_action[p] for p in marked if plan.place_action[p]))
@@ -149,13 +166,20 @@ class Executor:
                          if all(m[p] >= w for p, w in plan.transitions[t].pre)]
         self._checks = [(t, self.instances.get(t.flag[0]) if t.flag else None)
                         for t in self._enabled]
-        if len(self._memo) < 4096:
-            self._memo[key] = (self._active_names, self._steps, self._enabled, self._checks)
+        self._view = len(self._views)
+        if self._view < 4096:
+            self._memo[key] = self._view
+            self._views.append((self._active_names, self._steps, self._enabled, self._checks))
+        else:
+            self._view = -1          # not memoised: successors are not either
+            self._successor.clear()
 
     def _settle(self) -> None:
-        if self.plan.is_goal(self.marking):
+        """Stop at the goal marking (checked first) or the fail marking."""
+        m, plan = self.marking, self.plan
+        if plan.goal and _covers(m, plan.goal):
             self.status = Status.GOAL
-        elif self.plan.is_fail(self.marking):
+        elif plan.fail and _covers(m, plan.fail):
             self.status = Status.FAIL
         else:
             return
@@ -184,11 +208,12 @@ class Executor:
         return inst
 
     def _call(self, name: str, fn: str) -> None:
-        inst = self._instance(name)
+        inst = self.instances.get(name) or self._instance(name)
         if fn == "start":
             inst.finished = inst.failed = False
             self.started_at[name] = self.clock()
-        self._events.append((name, fn))
+        if self.log is not None:
+            self._events.append((name, fn))
         getattr(inst, fn)()
 
     def _sampler(self, cache: dict[str, bool]) -> Callable[[str], bool]:
@@ -229,6 +254,11 @@ class Executor:
 
     # -- views -------------------------------------------------------------------------------
     @property
+    def last_fired(self) -> list[str]:
+        """Ids of the transitions fired by the last tick, in firing order."""
+        return [t.id for t in self._fired]
+
+    @property
     def active_actions(self) -> list[str]:
         return list(self._active_names)
 
@@ -238,6 +268,13 @@ class Executor:
 
     def take_events(self) -> list[tuple[str, str]]:
         return list(self._events)
+
+
+def _covers(marking: list[int], target: tuple[tuple[int, int], ...]) -> bool:
+    for p, n in target:
+        if marking[p] < n:
+            return False
+    return True
 
 
 class _Ready:
