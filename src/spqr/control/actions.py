@@ -7,7 +7,6 @@ MotionRequest picks its action by name.
 from __future__ import annotations
 
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +14,7 @@ from spqr.control.errors import GaitConfigError
 from spqr.control.gait import CONFIG_DIR
 from spqr.control.keyframe import Keyframe, KeyframeMotion
 from spqr.control.robot import LEGS
+from spqr.core.config import load_toml
 
 ACTIONS_CONFIG = CONFIG_DIR / "motion_actions.toml"
 KINDS = ("kick", "block")
@@ -77,13 +77,7 @@ def _window(table: dict, where: str) -> BallWindow | None:
 
 def load_actions(path: Path = ACTIONS_CONFIG) -> dict[tuple[str, str], Action]:
     """Every kick and block of a motion-actions config, keyed by (kind, name)."""
-    try:
-        with Path(path).open("rb") as f:
-            data = tomllib.load(f)
-    except FileNotFoundError:
-        raise GaitConfigError(f"{path}: no such motion-actions config") from None
-    except tomllib.TOMLDecodeError as err:
-        raise GaitConfigError(f"{path}: not valid TOML: {err}") from None
+    data = load_toml(path)
     actions: dict[tuple[str, str], Action] = {}
     mirrors: list[tuple[str, str, dict]] = []
     for kind in KINDS:

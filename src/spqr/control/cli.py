@@ -56,7 +56,8 @@ def _merge_gait_table(path: Path, toml_table: str, name: str) -> None:
 @app.command()
 @_errors
 def optimize(
-    gait: Annotated[str, typer.Option(help="Starting gait (configs/motion.toml).")] = "normal_handset",
+    gait: Annotated[str, typer.Option(help="Starting gait, configs/motion.toml.")
+                    ] = "normal_handset",
     generations: Annotated[int, typer.Option(min=1)] = 20,
     population: Annotated[int, typer.Option(min=2)] = 10,
     request: Annotated[float, typer.Option(help="Forward request (mm/s) while scoring.")] = 420.0,

@@ -2,18 +2,15 @@
 
 from __future__ import annotations
 
-try:  # the shared base lets `spqr` print any control error on one line, exit 2
-    from spqr.core.errors import SpqrError as _Base
-except ImportError:  # pragma: no cover - core not present yet
-    _Base = Exception
+from spqr.core.errors import ConfigError, SpqrError
 
 
-class ControlError(_Base):
-    """Base of every control error."""
+class ControlError(SpqrError):
+    """Base of every control error (the CLI prints it on one line, exit 2)."""
 
 
-class GaitConfigError(ControlError):
-    """A motion config file is unreadable or names an unknown gait, key or joint."""
+class GaitConfigError(ControlError, ConfigError):
+    """A motion config names an unknown gait, key, joint or action, or has a bad value."""
 
 
 class UnreachableError(ControlError):

@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
 from spqr.control.errors import GaitConfigError
 from spqr.control.robot import ROBOT
+from spqr.core.config import load_toml
 
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "configs"
 MOTION_CONFIG = CONFIG_DIR / "motion.toml"
@@ -88,16 +88,6 @@ TUNABLE: tuple[str, ...] = tuple(
 )
 
 
-def _read(path: Path) -> dict:
-    try:
-        with path.open("rb") as f:
-            return tomllib.load(f)
-    except FileNotFoundError:
-        raise GaitConfigError(f"{path}: no such motion config") from None
-    except tomllib.TOMLDecodeError as err:
-        raise GaitConfigError(f"{path}: not valid TOML: {err}") from None
-
-
 def gait_from_table(name: str, table: dict, where: str) -> GaitParameters:
     """Build a gait from a TOML table; unknown keys and non-numbers are errors naming them."""
     known = {f.name: f for f in dataclasses.fields(GaitParameters)}
@@ -116,7 +106,7 @@ def gait_from_table(name: str, table: dict, where: str) -> GaitParameters:
 
 def load_gaits(path: Path = MOTION_CONFIG) -> dict[str, GaitParameters]:
     """Every `[gait.<name>]` table of a motion config."""
-    tables = _read(Path(path)).get("gait", {})
+    tables = load_toml(path).get("gait", {})
     return {name: gait_from_table(name, t, f"{path}: [gait.{name}]") for name, t in tables.items()}
 
 

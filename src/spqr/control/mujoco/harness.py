@@ -13,7 +13,7 @@ import numpy as np
 
 from spqr.control.gait import GaitParameters
 from spqr.control.joint import FRAME, RateLimiter
-from spqr.control.mujoco.model import Carpet, Servo
+from spqr.control.mujoco.model import CARPET, SERVO, Carpet, Servo
 from spqr.control.mujoco.sim import Sim
 from spqr.control.walk import WalkEngine, WalkRequest, stance
 
@@ -95,7 +95,7 @@ def _robot_frame_speeds(poses: np.ndarray) -> tuple[float, float, float]:
 
 
 def walk_trace(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
-               servo: Servo = Servo(), carpet: Carpet = Carpet()) -> WalkTrace:
+               servo: Servo = SERVO, carpet: Carpet = CARPET) -> WalkTrace:
     """Stand still for SETTLE s, then walk `request` for `seconds` (or until a fall)."""
     sim = Sim(servo, carpet, ball=False)
     pose = stance(gait)
@@ -114,7 +114,7 @@ def walk_trace(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
 
 
 def walk_trial(gait: GaitParameters, request: WalkRequest, seconds: float = 8.0,
-               warmup: float = 2.0, servo: Servo = Servo(), carpet: Carpet = Carpet()
+               warmup: float = 2.0, servo: Servo = SERVO, carpet: Carpet = CARPET
                ) -> WalkMetrics:
     """Walk `request` for `seconds`; measure after `warmup` seconds of walking."""
     trace = walk_trace(gait, request, seconds, servo, carpet)

@@ -43,6 +43,9 @@ class Carpet:
     ball_rolling: float = 0.002
 
 
+SERVO = Servo()
+CARPET = Carpet()
+
 MASS = {  # kg; sums to 1.6
     "trunk": 1.066, "shoulder": 0.005, "upper": 0.05, "lower": 0.035, "neck": 0.03,
     "head": 0.12, "tail": 0.01, "mouth": 0.01, "ear": 0.002,
@@ -143,7 +146,7 @@ def _actuators(servo: Servo) -> str:
     return "\n    ".join(lines)
 
 
-def mjcf(servo: Servo = Servo(), carpet: Carpet = Carpet(), ball: bool = True) -> str:
+def mjcf(servo: Servo = SERVO, carpet: Carpet = CARPET, ball: bool = True) -> str:
     """The MJCF text of the robot on a carpet, optionally with a ball (free body)."""
     ball_xml = f"""
     <body name="ball" pos="1 0 {BALL_RADIUS * MM}">
@@ -190,7 +193,7 @@ def mjcf(servo: Servo = Servo(), carpet: Carpet = Carpet(), ball: bool = True) -
 
 
 @cache
-def build(servo: Servo = Servo(), carpet: Carpet = Carpet(), ball: bool = True
+def build(servo: Servo = SERVO, carpet: Carpet = CARPET, ball: bool = True
           ) -> mujoco.MjModel:
     """Compiled model (cached per parameter set: compiling costs ~10 ms)."""
     return mujoco.MjModel.from_xml_string(mjcf(servo, carpet, ball))

@@ -8,7 +8,7 @@ import mujoco
 import numpy as np
 
 from spqr.control.joint import FRAME, JOINT_NAMES
-from spqr.control.mujoco.model import BALL_RADIUS, MM, Carpet, Servo, build
+from spqr.control.mujoco.model import BALL_RADIUS, CARPET, MM, SERVO, Carpet, Servo, build
 from spqr.control.robot import LEGS
 
 FALLEN_UP_Z = 0.5  # trunk z-axis below this (tilt > 60 deg) counts as a fall
@@ -18,7 +18,7 @@ FALLEN_HEIGHT = 40.0  # mm, trunk centre this low counts as a fall
 class Sim:
     """One ERS-7-like robot (and a ball) in MuJoCo; `frame()` plays one joint frame."""
 
-    def __init__(self, servo: Servo = Servo(), carpet: Carpet = Carpet(), ball: bool = True):
+    def __init__(self, servo: Servo = SERVO, carpet: Carpet = CARPET, ball: bool = True):
         self.model = build(servo, carpet, ball)
         self.data = mujoco.MjData(self.model)
         self.substeps = round(FRAME / self.model.opt.timestep)
