@@ -30,8 +30,9 @@ def test_short_match_prints_json_and_writes_a_complete_replay(tmp_path):
 
 
 def test_same_seed_same_match(tmp_path):
-    a = spqr("match", "--seed", "9", "--duration", "8", "--halves", "1", "--out", str(tmp_path / "a.gz"), "--json")
-    b = spqr("match", "--seed", "9", "--duration", "8", "--halves", "1", "--out", str(tmp_path / "b.gz"), "--json")
+    short = ("match", "--seed", "9", "--duration", "8", "--halves", "1", "--json", "--out")
+    a = spqr(*short, str(tmp_path / "a.gz"))
+    b = spqr(*short, str(tmp_path / "b.gz"))
     frames_a = read_replay(tmp_path / "a.gz").frames
     frames_b = read_replay(tmp_path / "b.gz").frames
     assert a.returncode == b.returncode == 0

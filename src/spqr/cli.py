@@ -73,7 +73,7 @@ def match(
         with Progress(TextColumn("[bold]match[/bold] {task.description}"), BarColumn(),
                       TextColumn("{task.fields[score]}"), TimeElapsedColumn(),
                       console=console, transient=False) as bar:
-            task = bar.add_task("seed %d" % seed, total=total, score="")
+            task = bar.add_task(f"seed {seed}", total=total, score="")
 
             def update(_sim_time: float, state: Any) -> None:
                 played = (0 if state.first_half else duration) + (duration - state.secs_remaining)

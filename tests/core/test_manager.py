@@ -67,7 +67,8 @@ def test_missing_provider_names_the_representation_and_the_module():
 
 
 def test_double_provider_names_both_modules():
-    with pytest.raises(ModuleGraphError, match="Blobs is provided twice.*test_segmenter.*test_other_segmenter"):
+    twice = "Blobs is provided twice.*test_segmenter.*test_other_segmenter"
+    with pytest.raises(ModuleGraphError, match=twice):
         ModuleManager.from_selection({"a": "test_segmenter", "b": "test_other_segmenter"},
                                      external=(Image,))
 

@@ -10,7 +10,12 @@ from spqr.representations.game import GamePhase
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import MotionType
 from spqr.robot.baseline.behavior import (
-    KICKOFF_OWN, KICKOFF_THEIRS, BaselineParams, decide, guard_position, legal_target,
+    KICKOFF_OWN,
+    KICKOFF_THEIRS,
+    BaselineParams,
+    decide,
+    guard_position,
+    legal_target,
 )
 from spqr.robot.baseline.head import look_at
 
@@ -40,7 +45,7 @@ def test_stands_still_outside_play():
 
 @pytest.mark.parametrize("positions", [KICKOFF_OWN, KICKOFF_THEIRS])
 def test_kickoff_positions_are_in_the_own_half_and_off_the_centre_circle(positions):
-    for number, (x, y) in positions.items():
+    for x, y in positions.values():
         assert x < 0 and FIELD.inside_field(x, y)
         if positions is KICKOFF_THEIRS:
             assert math.hypot(x, y) > FIELD.center_circle_radius

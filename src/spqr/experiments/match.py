@@ -24,7 +24,11 @@ from spqr.field import FIELD, normalize_angle
 from spqr.replay import ReplayWriter
 from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import (
-    BallModel, FrameInfo, GroundTruthPose, PlayerIdentity, RobotPose,
+    BallModel,
+    FrameInfo,
+    GroundTruthPose,
+    PlayerIdentity,
+    RobotPose,
 )
 from spqr.representations.motion import MotionRequest
 from spqr.representations.percepts import Percepts

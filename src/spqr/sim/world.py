@@ -14,7 +14,11 @@ import numpy as np
 from spqr.field import FIELD, ROBOT, Field, Pose2D, normalize_angle
 from spqr.representations.game import TeamColor
 from spqr.representations.motion import (
-    MotionInfo, MotionRequest, MotionType, OdometryData, Posture,
+    MotionInfo,
+    MotionRequest,
+    MotionType,
+    OdometryData,
+    Posture,
 )
 from spqr.sim import state as S
 from spqr.sim.errors import SimError
@@ -189,8 +193,9 @@ class World:
         except KeyError:
             raise SimError(f"unknown gait {gait!r} (known: {', '.join(self.params.gaits)})") from None
         r = self.robots[i]
-        r[S.MAX_FWD], r[S.MAX_BWD], r[S.MAX_SIDE] = limits.max_forward, limits.max_backward, limits.max_sideways
-        r[S.MAX_TURN], r[S.ACC], r[S.ACC_TURN] = limits.max_turn, limits.acceleration, limits.turn_acceleration
+        r[S.MAX_FWD], r[S.MAX_BWD] = limits.max_forward, limits.max_backward
+        r[S.MAX_SIDE], r[S.MAX_TURN] = limits.max_sideways, limits.max_turn
+        r[S.ACC], r[S.ACC_TURN] = limits.acceleration, limits.turn_acceleration
         self.slots[i].gait = gait
 
     def _start_static(self, i: int, posture: int, duration: float) -> None:
@@ -203,7 +208,8 @@ class World:
         self._start_static(i, S.POSTURE_KICKING, model.duration)
         r = self.robots[i]
         r[S.K_CONTACT], r[S.K_DONE] = model.contact_time, 0.0
-        r[S.K_XMIN], r[S.K_XMAX], r[S.K_YMIN], r[S.K_YMAX] = model.x_min, model.x_max, model.y_min, model.y_max
+        r[S.K_XMIN], r[S.K_XMAX] = model.x_min, model.x_max
+        r[S.K_YMIN], r[S.K_YMAX] = model.y_min, model.y_max
         r[S.K_SPEED] = max(0.0, self.rng.normal(model.speed, model.speed_std))
         r[S.K_DIR] = self.rng.normal(model.direction, model.direction_std)
 

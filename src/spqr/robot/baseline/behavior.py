@@ -116,7 +116,8 @@ def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float,
     behind_y = ball.y - math.sin(goal_dir) * params.approach_distance
     ahead = (pose.x - ball.x) * math.cos(goal_dir) + (pose.y - ball.y) * math.sin(goal_dir)
     if ahead > -120.0:  # robot level with or in front of the ball: go around it
-        side = 1.0 if (pose.y - ball.y) * math.cos(goal_dir) - (pose.x - ball.x) * math.sin(goal_dir) > 0 else -1.0
+        across = (pose.y - ball.y) * math.cos(goal_dir) - (pose.x - ball.x) * math.sin(goal_dir)
+        side = 1.0 if across > 0 else -1.0
         behind_x -= math.sin(goal_dir) * side * 250.0 + math.cos(goal_dir) * 150.0
         behind_y += math.cos(goal_dir) * side * 250.0 - math.sin(goal_dir) * 150.0
     return behind_x, behind_y

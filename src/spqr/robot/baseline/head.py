@@ -17,7 +17,8 @@ NECK_X = 67.5  # pan axis, mm forward of the body centre (FIELD.md neck tilt joi
 def look_table() -> tuple[tuple[float, ...], tuple[tuple[float, float], ...]]:
     """Ball-centre distances (mm, increasing) whose point the optical axis hits, and the
     (tilt, nod) pairs that do it: the head goes down for near balls, the nod up for far ones."""
-    pairs = [(t, 0.0) for t in np.linspace(-1.3, 0.0, 27)] + [(0.0, n) for n in np.linspace(0.02, 0.4, 20)]
+    pairs = ([(t, 0.0) for t in np.linspace(-1.3, 0.0, 27)]
+             + [(0.0, n) for n in np.linspace(0.02, 0.4, 20)])
     distances, angles = [], []
     for tilt, nod in pairs:
         t = camera_transform(tilt, 0.0, nod)
@@ -27,7 +28,8 @@ def look_table() -> tuple[tuple[float, ...], tuple[tuple[float, float], ...]]:
         distances.append(t[0, 3] + (height - FIELD.ball_radius) / -axis[2] * axis[0])
         angles.append((tilt, nod))
     order = np.argsort(distances)
-    return tuple(np.asarray(distances)[order].tolist()), tuple(map(tuple, np.asarray(angles)[order].tolist()))
+    ordered = np.asarray(angles)[order].tolist()
+    return tuple(np.asarray(distances)[order].tolist()), tuple(map(tuple, ordered))
 
 
 def look_at(lx: float, ly: float) -> tuple[float, float, float]:

@@ -6,7 +6,11 @@ from spqr.core import Blackboard, Module, register
 from spqr.field import Pose2D
 from spqr.representations.game import GameState, Penalty
 from spqr.representations.modeling import (
-    BallModel, FrameInfo, GroundTruthPose, PlayerIdentity, RobotPose,
+    BallModel,
+    FrameInfo,
+    GroundTruthPose,
+    PlayerIdentity,
+    RobotPose,
 )
 from spqr.representations.motion import MotionRequest, MotionType
 from spqr.representations.percepts import BallPercept
