@@ -151,3 +151,37 @@ def test_observer_row_is_optional():
     none = EXACT.perceive(Pose2D(), (0.0, 0.0, 0.0), (700.0, 0.0), np.empty((0, 3)),
                           np.empty(0, dtype=int), np.random.default_rng(0))
     assert none.ball.seen and none.robots.robots == []
+
+
+def _team_scene(seed):
+    rng = np.random.default_rng(seed)
+    robots = np.column_stack([rng.uniform(-2700, 2700, 8), rng.uniform(-1800, 1800, 8),
+                              rng.uniform(-math.pi, math.pi, 8)])
+    heads = np.column_stack([rng.uniform(-0.6, 0.0, 8), rng.uniform(-1.2, 1.2, 8),
+                             np.zeros(8)])
+    return robots, heads, (rng.uniform(-2000, 2000), rng.uniform(-1500, 1500)), np.arange(8) // 4
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_perceive_team_without_noise_equals_perceiving_robot_by_robot(seed):
+    robots, heads, ball, teams = _team_scene(seed)
+    rng = np.random.default_rng(seed)
+    team = EXACT.perceive_team(robots, heads, ball, teams, rng)
+    for k in range(8):
+        assert team[k] == EXACT.perceive(robots[k], heads[k], ball, robots, teams, rng, k)
+
+
+def test_perceive_team_for_one_observer_draws_what_perceive_draws():
+    robots, heads, ball, teams = _team_scene(9)
+    noisy = Oracle()
+    (one,) = noisy.perceive_team(robots, heads[2:3], ball, teams, np.random.default_rng(4), [2])
+    assert one == noisy.perceive(robots[2], heads[2], ball, robots, teams,
+                                 np.random.default_rng(4), 2)
+
+
+def test_perceive_team_is_reproducible_per_seed():
+    robots, heads, ball, teams = _team_scene(11)
+    noisy = Oracle()
+    first = noisy.perceive_team(robots, heads, ball, teams, np.random.default_rng(1))
+    assert first == noisy.perceive_team(robots, heads, ball, teams, np.random.default_rng(1))
+    assert first != noisy.perceive_team(robots, heads, ball, teams, np.random.default_rng(2))

@@ -81,6 +81,7 @@ class Oracle:
         self._goal_colors: list[Color] = [goal.color for goal in goals]
         self._post_goals = [goal.color for goal in goals for _ in goal.posts]
         self._tables: dict[int, np.ndarray] = {}  # reused output buffer per robot count
+        self._team_tables: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._layout = kernel.table_rows(len(self._beacons), len(self._posts),
                                          len(self._goal_x), len(self._lines), 0)
 
@@ -97,17 +98,44 @@ class Oracle:
             x, y, theta = pose.x, pose.y, pose.theta
         else:
             x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
-        bz = float(ball[2]) if len(ball) > 2 else self.field.ball_radius
-        robots = np.asarray(robots, dtype=np.float64)
-        if robots.ndim != 2:
-            robots = robots.reshape(-1, 3)
-        if not robots.flags.c_contiguous:
-            robots = np.ascontiguousarray(robots)
+        robots = _robot_table(robots)
         n_uniform, n_normal = kernel.draw_counts(len(self._lines), len(robots))
         u, g = rng.random(n_uniform), rng.standard_normal(n_normal)
         rows = self._observe((x, y, theta), (float(head[0]), float(head[1]), float(head[2])),
-                             (float(ball[0]), float(ball[1]), bz), robots, int(observer), u, g)
+                             self._ball_centre(ball), robots, int(observer), u, g)
         return self._assemble(rows, teams)
+
+    def perceive_team(self, robots: np.ndarray, heads: np.ndarray, ball: Sequence[float],
+                      teams: np.ndarray, rng: np.random.Generator,
+                      observers: Sequence[int] | None = None) -> list[Percepts]:
+        """This frame's percepts of several robots at once, in one compiled call.
+
+        robots and teams as for `perceive`; observers: the rows that perceive (default all),
+        each from its own pose in `robots`, with heads[m] = (tilt, pan, nod) of observers[m].
+        Reproducible per seed; for one observer it draws exactly what `perceive` draws, for
+        several the draws come in one block (u for all, then g for all).
+        """
+        robots = _robot_table(robots)
+        rows_of = np.arange(len(robots)) if observers is None else np.asarray(observers)
+        rows_of = rows_of.astype(np.int64, copy=False)
+        m = len(rows_of)
+        n_uniform, n_normal = kernel.draw_counts(len(self._lines), len(robots))
+        u, g = rng.random((m, n_uniform)), rng.standard_normal((m, n_normal))
+        key = (m, len(robots))
+        if key not in self._team_tables:
+            self._team_tables[key] = (np.zeros((m, self._layout[-1] + len(robots),
+                                                kernel.ROW_WIDTH)), np.zeros(m, np.int64))
+        table, seen = self._team_tables[key]
+        kernel.observe_team(rows_of, np.asarray(heads, dtype=np.float64).reshape(m, 3),
+                            *self._ball_centre(ball), robots, self._chain, self._lens,
+                            self._beacons, self._posts, self._goal_x, self._lines, self._box,
+                            self._noise, self._misc, u, g, table, seen)
+        return [self._assemble(table[i, :n].tolist(), teams)
+                for i, n in enumerate(seen.tolist())]
+
+    def _ball_centre(self, ball: Sequence[float]) -> tuple[float, float, float]:
+        z = float(ball[2]) if len(ball) > 2 else self.field.ball_radius
+        return float(ball[0]), float(ball[1]), z
 
     def _observe(self, pose: tuple[float, float, float], head: tuple[float, float, float],
                  ball: tuple[float, float, float], robots: np.ndarray, observer: int,
@@ -144,3 +172,11 @@ class Oracle:
                 robots.append(SeenRobot(TEAM_CODES[int(teams[i - r0])], *row[1:5]))
         return Percepts(ball, LandmarkPercept(beacons, posts, goals), LinePercept(lines),
                         RobotPercept(robots))
+
+
+def _robot_table(robots: np.ndarray) -> np.ndarray:
+    """The robots as a C-contiguous float64 (N, >=3) table (no copy when it already is)."""
+    table = np.asarray(robots, dtype=np.float64)
+    if table.ndim != 2:
+        table = table.reshape(-1, 3)
+    return table if table.flags.c_contiguous else np.ascontiguousarray(table)

@@ -349,6 +349,21 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
 
 
 @njit(cache=True)
+def observe_team(observers: np.ndarray, heads: np.ndarray, ball_x: float, ball_y: float,
+                 ball_z: float, robots: np.ndarray, chain: np.ndarray, lens: np.ndarray,
+                 beacons: np.ndarray, posts: np.ndarray, goal_x: np.ndarray,
+                 lines: np.ndarray, box: np.ndarray, noise: np.ndarray, misc: np.ndarray,
+                 u: np.ndarray, g: np.ndarray, out: np.ndarray, seen: np.ndarray) -> None:
+    """`observe` for each robot row observers[m] with heads[m] (tilt, pan, nod), draws u[m]
+    and g[m], into out[m]; seen[m] receives its count of perceived rows."""
+    for m in range(observers.shape[0]):
+        k = observers[m]
+        seen[m] = observe(robots[k, 0], robots[k, 1], robots[k, 2], heads[m, 0], heads[m, 1],
+                          heads[m, 2], ball_x, ball_y, ball_z, robots, k, chain, lens,
+                          beacons, posts, goal_x, lines, box, noise, misc, u[m], g[m], out[m])
+
+
+@njit(cache=True)
 def compact(out: np.ndarray) -> int:
     """Move the rows flagged seen (column 0) to the top, in order, tagged with their row."""
     n = 0
