@@ -6,8 +6,9 @@ from pathlib import Path
 
 import numpy as np
 
+from spqr.control import kinematics
 from spqr.control.gait import GaitParameters
-from spqr.control.joint import FRAME, RateLimiter
+from spqr.control.joint import FRAME, RateLimiter, leg_slice
 from spqr.control.robot import LEGS
 from spqr.control.walk import WalkEngine, WalkRequest, stance
 
@@ -55,27 +56,41 @@ def render_strip(gait: GaitParameters, speed: float, frames: int, path: Path,
     return path
 
 
+def trunk_to_ground(gait: GaitParameters, points: np.ndarray) -> np.ndarray:
+    """Inverse of `walk.ground_to_trunk`: trunk-frame points → robot frame (mm)."""
+    p = gait.body_pitch
+    c, s = np.cos(p), np.sin(p)
+    rot = np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    return np.asarray(points) @ rot.T + np.array([0.0, 0.0, gait.body_height])
+
+
 def foot_plot(gait: GaitParameters, speed: float, path: Path) -> Path:
-    """Side view (x-z) and top view (x-y) of each paw's commanded path over two cycles."""
+    """Side view (x-z) and top view (x-y) of each paw over two cycles: the locus the walk
+    engine asks for (dashed) and what the servos execute after their speed limits (solid)."""
     engine = WalkEngine(gait)
+    limiter = RateLimiter(stance(gait))
     request = WalkRequest(speed, 0.0, 0.0)
     for _ in range(round(1.5 / FRAME)):
-        engine.step(request)
-    track = {leg: [] for leg in LEGS}
+        limiter(engine.step(request))
+    asked = {leg: [] for leg in LEGS}
+    done = {leg: [] for leg in LEGS}
     for _ in range(round(2.0 / gait.step_frequency / FRAME)):
-        engine.step(request)
+        executed = limiter(engine.step(request))
         for leg, paw in engine.paw_targets().items():
-            track[leg].append(paw)
+            asked[leg].append(paw)
+            done[leg].append(trunk_to_ground(gait, kinematics.forward(leg, executed[leg_slice(leg)])))
     plt = _pyplot()
     fig, (side, top) = plt.subplots(1, 2, figsize=(10, 3.8))
-    for leg, points in track.items():
-        p = np.array(points)
-        side.plot(p[:, 0], p[:, 2], label=leg)
-        top.plot(p[:, 0], p[:, 1], label=leg)
+    for i, leg in enumerate(LEGS):
+        color = f"C{i}"
+        a, d = np.array(asked[leg]), np.array(done[leg])
+        side.plot(a[:, 0], a[:, 2], ls="--", color=color, alpha=0.6)
+        side.plot(d[:, 0], d[:, 2], color=color, label=leg)
+        top.plot(a[:, 0], a[:, 1], ls="--", color=color, alpha=0.6)
+        top.plot(d[:, 0], d[:, 1], color=color, label=leg)
     side.set(xlabel="x (mm, robot frame)", ylabel="paw height (mm)",
-             title=f"{gait.name}: paw paths at {speed:.0f} mm/s (side)")
+             title=f"{gait.name} at {speed:.0f} mm/s: asked (dashed), executed (solid)")
     top.set(xlabel="x (mm)", ylabel="y (mm)", title="top view")
-    top.set_aspect("equal")
     side.legend(fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
