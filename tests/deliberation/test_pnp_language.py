@@ -61,7 +61,7 @@ def test_striker_runs_to_goal_when_the_ball_is_seen(data):
 
 
 @pytest.mark.parametrize("text,match", [
-    ("a; < q ? b", r"line 1: expected ':'"),
+    ("a; < q ? b", r"line 1: expected ':' \(next branch\) or '>'"),
     ("a\nwhile q { b", r"line 2: expected '}'"),
     ("parallel { a }", r"parallel needs two branches"),
     ("a; b|x", r"expected seconds after '\|'"),

@@ -7,7 +7,7 @@ from spqr.deliberation.pnp import Executor, Instant, Registry, compile_plan, loa
 from spqr.deliberation.pnp.verify import verify
 
 CORRECT = ["sequence", "sensing", "fork_join", "interrupt", "failing", "attack", "approach_ball",
-           "multirobot", "iso_sequence"]
+           "multirobot", "iso_sequence", "resume"]
 
 
 @pytest.mark.parametrize("name", CORRECT)

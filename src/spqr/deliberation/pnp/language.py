@@ -149,7 +149,10 @@ class _Parser:
             out.append((cond, self.items((":", ">"))))
             if self.s.accept(">"):
                 break
-            self.s.expect(":")
+            if not self.s.accept(":"):
+                found = self.s.peek() or "end of plan"
+                raise self.s.error(f"expected ':' (next branch) or '>' (end of the "
+                                   f"conditional), found {found!r}")
         self.s.newline_is_separator.pop()
         return tuple(out)
 
