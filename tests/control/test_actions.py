@@ -83,3 +83,19 @@ def test_bad_keyframe_part_is_named(tmp_path):
 def test_zero_duration_keyframe_is_refused():
     with pytest.raises(ControlError):
         Keyframe(0.0, {"lf_knee": math.radians(10)})
+
+
+def test_motion_request_walks_kicks_and_reports_posture():
+    from spqr.control.motion import execute
+    from spqr.representations.motion import KickType, MotionRequest, MotionType, Posture
+
+    motion = MotionEngine()
+    walk = MotionRequest(motion=MotionType.WALK, vx=200.0, head_pan=0.3)
+    for _ in range(125):
+        _, info, odometry = execute(motion, walk)
+    assert info.posture is Posture.WALKING and odometry.x > 100.0
+    _, info, _ = execute(motion, MotionRequest(motion=MotionType.KICK, kick=KickType.SHORT))
+    assert info.posture is Posture.KICKING and info.busy
+    while info.busy:
+        joints, info, _ = execute(motion, walk)
+    assert within_limits(joints)

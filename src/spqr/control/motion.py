@@ -18,6 +18,13 @@ from spqr.control.gait import GaitParameters, load_gaits
 from spqr.control.head import HeadController
 from spqr.control.joint import FRAME, HEAD, RateLimiter
 from spqr.control.walk import WalkEngine, WalkRequest, stance
+from spqr.representations.motion import (
+    MotionInfo,
+    MotionRequest,
+    MotionType,
+    OdometryData,
+    Posture,
+)
 
 
 @dataclass(slots=True)
@@ -49,6 +56,11 @@ class MotionEngine:
         """True while a kick or block is playing (it cannot be interrupted)."""
         return self._action is not None
 
+    @property
+    def playing(self) -> str | None:
+        """Kind ('kick' or 'block') of the action playing, or None."""
+        return self._action[0].kind if self._action is not None else None
+
     def start_action(self, kind: str, name: str) -> None:
         """Start a kick or block from the current posture (ignored while one is playing)."""
         if self.busy:
@@ -79,3 +91,26 @@ class MotionEngine:
             target = self.walk.step(request or WalkRequest(), walking=request is not None)
             target[HEAD] = head
         return self.limiter(target)
+
+
+def execute(engine: MotionEngine, request: MotionRequest) -> tuple[np.ndarray, MotionInfo,
+                                                                    OdometryData]:
+    """One motion frame for the stack's `MotionRequest`: joints, what runs, odometry.
+
+    A kick or block starts when requested and plays to its end (requests meanwhile are
+    ignored), the head follows the request's angles, walking uses the request's gait.
+    """
+    if request.motion in (MotionType.KICK, MotionType.BLOCK) and not engine.busy:
+        kind = "kick" if request.motion is MotionType.KICK else "block"
+        engine.start_action(kind, (request.kick if kind == "kick" else request.block).value)
+    engine.head.set_angles(request.head_tilt, request.head_pan, request.head_nod)
+    playing = engine.playing
+    walk = WalkRequest(request.vx, request.vy, request.omega)
+    joints = engine.step(walk if request.motion is MotionType.WALK else None, request.gait)
+    posture = Posture.STANDING
+    if playing is not None:
+        posture = Posture.KICKING if playing == "kick" else Posture.BLOCKING
+    elif request.motion is MotionType.WALK:
+        posture = Posture.WALKING
+    o = engine.walk.odometry
+    return joints, MotionInfo(posture=posture, busy=engine.busy), OdometryData(o.x, o.y, o.theta)
