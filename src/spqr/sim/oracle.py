@@ -46,7 +46,9 @@ class Oracle:
     """Percepts from the truth for any robot on the field; cheap to build, one per match.
 
     `perceive` takes the observer's true global pose and head angles, the ball and every
-    robot (rows x, y, theta, ... in the global frame) and returns this frame's `Percepts`.
+    robot (rows x, y, theta, ... in the global frame) and returns this frame's `Percepts`;
+    `perceive_team` does the same for several robots in one call. An oracle reuses its
+    output buffers: one oracle per thread.
     """
 
     def __init__(self, config: OracleConfig | None = None, field: Field = FIELD,
@@ -126,7 +128,8 @@ class Oracle:
             self._team_tables[key] = (np.zeros((m, self._layout[-1] + len(robots),
                                                 kernel.ROW_WIDTH)), np.zeros(m, np.int64))
         table, seen = self._team_tables[key]
-        kernel.observe_team(rows_of, np.asarray(heads, dtype=np.float64).reshape(m, 3),
+        heads = np.ascontiguousarray(np.asarray(heads, dtype=np.float64).reshape(m, 3))
+        kernel.observe_team(rows_of, heads,
                             *self._ball_centre(ball), robots, self._chain, self._lens,
                             self._beacons, self._posts, self._goal_x, self._lines, self._box,
                             self._noise, self._misc, u, g, table, seen)
