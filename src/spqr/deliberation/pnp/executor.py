@@ -70,7 +70,7 @@ class Executor:
             step()
         cache: dict[str, bool] = {}
         ready = self._ready_transitions(cache) if self._checks else ()
-        fired = [t for t in ready if self._fire(t)] if ready else ()
+        fired = self._fire_all(ready) if ready else ()
         if fired:
             self._advance(fired)
         if self.log is not None:
@@ -128,22 +128,26 @@ class Executor:
                     ready.append(t)
         return ready
 
-    def _fire(self, t: _Ready) -> bool:
-        m = self.marking
-        for p, w in t.pre:
-            if m[p] < w:
-                return False
-        marked = self._marked
-        for p, w in t.pre:
-            m[p] -= w
-            if not m[p]:
-                marked.discard(p)
-        for p, w in t.post:
-            m[p] += w
-            marked.add(p)
-        for name, fn in t.calls:
-            self._call(name, fn)
-        return True
+    def _fire_all(self, ready: list[_Ready]) -> list[_Ready]:
+        """Fire in priority order, skipping those an earlier firing disabled; returns the
+        fired ones. (One loop for all of them: this is the executor's hot path.)"""
+        m, marked, fired = self.marking, self._marked, []
+        for t in ready:
+            for p, w in t.pre:
+                if m[p] < w:
+                    break
+            else:
+                for p, w in t.pre:
+                    m[p] -= w
+                    if not m[p]:
+                        marked.discard(p)
+                for p, w in t.post:
+                    m[p] += w
+                    marked.add(p)
+                for name, fn in t.calls:
+                    self._call(name, fn)
+                fired.append(t)
+        return fired
 
     def _refresh(self) -> None:
         """Recompute the running actions and the structurally enabled transitions."""
