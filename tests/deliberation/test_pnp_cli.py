@@ -84,3 +84,12 @@ def test_show_compiles_a_plan_text_to_pnml_that_checks_clean(data, tmp_path):
 def test_debug_of_a_missing_log_is_a_one_line_error(tmp_path):
     result = runner.invoke(app, ["debug", str(tmp_path / "none.jsonl")])
     assert result.exit_code == 2 and "cannot read" in result.output
+
+
+def test_every_command_reports_a_bad_plan_in_one_line(data, tmp_path):
+    bad = str(data / "bad" / "place_to_place.pnml")
+    for args in (["check", bad], ["show", bad, "--out", str(tmp_path / "x.dot")],
+                 ["run", bad], ["debug", str(data / "sequence.pnml")]):
+        result = runner.invoke(app, args)
+        assert result.exit_code == 2, (args, result.output)
+        assert result.output.startswith("error: ") and result.output.count("\n") == 1

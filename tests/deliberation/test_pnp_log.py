@@ -67,3 +67,13 @@ def test_a_file_that_is_not_a_log_is_rejected_with_its_line(tmp_path):
     bad.write_text('{"type":"header","format":"spqr-pnp-log","version":1}\nnot json\n')
     with pytest.raises(LogError, match="line 2: not JSON"):
         read_log(bad)
+
+
+def test_record_fields_are_exactly_the_documented_ones(data, tmp_path):
+    """The format is stable: a change here is a change of docs/pnp.md and of the version."""
+    _, records = run_logged(data, tmp_path, "sequence")
+    header, tick = records[0], records[1]
+    assert set(header) == {"type", "format", "version", "plan", "name", "time", "places",
+                           "transitions", "marking"}
+    assert set(tick) == {"type", "plan", "tick", "time", "marking", "fired", "events", "guards",
+                         "status"}
