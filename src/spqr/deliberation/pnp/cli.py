@@ -75,8 +75,9 @@ def check(
         report = verify(net, uses, max_states=max_states)
     except PNPError as err:
         raise _fail(str(err)) from None
+    labels = {t.id: t.label for t in net.transitions.values()}
     for finding in report.findings:
-        console.print(str(finding), markup=False)
+        console.print(finding.describe(labels), markup=False)
     verdict = "ok" if report.ok else f"{len(report.findings)} finding(s)"
     console.print(f"{net.name}: {report.markings} reachable markings, {verdict}", markup=False)
     raise typer.Exit(0 if report.ok else 1)

@@ -30,8 +30,19 @@ class Finding:
     marking: Mapping[str, int] | None = None
 
     def __str__(self) -> str:
+        return self.describe()
+
+    def describe(self, labels: Mapping[str, str] | None = None) -> str:
+        """Kind, element, message, then the firing sequence (with transition labels when
+        given) and the marking it leads to."""
+        labels = labels or {}
+
+        def step(tid: str) -> str:
+            label = labels.get(tid, "").strip()
+            return f"{tid} {label!r}" if label else tid
+
         where = f" [{self.element}]" if self.element else ""
-        trace = " ".join(self.trace) if self.trace else "(initial marking)"
+        trace = " -> ".join(map(step, self.trace)) if self.trace else "(initial marking)"
         text = f"{self.kind}{where}: {self.message}\n    firing sequence: {trace}"
         if self.marking is not None:
             text += f"\n    marking: {dict(self.marking)}"
