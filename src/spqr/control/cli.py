@@ -18,7 +18,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn  # 
 from rich.table import Table  # noqa: E402
 
 from spqr.control.errors import ControlError  # noqa: E402
-from spqr.control.gait import CONFIG_DIR, load_gait, load_gaits  # noqa: E402
+from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gait, load_gaits  # noqa: E402
 
 app = typer.Typer(help="ERS-7 gaits in MuJoCo: optimise, validate, calibrate, show.",
                   no_args_is_help=True, pretty_exceptions_enable=False)
@@ -182,6 +182,21 @@ def calibrate(
                   f"{calibration.MEASURED_CONFIG}")
 
 
+def _show_action(name: str, gait: GaitParameters, frames: int, out: Path | None) -> None:
+    from spqr.control import show as render
+    from spqr.control.actions import load_actions
+
+    kind, _, action_name = name.partition(".")
+    actions = load_actions()
+    if (kind, action_name) not in actions:
+        known = ", ".join(f"{k}.{n}" for k, n in sorted(actions))
+        raise ControlError(f"no action {name!r} (known: {known})")
+    act = actions[kind, action_name]
+    path = out or IMG_DIR / f"gait_{kind}_{action_name}.png"
+    render.render_action(act, gait, frames, path, act.window.centre if act.window else None)
+    console.print(f"render strip written to {path}")
+
+
 @app.command()
 @_errors
 def show(
@@ -190,11 +205,16 @@ def show(
     frames: Annotated[int, typer.Option(min=2, max=12)] = 6,
     out: Annotated[Path | None, typer.Option(help="PNG to write.")] = None,
     plot: Annotated[bool, typer.Option(help="Foot-trajectory plot instead of a render.")] = False,
+    action: Annotated[str | None, typer.Option(
+        help="Render a kick or block instead of the walk, e.g. block.center.")] = None,
 ) -> None:
     """An image strip of the walk from MuJoCo's offscreen renderer (or a foot plot)."""
     from spqr.control import show as render
 
     g = load_gait(gait)
+    if action is not None:
+        _show_action(action, g, frames, out)
+        return
     if not plot:
         path = out or IMG_DIR / f"gait_{gait}.png"
         try:

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from spqr.control import kinematics
+from spqr.control.actions import Action
 from spqr.control.gait import GaitParameters
 from spqr.control.joint import FRAME, RateLimiter, leg_slice
 from spqr.control.robot import LEGS
@@ -22,22 +23,34 @@ def _pyplot():
     return plt
 
 
+def _renderer(sim, azimuth: float):
+    import mujoco
+
+    renderer = mujoco.Renderer(sim.model, HEIGHT, WIDTH)
+    camera = mujoco.MjvCamera()
+    camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
+    camera.trackbodyid = sim._trunk
+    camera.distance, camera.azimuth, camera.elevation = 0.55, azimuth, -12.0
+    return renderer, camera
+
+
+def _save_strip(images: list[np.ndarray], path: Path) -> Path:
+    plt = _pyplot()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    plt.imsave(path, np.concatenate(images, axis=1))
+    return path
+
+
 def render_strip(gait: GaitParameters, speed: float, frames: int, path: Path,
                  settle: float = 2.0) -> Path:
     """`frames` side-view snapshots over one step cycle, after `settle` s of walking."""
-    import mujoco
-
     from spqr.control.mujoco.sim import Sim
 
     sim = Sim(ball=False)
     pose = stance(gait)
     sim.reset(pose, gait.body_pitch)
     engine, limiter = WalkEngine(gait), RateLimiter(pose)
-    renderer = mujoco.Renderer(sim.model, HEIGHT, WIDTH)
-    camera = mujoco.MjvCamera()
-    camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    camera.trackbodyid = sim._trunk
-    camera.distance, camera.azimuth, camera.elevation = 0.55, 90.0, -12.0
+    renderer, camera = _renderer(sim, 90.0)
     request = WalkRequest(speed, 0.0, 0.0)
     for _ in range(round(settle / FRAME)):
         sim.frame(limiter(engine.step(request)))
@@ -49,11 +62,29 @@ def render_strip(gait: GaitParameters, speed: float, frames: int, path: Path,
         renderer.update_scene(sim.data, camera)
         images.append(renderer.render().copy())
     renderer.close()
-    strip = np.concatenate(images, axis=1)
-    plt = _pyplot()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    plt.imsave(path, strip)
-    return path
+    return _save_strip(images, path)
+
+
+def render_action(action: Action, gait: GaitParameters, frames: int, path: Path,
+                  ball: tuple[float, float] | None = None) -> Path:
+    """`frames` front-view snapshots spread over a kick or block played from `gait`."""
+    from spqr.control.mujoco.sim import Sim
+
+    sim = Sim(ball=True)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch, ball_at=ball)
+    sim.hold(pose, 0.3)
+    renderer, camera = _renderer(sim, 180.0 if action.kind == "block" else 120.0)
+    trajectory = action.motion.trajectory(pose)
+    shots = set(np.linspace(0, len(trajectory) - 1, frames).round().astype(int))
+    images = []
+    for i, frame in enumerate(trajectory):
+        sim.frame(frame)
+        if i in shots:
+            renderer.update_scene(sim.data, camera)
+            images.append(renderer.render().copy())
+    renderer.close()
+    return _save_strip(images, path)
 
 
 def trunk_to_ground(gait: GaitParameters, points: np.ndarray) -> np.ndarray:
