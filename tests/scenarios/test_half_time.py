@@ -70,6 +70,8 @@ def test_penalties_end_at_half_time():
     run(world, referee, None, 2.5, until=phase_is(GamePhase.PLAYING))
     run(world, referee, {1: walk(vx=-300)}, 3.0)  # red 2 faces -y: walks over the side line
     assert referee.state.team(RED).player(2).penalty is Penalty.LEAVING_THE_FIELD
-    run(world, referee, None, 3.0, until=half_time)
+    events = run(world, referee, None, 3.0, until=half_time)
+    assert [(e.team, e.player, e.detail) for e in of_kind(events, "return")] == [
+        (RED, 2, "half time")]
     assert referee.state.team(RED).player(2).penalty is Penalty.NONE
     assert world.pose(1).x > 0 and abs(world.pose(1).y) < 1800

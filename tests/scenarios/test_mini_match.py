@@ -73,15 +73,18 @@ def test_the_published_penalties_match_the_robots_taken_off(match):
 
 def test_every_penalised_robot_returns_after_its_time_or_at_half_time(match):
     _, referee, events, _ = match
-    ends = [e.time for e in of_kind(events, "half_time")] + [events[-1].time]
+    half_times = [e.time for e in of_kind(events, "half_time")]
     for penalty in of_kind(events, "penalty"):
-        back = [e.time for e in of_kind(events, "return")
+        back = [e for e in of_kind(events, "return")
                 if (e.team, e.player) == (penalty.team, penalty.player) and e.time > penalty.time]
-        first_end = min(t for t in ends if t >= penalty.time)
-        if back and back[0] <= first_end:
-            assert RULES.penalty_time - 1e-6 <= back[0] - penalty.time <= RULES.penalty_time + 0.04
+        if not back:  # still out when the match ended
+            assert events[-1].time - penalty.time < RULES.penalty_time + 0.04
+        elif back[0].detail == "half time":
+            assert back[0].time in half_times
+            assert back[0].time - penalty.time < RULES.penalty_time + 0.04
         else:
-            assert first_end - penalty.time < RULES.penalty_time + 0.04
+            assert RULES.penalty_time - 1e-6 <= back[0].time - penalty.time
+            assert back[0].time - penalty.time <= RULES.penalty_time + 0.04
 
 
 def test_event_times_never_go_back(match):

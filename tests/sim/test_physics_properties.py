@@ -15,7 +15,7 @@ from spqr.representations.motion import KickType, MotionRequest, MotionType
 from spqr.sim import state as S
 from spqr.sim.world import TICK, World
 
-SETTINGS = settings(max_examples=60, deadline=None,
+SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.filter_too_much, HealthCheck.too_slow])
 OVERLAP_TOLERANCE = 1.0  # mm
 HALF_LENGTH, RADIUS, BLOCK_HALF = 53.0, 67.2, 190.0
@@ -152,7 +152,7 @@ def test_penalised_robots_never_move(start, data):
     assert np.array_equal(world.robots[out][:, [S.X, S.Y, S.TH]], before[out])
 
 
-@settings(max_examples=15, deadline=None)
+@settings(max_examples=15, deadline=None, derandomize=True)
 @given(st.lists(poses, min_size=1, max_size=6), st.data(), st.integers(0, 2**32))
 def test_a_seed_fixes_the_whole_run(start, data, seed):
     commands = data.draw(st.lists(motions, min_size=len(start), max_size=len(start)))

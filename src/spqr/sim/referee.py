@@ -233,6 +233,7 @@ class Referee:
         self._state.drop_in_team = None
         for i in self.box.clear():
             self.fouls.forget(i)
+            self._log_robot(RefereeEventKind.RETURN, i, "half time")
         for team in self._state.teams:
             team.defends_positive_x = not team.defends_positive_x
         self._defends = self._defends_sign()
