@@ -275,3 +275,10 @@ def test_interrupt_then_resume_keeps_the_action_state(data):
                   lambda name: next(hidden) if name == "ball_hidden" else False)
     assert ex.run(30) is Status.GOAL
     assert progress == [1, 2, 3, "paused", "resumed", 4]   # the count goes on from 3
+
+
+def test_a_plan_that_starts_in_its_goal_marking_is_done_at_once(data):
+    net = load(data / "sequence.pnml")
+    net.relabel("p1", "init goal")
+    ex = Executor(net, Registry(default=Instant))
+    assert ex.status is Status.GOAL and ex.tick() is Status.GOAL and ex.ticks == 0

@@ -58,6 +58,8 @@ class Executor:
             self._call(name, "start")
         if self.log is not None:
             self.log.header(self)
+        if self._terminal:           # a plan that starts in its goal (or fail) marking
+            self._settle()
 
     # -- the tick --------------------------------------------------------------------------
     def tick(self) -> Status:
@@ -91,9 +93,9 @@ class Executor:
                 self._successor[succ] = self._view
         else:
             self._view = view
-            self._active_names, self._steps, self._enabled, self._checks = self._views[view]
-        plan, m = self.plan, self.marking
-        if (plan.goal and _covers(m, plan.goal)) or (plan.fail and _covers(m, plan.fail)):
+            (self._active_names, self._steps, self._enabled, self._checks,
+             self._terminal) = self._views[view]
+        if self._terminal:
             self._settle()
 
     def run(self, max_ticks: int = 10_000) -> Status:
@@ -160,7 +162,8 @@ class Executor:
         view = self._memo.get(key)
         if view is not None:     # markings recur (loops): their views are the same
             self._view = view
-            self._active_names, self._steps, self._enabled, self._checks = self._views[view]
+            (self._active_names, self._steps, self._enabled, self._checks,
+             self._terminal) = self._views[view]
             return
         self._active_names = list(dict.fromkeys(
             plan.place_action[p] for p in marked if plan.place_action[p]))
@@ -170,10 +173,13 @@ class Executor:
                          if all(m[p] >= w for p, w in plan.transitions[t].pre)]
         self._checks = [(t, self.instances.get(t.flag[0]) if t.flag else None)
                         for t in self._enabled]
+        self._terminal = bool((plan.goal and _covers(m, plan.goal)) or
+                              (plan.fail and _covers(m, plan.fail)))
         self._view = len(self._views)
         if self._view < 4096:
             self._memo[key] = self._view
-            self._views.append((self._active_names, self._steps, self._enabled, self._checks))
+            self._views.append((self._active_names, self._steps, self._enabled, self._checks,
+                                self._terminal))
         else:
             self._view = -1          # not memoised: successors are not either
             self._successor.clear()
