@@ -3,7 +3,7 @@
 import math
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spqr.field import FIELD, Color, Pose2D
@@ -71,6 +71,7 @@ def test_nearest_line_is_the_centre_circle_near_the_centre_spot():
     assert line is None and dist == pytest.approx(180.0 - math.hypot(100.0, 100.0))
 
 
+@settings(derandomize=True)
 @given(st.floats(-3000, 3000), st.floats(-2000, 2000))
 def test_nearest_line_distance_is_the_minimum_over_all_lines(x, y):
     _, dist = FIELD.nearest_line(x, y)

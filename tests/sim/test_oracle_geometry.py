@@ -24,7 +24,7 @@ CHAIN, LENS = chain_array(ROBOT), lens_array(ROBOT, 10.0)
 BOX = np.array([240.0, 134.4, 250.0])
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100, deadline=None, derandomize=True)
 @given(st.floats(-1.31, 0.0), st.floats(-1.54, 1.54), st.floats(-0.26, 0.79))
 def test_compiled_head_chain_equals_the_field_models_camera_transform(tilt, pan, nod):
     np.testing.assert_allclose(head_chain(tilt, pan, nod, CHAIN),

@@ -61,7 +61,7 @@ def perceive(oracle, pose, head, ball, robots, seed=0):
                            observer=0)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150, deadline=None, derandomize=True)
 @given(poses, heads, points, others)
 def test_every_percept_lies_within_the_field_of_view_and_its_range(pose, head, ball, robots):
     seen = perceive(EXACT, pose, head, ball, robots)
@@ -87,7 +87,7 @@ def test_every_percept_lies_within_the_field_of_view_and_its_range(pose, head, b
             assert math.hypot(x, y) <= cfg.line.max_range + 1e-6
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150, deadline=None, derandomize=True)
 @given(poses, heads)
 def test_line_segments_lie_on_real_field_lines_in_the_global_frame(pose, head):
     for s in perceive(EXACT, pose, head, (0.0, 5000.0), []).lines.segments:
@@ -96,7 +96,7 @@ def test_line_segments_lie_on_real_field_lines_in_the_global_frame(pose, head):
         assert math.dist(*ends) >= EXACT.config.min_line_length - 1e-6
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=60, deadline=None, derandomize=True)
 @given(poses, heads, st.integers(0, 2**31))
 def test_noisy_lines_keep_their_hesse_form_consistent_with_their_endpoints(pose, head, seed):
     for s in perceive(Oracle(), pose, head, (0.0, 5000.0), [], seed).lines.segments:
