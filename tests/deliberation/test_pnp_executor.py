@@ -280,5 +280,6 @@ def test_interrupt_then_resume_keeps_the_action_state(data):
 def test_a_plan_that_starts_in_its_goal_marking_is_done_at_once(data):
     net = load(data / "sequence.pnml")
     net.relabel("p1", "init goal")
+    net.relabel("p7", "done")                    # the only goal place is the initial one
     ex = Executor(net, Registry(default=Instant))
     assert ex.status is Status.GOAL and ex.tick() is Status.GOAL and ex.ticks == 0
