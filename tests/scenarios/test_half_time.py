@@ -6,6 +6,7 @@ from harness import BLUE, RED, make_world, of_kind, phase_is, run, walk
 
 from spqr.representations.game import GamePhase, Penalty
 from spqr.sim.referee import Referee, Rules
+from spqr.sim.world import TICK
 
 SHORT = Rules(half_duration=4.0, initial_time=0.5, ready_time=1.0, set_time=0.5)
 HALF = SHORT.initial_time + SHORT.ready_time + SHORT.set_time + SHORT.half_duration
@@ -75,3 +76,15 @@ def test_penalties_end_at_half_time():
         (RED, 2, "half time")]
     assert referee.state.team(RED).player(2).penalty is Penalty.NONE
     assert world.pose(1).x > 0 and abs(world.pose(1).y) < 1800
+
+
+def test_a_goal_in_the_last_frame_of_the_half_counts_and_the_half_ends():
+    world = make_world([(RED, 2, 1500, 1000, 0), (BLUE, 2, -1500, -1000, math.pi)])
+    referee = Referee(world, Rules(half_duration=1.0, halves=1), phase=GamePhase.PLAYING)
+    run(world, referee, None, 29 / 30)  # 120 of the half's 125 ticks
+    world.place_ball(2670, 0, 2000, 0)  # wholly in the goal on the 5th tick
+    events = world.step(5)
+    assert events.goal == 1 and events.ticks == 5
+    referee.update(events, events.ticks * TICK)
+    assert referee.finished and referee.state.team(RED).score == 1
+    assert [e.kind.value for e in referee.events[-2:]] == ["goal", "phase"]

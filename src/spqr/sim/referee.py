@@ -160,6 +160,8 @@ class Referee:
                 self._penalise(i, penalty)
         if self._half_ticks >= self._half_limit:
             self._end_half()
+        elif events.goal:
+            self._enter(GamePhase.READY)
 
     # --- game states ---------------------------------------------------------------------
 
@@ -221,7 +223,6 @@ class Referee:
                   f"{scorer.color.value} scores{by}: "
                   f"{self._state.teams[0].score}-{self._state.teams[1].score}")
         self._state.kickoff_team = _other(scorer.color)
-        self._enter(GamePhase.READY)
 
     def _end_half(self) -> None:
         if self._half >= self.rules.halves:
