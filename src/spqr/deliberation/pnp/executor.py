@@ -146,8 +146,9 @@ class Executor:
                 for p, w in t.post:
                     m[p] += w
                     marked.add(p)
-                for name, fn in t.calls:
-                    self._call(name, fn)
+                effects = t.effects if t.effects is not None else self._bind(t)
+                for effect in effects:
+                    effect()
                 fired.append(t)
         return fired
 
@@ -216,6 +217,18 @@ class Executor:
                     raise err.located(file=self.plan.net.source, element=f"action {name}") from None
             self.instances[name] = inst
         return inst
+
+    def _bind(self, t: _Ready) -> list[Callable[[], None]]:
+        """The calls of a transition bound to this executor's action instances, once."""
+        t.effects = [self._effect(name, fn) for name, fn in t.calls]
+        return t.effects
+
+    def _effect(self, name: str, fn: str) -> Callable[[], None]:
+        inst = self._instance(name)
+        method = getattr(inst, fn)
+        if fn != "start" and self.log is None:
+            return method
+        return lambda: self._call(name, fn)
 
     def _call(self, name: str, fn: str) -> None:
         inst = self.instances.get(name) or self._instance(name)
@@ -290,13 +303,14 @@ def _covers(marking: list[int], target: tuple[tuple[int, int], ...]) -> bool:
 class _Ready:
     """A compiled transition with its guard compiled to a closure, for the hot loop."""
 
-    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check", "flag")
+    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check", "flag", "effects")
 
     def __init__(self, t: CompiledTransition, actions: frozenset[str]) -> None:
         self.index, self.id, self.pre, self.post, self.calls = t.index, t.id, t.pre, t.post, t.calls
         atoms = list(t.guard.atoms())
         self.guard = t.guard if atoms else None
         self.check = t.guard.compile()
+        self.effects: list | None = None   # bound calls, made by Executor._bind
         self.flag = None      # (action, attribute, atom) for a lone `a.finished`/`a.failed`
         if isinstance(t.guard, Atom):
             head, _, cond = t.guard.name.rpartition(".")
