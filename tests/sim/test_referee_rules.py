@@ -50,7 +50,8 @@ def test_an_unknown_rule_names_the_file_and_the_key(tmp_path):
 
 @pytest.mark.parametrize("table, message", [
     ("first_kickoff = 'green'", "first_kickoff"), ("ready_time = 0", "ready_time"),
-    ("penalty_time = 'long'", "penalty_time"),
+    ("penalty_time = 'long'", "penalty_time"), ("halves = 0", "halves"),
+    ("set_time = -1.0", "set_time"),
 ])
 def test_bad_rule_values_are_config_errors(tmp_path, table, message):
     path = tmp_path / "rules.toml"

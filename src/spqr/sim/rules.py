@@ -6,7 +6,7 @@ where it is silent) is here, so a tournament can be run under other rules from a
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 from spqr.core.config import bind, load_toml
@@ -45,6 +45,12 @@ class Rules:
         if self.first_kickoff not in ("red", "blue"):
             raise ConfigError(f"rules.first_kickoff: expected 'red' or 'blue', got "
                               f"{self.first_kickoff!r}")
+        if self.halves < 1 or self.max_in_penalty_area < 1:
+            raise ConfigError("rules.halves and rules.max_in_penalty_area: must be >= 1")
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and value < 0 and f.name != "leaving_margin":
+                raise ConfigError(f"rules.{f.name}: must be >= 0, got {value}")
         for name in ("half_duration", "ready_time", "penalty_time", "holding_time"):
             if getattr(self, name) <= 0:
                 raise ConfigError(f"rules.{name}: must be > 0, got {getattr(self, name)}")
