@@ -43,6 +43,11 @@ class Executor:
         self.plan = plan if isinstance(plan, CompiledPlan) else compile_plan(plan)
         self.registry = registry or Registry()
         self.conditions = conditions
+        self._registered = self.registry.conditions()     # live: later registrations count
+        self._lookup = self._condition_lookup()
+        self._resolvers: dict[str, Callable[[], bool]] = {}
+        self._cache: dict[str, bool] = {}
+        self._sample = self._sampler(self._cache)
         self.library, self.clock, self.log = library, clock, log
         self.path = path or self.plan.name
         self.marking = list(self.plan.initial)
@@ -70,7 +75,9 @@ class Executor:
         self.ticks += 1
         for step in self._steps:
             step()
-        cache: dict[str, bool] = {}
+        cache = self._cache              # the atoms sampled this tick
+        if cache:
+            cache.clear()
         ready = self._ready_transitions(cache) if self._checks else ()
         fired = self._fire_all(ready) if ready else ()
         if fired:
@@ -113,7 +120,7 @@ class Executor:
     def _ready_transitions(self, cache: dict[str, bool]) -> list[_Ready]:
         """Enabled transitions whose guard holds. An implicit `a.finished`/`a.failed` guard
         reads the running action's flag directly (the hot path); others go through `sample`."""
-        ready, sample, logging = [], None, self.log is not None
+        ready, sample, logging = [], self._sample, self.log is not None
         for t, inst in self._checks:
             if inst is not None:
                 value = inst.finished if t.flag[1] == "finished" else inst.failed
@@ -123,11 +130,8 @@ class Executor:
                     ready.append(t)
             elif t.guard is None:
                 ready.append(t)
-            else:
-                if sample is None:
-                    sample = self._sampler(cache)
-                if t.check(sample):
-                    ready.append(t)
+            elif t.check(sample):
+                ready.append(t)
         return ready
 
     def _fire_all(self, ready: list[_Ready]) -> list[_Ready]:
@@ -240,12 +244,25 @@ class Executor:
         getattr(inst, fn)()
 
     def _sampler(self, cache: dict[str, bool]) -> Callable[[str], bool]:
+        resolvers = self._resolvers
+
         def sample(atom: str) -> bool:
             value = cache.get(atom)
             if value is None:
-                value = cache[atom] = bool(self._atom(atom))
+                resolve = resolvers.get(atom) or self._resolver(atom)
+                value = cache[atom] = bool(resolve())
             return value
         return sample
+
+    def _resolver(self, atom: str) -> Callable[[], bool]:
+        """How to sample an atom, decided once: internal to an action of the plan, or not."""
+        head, dot, _ = atom.rpartition(".")
+        if dot and head in self._plan_actions:
+            resolve = lambda: self._atom(atom)  # noqa: E731
+        else:
+            resolve = lambda: self.external(atom)  # noqa: E731
+        self._resolvers[atom] = resolve
+        return resolve
 
     def _atom(self, atom: str) -> bool:
         head, dot, cond = atom.rpartition(".")
@@ -264,16 +281,21 @@ class Executor:
         return self.external(atom)
 
     def external(self, atom: str) -> bool:
-        fn = self.registry.conditions().get(atom)
-        if fn is not None:
-            return fn()
+        """An external condition: the registry's first, then the executor's `conditions`."""
+        fn = self._registered.get(atom)
+        return fn() if fn is not None else self._lookup(atom)
+
+    def _condition_lookup(self) -> Callable[[str], bool]:
         source = self.conditions
         if source is None:
-            return False
+            return lambda atom: False
         if callable(source) and not isinstance(source, Mapping):
-            return source(atom)
-        value = source.get(atom, False)
-        return value() if callable(value) else value
+            return source
+
+        def lookup(atom: str) -> bool:
+            value = source.get(atom, False)
+            return value() if callable(value) else value
+        return lookup
 
     # -- views -------------------------------------------------------------------------------
     @property
