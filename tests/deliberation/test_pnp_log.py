@@ -77,3 +77,11 @@ def test_record_fields_are_exactly_the_documented_ones(data, tmp_path):
                            "transitions", "marking"}
     assert set(tick) == {"type", "plan", "tick", "time", "marking", "fired", "events", "guards",
                          "status"}
+
+
+def test_the_same_run_writes_the_same_log(data, tmp_path):
+    logs = []
+    for name in ("a", "b"):
+        (tmp_path / name).mkdir()
+        logs.append(run_logged(data, tmp_path / name, "sensing", {"ball_seen": False})[0])
+    assert logs[0].read_bytes() == logs[1].read_bytes()

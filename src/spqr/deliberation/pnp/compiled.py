@@ -59,7 +59,7 @@ class CompiledPlan:
         return bool(self.fail) and all(marking[p] >= n for p, n in self.fail)
 
 
-def _resolve_calls(net: PetriNet, t: Transition, places: dict[str, int]) -> tuple:
+def _resolve_calls(net: PetriNet, t: Transition) -> tuple:
     calls = list(t.parsed.calls)
     for fn in t.parsed.bare:
         arcs = net.outputs(t.id) if fn in FAN_OUT_FUNCTIONS else net.inputs(t.id)
@@ -90,7 +90,7 @@ def compile_plan(net: PetriNet) -> CompiledPlan:
     index = {p: i for i, p in enumerate(place_ids)}
     drafts = []
     for doc_order, t in enumerate(net.transitions.values()):
-        calls = _resolve_calls(net, t, index)
+        calls = _resolve_calls(net, t)
         pre = tuple((index[a.source], a.weight) for a in net.inputs(t.id))
         post = tuple((index[a.target], a.weight) for a in net.outputs(t.id))
         priority = min((PRIORITY.get(fn, OTHER) for _, fn in calls), default=OTHER)
