@@ -71,3 +71,15 @@ def test_striker_runs_to_goal_when_the_ball_is_seen(data):
 def test_mistakes_are_reported_with_file_and_line(text, match):
     with pytest.raises(PlanLanguageError, match=match):
         compile_text(text, "bad", "bad.plan")
+
+
+def test_pnpgen_timeout_rule_interrupts_the_action_after_its_seconds():
+    # PNPnaoqi's test3: "*if* timeout_B_3 *during* B *do* C; skip_action"
+    net = compile_text("A_10|5;\nB\n*if* timeout_B_3 *during* B *do* C; skip_action", "t3")
+    slow = type("Slow", (Instant,), {"step": lambda self: None})    # never finishes
+    registry = Registry(default=Instant)
+    registry.action("B", slow)
+    now = iter(range(1000))
+    ex = Executor(net, registry, clock=lambda: float(next(now)))
+    assert ex.run(60) is Status.GOAL
+    assert ex.instances["C"].finished and not ex.instances["B"].finished

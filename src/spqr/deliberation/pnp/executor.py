@@ -23,6 +23,7 @@ from .net import PetriNet
 from .registry import Registry
 
 _TIMEOUT = re.compile(r"^timeout_(\d+(?:\.\d+)?)$")
+_PNPGEN_TIMEOUT = re.compile(r"^timeout_(.+)_(\d+(?:\.\d+)?)$")   # PNPgen: timeout_B_3
 Conditions = Mapping[str, object] | Callable[[str], bool] | None
 
 
@@ -257,12 +258,22 @@ class Executor:
     def _resolver(self, atom: str) -> Callable[[], bool]:
         """How to sample an atom, decided once: internal to an action of the plan, or not."""
         head, dot, _ = atom.rpartition(".")
+        pnpgen_timeout = _PNPGEN_TIMEOUT.match(atom)
         if dot and head in self._plan_actions:
             resolve = lambda: self._atom(atom)  # noqa: E731
+        elif pnpgen_timeout and self._matching(pnpgen_timeout[1]):
+            names, seconds = self._matching(pnpgen_timeout[1]), pnpgen_timeout[2]
+            resolve = lambda: any(self._atom(f"{a}.timeout_{seconds}")  # noqa: E731
+                                  for a in names)
         else:
             resolve = lambda: self.external(atom)  # noqa: E731
         self._resolvers[atom] = resolve
         return resolve
+
+    def _matching(self, name: str) -> list[str]:
+        """Plan actions called `name` or whose name before its parameters is `name`."""
+        return [a for a in self._plan_actions
+                if a == name or a.rpartition("#")[2].split("_")[0] == name]
 
     def _atom(self, atom: str) -> bool:
         head, dot, cond = atom.rpartition(".")
