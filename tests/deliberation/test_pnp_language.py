@@ -83,3 +83,33 @@ def test_pnpgen_timeout_rule_interrupts_the_action_after_its_seconds():
     ex = Executor(net, registry, clock=lambda: float(next(now)))
     assert ex.run(60) is Status.GOAL
     assert ex.instances["C"].finished and not ex.instances["B"].finished
+
+
+def test_a_tree_written_as_text_compiles_to_the_same_net():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from spqr.deliberation.pnp import dumps
+    from spqr.deliberation.pnp.builder import (action, build, if_, parallel, seq, sense,
+                                               timed, while_)
+    from spqr.deliberation.pnp.language import to_text
+
+    names = st.sampled_from(["a", "kick", "gotopose_1_2", "robot_1#walk"]).map(action)
+    conds = st.sampled_from(["c", "not c", "and c d", "or c (not d)"])
+    leaves = st.one_of(names, names.map(lambda a: timed(a, 3)))
+
+    def extend(sub):
+        return st.one_of(
+            st.lists(sub, min_size=1, max_size=3).map(lambda xs: seq(*xs)),
+            st.tuples(sub, sub).map(lambda ab: sense("s", {"c": ab[0], "not c": ab[1]})),
+            st.tuples(conds, sub, sub).map(lambda x: if_(*x)),
+            st.tuples(conds, sub).map(lambda x: while_(*x)),
+            st.lists(sub, min_size=2, max_size=3).map(lambda xs: parallel(*xs)))
+
+    @settings(max_examples=60, deadline=None, derandomize=True)
+    @given(st.recursive(leaves, extend, max_leaves=8))
+    def check(tree):
+        text = to_text(tree)
+        assert dumps(compile_text(text, "t")) == dumps(build("t", tree)), text
+
+    check()

@@ -263,3 +263,36 @@ def compile_text(text: str, name: str = "plan", file: str | None = None) -> Petr
         raise PlanLanguageError(str(err), file) from None
     net.source = file
     return net
+
+
+def to_text(step: Step) -> str:
+    """Plan text for a step tree (rules excepted: an interrupt that is not a plain timeout has
+    no text form, since a rule applies to every action of its name)."""
+    if isinstance(step, Seq):
+        return "; ".join(to_text(s) for s in step.steps)
+    if isinstance(step, Do):
+        return step.name
+    if isinstance(step, Interrupt):
+        timeout = f"{_action_of(step).name}.timeout_"
+        cond = str(step.condition)
+        if (isinstance(step.action, Do) and cond.startswith(timeout) and step.then ==
+                "skip_action" and not _children(step.recovery)):
+            return f"{step.action.name}|{cond[len(timeout):]}"
+        raise ValueError("only timeouts have a text form; write other interrupts as rules")
+    if isinstance(step, (Sense, Choose)):
+        branches = step.outcomes if isinstance(step, Sense) else step.branches
+        inner = " : ".join(f"{_cond(g)} ? {to_text(s)}" for g, s in branches)
+        head = f"sense {step.name} " if isinstance(step, Sense) else ""
+        return f"{head}< {inner} >"
+    if isinstance(step, Loop):
+        return f"while {_cond(step.condition)} {{ {to_text(step.body)} }}"
+    if isinstance(step, Parallel):
+        return "parallel { " + " || ".join(to_text(b) for b in step.branches) + " }"
+    if isinstance(step, Jump):
+        return step.target if step.target in ("goal", "fail") else f"goto {step.target}"
+    return f"label {step.name}"
+
+
+def _cond(guard: Guard) -> str:
+    text = str(guard)
+    return text if " " not in text else f"({text})"
