@@ -90,8 +90,7 @@ def test_a_tree_written_as_text_compiles_to_the_same_net():
     from hypothesis import strategies as st
 
     from spqr.deliberation.pnp import dumps
-    from spqr.deliberation.pnp.builder import (action, build, if_, parallel, seq, sense,
-                                               timed, while_)
+    from spqr.deliberation.pnp.builder import action, build, if_, parallel, sense, seq, timed, while_
     from spqr.deliberation.pnp.language import to_text
 
     names = st.sampled_from(["a", "kick", "gotopose_1_2", "robot_1#walk"]).map(action)
