@@ -33,7 +33,7 @@ import py_trees  # noqa: E402
 from benchmarks.common import Figure, measure, report  # noqa: E402
 from spqr.deliberation.pnp import Action, Executor, Instant, PetriNet, Registry, compile_plan, load  # noqa: E402
 from spqr.deliberation.pnp.builder import action, build, goto, label, parallel, seq  # noqa: E402
-from spqr.deliberation.pnp.statespace import _explore_counts, explore  # noqa: E402
+from spqr.deliberation.pnp.statespace import explore  # noqa: E402
 from spqr.deliberation.pnp.verify import verify  # noqa: E402
 
 CPP_TICK_US = 2.45       # PetriNetPlans C++ executor, its own small plans (issue 4: 2.3-2.6 us)
@@ -277,7 +277,7 @@ def verify_figures() -> tuple[list[Figure], dict]:
         space = explore(plan)
         assert len(space) == 2 ** n
         ours = measure(lambda plan=plan: explore(plan), repeats=3, warmup=0).median
-        base = measure(lambda plan=plan: _explore_counts(plan, 2_000_000, 64), repeats=1,
+        base = measure(lambda plan=plan: explore(plan, counts=True), repeats=1,
                        warmup=0).median
         sizes[n] = {"markings": len(space), "edges": len(space.edges), "seconds": ours}
         figures.append(Figure(f"reachability {len(space)} markings", ours * 1e3, "ms",

@@ -14,6 +14,7 @@ import re
 import time
 from collections.abc import Callable, Mapping
 from enum import StrEnum
+from typing import TYPE_CHECKING
 
 from .action import Action
 from .compiled import CompiledPlan, CompiledTransition, compile_plan
@@ -21,6 +22,10 @@ from .errors import PlanError
 from .guard import Atom
 from .net import PetriNet
 from .registry import Registry
+
+if TYPE_CHECKING:
+    from .library import PlanLibrary
+    from .log import ExecutionLog
 
 _TIMEOUT = re.compile(r"^timeout_(\d+(?:\.\d+)?)$")
 _PNPGEN_TIMEOUT = re.compile(r"^timeout_(.+)_(\d+(?:\.\d+)?)$")   # PNPgen: timeout_B_3
@@ -39,8 +44,9 @@ class Executor:
     `a.timeout_N` guards and the log); `library` supplies sub-plans by action name."""
 
     def __init__(self, plan: PetriNet | CompiledPlan, registry: Registry | None = None,
-                 conditions: Conditions = None, library=None,
-                 clock: Callable[[], float] = time.monotonic, log=None, path: str = "") -> None:
+                 conditions: Conditions = None, library: PlanLibrary | None = None,
+                 clock: Callable[[], float] = time.monotonic, log: ExecutionLog | None = None,
+                 path: str = "") -> None:
         self.plan = plan if isinstance(plan, CompiledPlan) else compile_plan(plan)
         self.registry = registry or Registry()
         self.conditions = conditions
