@@ -9,6 +9,7 @@ same tick does not fire.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .errors import LocatedError, PlanError
@@ -52,10 +53,10 @@ class CompiledPlan:
     def transition(self, transition_id: str) -> CompiledTransition:
         return next(t for t in self.transitions if t.id == transition_id)
 
-    def is_goal(self, marking) -> bool:
+    def is_goal(self, marking: Sequence[int]) -> bool:
         return bool(self.goal) and all(marking[p] >= n for p, n in self.goal)
 
-    def is_fail(self, marking) -> bool:
+    def is_fail(self, marking: Sequence[int]) -> bool:
         return bool(self.fail) and all(marking[p] >= n for p, n in self.fail)
 
 

@@ -12,10 +12,14 @@ Records (documented in docs/pnp.md, "Execution log"):
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from pathlib import Path
-from typing import IO
+from typing import IO, TYPE_CHECKING
 
 from .errors import LogError
+
+if TYPE_CHECKING:
+    from .executor import Executor
 
 FORMAT, VERSION = "spqr-pnp-log", 1
 
@@ -36,7 +40,7 @@ class ExecutionLog:
     def write(self, record: dict) -> None:
         self.stream.write(json.dumps(record, separators=(",", ":")) + "\n")
 
-    def header(self, executor) -> None:
+    def header(self, executor: Executor) -> None:
         plan = executor.plan
         self.write({
             "type": "header", "format": FORMAT, "version": VERSION, "plan": executor.path,
@@ -46,7 +50,7 @@ class ExecutionLog:
             "marking": executor.marked(),
         })
 
-    def tick(self, executor, fired, guards: dict[str, bool]) -> None:
+    def tick(self, executor: Executor, fired: Sequence, guards: dict[str, bool]) -> None:
         self.write({
             "type": "tick", "plan": executor.path, "tick": executor.ticks,
             "time": executor.clock(), "marking": executor.marked(),

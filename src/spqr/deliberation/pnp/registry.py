@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 from .action import Action, StepFunction
 from .errors import PlanError
@@ -73,6 +73,6 @@ class Registry:
         factory, _ = self.lookup(full_name)
         return frozenset(getattr(factory, "resources", ()))
 
-    def resource_map(self, actions) -> dict[str, frozenset[str]]:
+    def resource_map(self, actions: Iterable[str]) -> dict[str, frozenset[str]]:
         """Action name → resources of its registered class, the input `verify` wants."""
         return {a: r for a in actions if (r := self.resources(a))}
