@@ -40,3 +40,12 @@ def test_ray_without_ray_installed_is_a_clear_error(tmp_path):
                                  "--out", str(tmp_path / "o.toml")])
     assert result.exit_code == 2
     assert "spqr[ray]" in result.output
+
+
+def test_validate_prints_json_rows_for_each_gait_and_direction():
+    import json
+
+    result = runner.invoke(app, ["validate", "--gait", "goalkeeper", "--seconds", "3", "--json"])
+    assert result.exit_code == 0, result.output
+    rows = json.loads(result.output)
+    assert {r["direction"] for r in rows} == {"forward", "backward", "side", "turn"}

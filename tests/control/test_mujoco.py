@@ -69,3 +69,43 @@ def test_robot_walks_forward_for_30_seconds_without_falling(gait_name, speed):
 def test_rest_posture_is_within_limits():
     from spqr.control.joint import within_limits
     assert within_limits(REST)
+
+
+def test_forward_kick_from_its_window_sends_the_ball_forward():
+    from spqr.control.actions import load_actions
+    from spqr.control.mujoco.trials import kick_shot
+
+    action = load_actions()["kick", "forward"]
+    shot = kick_shot(action, action.window.centre, load_gait("normal"))
+    assert shot.hit and not shot.fell
+    assert abs(shot.direction) < np.radians(45)
+    assert shot.distance > 50.0
+
+
+def test_side_kick_sends_the_ball_to_its_side():
+    from spqr.control.actions import load_actions
+    from spqr.control.mujoco.trials import kick_shot
+
+    action = load_actions()["kick", "side_right"]
+    shot = kick_shot(action, action.window.centre, load_gait("normal"))
+    assert shot.hit and shot.direction < -np.radians(30)
+
+
+def test_centre_block_covers_more_goal_than_the_goalkeeper_walking_pose():
+    from spqr.control.actions import load_actions
+    from spqr.control.mujoco.trials import block_coverage, stance_coverage
+
+    keeper = load_gait("goalkeeper")
+    block = block_coverage(load_actions()["block", "center"], keeper)
+    walking = stance_coverage(keeper, seconds=1.0)
+    assert block.width > 1.5 * walking.width
+    assert walking.width > stance_coverage(load_gait("normal"), seconds=1.0).width
+
+
+def test_calibration_measures_a_gait_without_falls():
+    from spqr.control.calibration import calibrate_gait
+
+    figures = calibrate_gait(load_gait("goalkeeper"))
+    assert figures["falls_per_minute"] == 0.0
+    assert 0.5 < figures["odometry_scale_forward"] < 1.5
+    assert figures["max_side"] > 50.0 and figures["max_turn"] > 0.5

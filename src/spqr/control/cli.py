@@ -108,6 +108,64 @@ def optimize(
     console.print(f"best gait written to {out}; learning curve {figure}")
 
 
+@app.command("optimize-kick")
+@_errors
+def optimize_kick(
+    kick: Annotated[str, typer.Option(help="Kick in configs/motion_actions.toml.")] = "forward",
+    gait: Annotated[str, typer.Option(help="Gait whose stance the kick starts from.")] = "normal",
+    generations: Annotated[int, typer.Option(min=1)] = 15,
+    population: Annotated[int, typer.Option(min=2)] = 10,
+    tilt_limit: Annotated[float, typer.Option(help="Trunk tilt (deg) beyond which a "
+                                              "shot is penalised.")] = 25.0,
+    target_speed: Annotated[float | None, typer.Option(
+        help="Ball speed (mm/s) a precise kick aims for; default: as fast as possible.")] = None,
+    aim_weight: Annotated[float, typer.Option(help="Score per degree of direction std.")] = 3.0,
+    workers: Annotated[int, typer.Option(min=1)] = 1,
+    ray: Annotated[str | None, typer.Option("--ray", help="Ray cluster address.")] = None,
+    seed: int = 1,
+    out: Annotated[Path, typer.Option(help="TOML the best kick is written to.")
+                   ] = CONFIG_DIR / "motion_actions_optimized.toml",
+    plot: Annotated[Path | None, typer.Option(help="Learning-curve PNG.")] = None,
+) -> None:
+    """CMA-ES over a kick's keyframes in MuJoCo, for ball speed and aim, safely."""
+    from spqr.control import kick_search
+    from spqr.control import optimize as opt
+    from spqr.control.actions import load_actions
+
+    actions = load_actions()
+    if ("kick", kick) not in actions:
+        raise ControlError(f"no kick {kick!r} (known: "
+                           f"{', '.join(n for k, n in sorted(actions) if k == 'kick')})")
+    objective = kick_search.KickObjective(tilt_limit=tilt_limit, aim_weight=aim_weight,
+                                          target_speed=target_speed)
+    mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
+        "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())
+    try:
+        with Progress(*columns, console=console) as bar:
+            task = bar.add_task(f"optimising kick {kick}", total=generations, best=float("nan"))
+            result = kick_search.optimize_kick(
+                actions["kick", kick], load_gait(gait), generations, population, seed=seed,
+                objective=objective, mapper=mapper,
+                progress=lambda g, b: bar.update(task, completed=g, best=b))
+    finally:
+        shutdown()
+    out.write_text("# Kicks found by `spqr gait optimize-kick` (CMA-ES in MuJoCo).\n\n"
+                   + kick_search.action_to_toml(result.best))
+    figure = plot or IMG_DIR / f"gait_learning_kick_{kick}.png"
+    start_score = objective.score(result.start)
+    _learning_curve(result.curve, start_score, figure, f"kick {kick}")
+    table = Table(title=f"kick {kick}")
+    for col in ("", "speed mm/s", "direction deg", "hit rate", "max tilt deg", "falls"):
+        table.add_column(col)
+    for label, e in (("start", result.start), ("best", result.effect)):
+        table.add_row(label, f"{e.speed_mean:.0f} ± {e.speed_std:.0f}",
+                      f"{e.direction_mean:.0f} ± {e.direction_std:.0f}", f"{e.hit_rate:.2f}",
+                      f"{e.max_tilt:.1f}", str(e.falls))
+    console.print(table)
+    console.print(f"best kick written to {out}; learning curve {figure}")
+
+
 def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, name: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -119,7 +177,7 @@ def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, nam
     ax.plot(gens, [c["median"] for c in curve], label="generation median", alpha=0.7)
     ax.axhline(start, color="grey", ls="--", label=f"start ({name})")
     ax.set_xlabel("generation")
-    ax.set_ylabel("score (mm/s - stability penalty)")
+    ax.set_ylabel("score (mm/s - penalties)")
     ax.set_title(f"CMA-ES gait optimisation from {name}")
     ax.legend(loc="lower right")
     fig.tight_layout()

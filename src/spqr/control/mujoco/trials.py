@@ -36,6 +36,7 @@ class KickShot:
     distance: float  # mm rolled within 2 s of the kick's end
     hit: bool
     fell: bool
+    max_tilt: float  # deg, largest trunk roll or pitch change from the stance (robot safety)
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,6 +52,7 @@ class KickEffect:
     contact_time: float  # s, mean over hits
     hit_rate: float
     falls: int
+    max_tilt: float  # deg, worst trunk tilt over all shots
     duration: float  # s
     shots: int
 
@@ -64,9 +66,12 @@ def kick_shot(action: Action, ball: tuple[float, float], gait: GaitParameters) -
     sim.reset(pose, gait.body_pitch, ball_at=ball)
     sim.hold(pose, 0.3)
     peak, direction, contact = 0.0, 0.0, math.nan
+    upright = np.array(sim.roll_pitch)
+    tilt = 0.0
     frames = action.motion.trajectory(pose)
     for i, frame in enumerate(frames):
         sim.frame(frame)
+        tilt = max(tilt, float(np.max(np.abs(np.array(sim.roll_pitch) - upright))))
         _, _, vx, vy = sim.ball
         if math.isnan(contact) and math.hypot(vx, vy) > MOVING:
             contact = (i + 1) * FRAME
@@ -76,8 +81,10 @@ def kick_shot(action: Action, ball: tuple[float, float], gait: GaitParameters) -
     for _ in range(round(2.0 / FRAME)):
         sim.frame(frames[-1])
         fell = fell or sim.fallen
+        tilt = max(tilt, float(np.max(np.abs(np.array(sim.roll_pitch) - upright))))
     distance = float(np.hypot(*(sim.ball[:2] - np.array(ball))))
-    return KickShot(ball, contact, peak, direction, distance, peak > MOVING, fell)
+    return KickShot(ball, contact, peak, direction, distance, peak > MOVING, fell,
+                    math.degrees(tilt))
 
 
 def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffect:
@@ -95,7 +102,7 @@ def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffe
         float(np.mean([s.distance for s in hits])),
         float(np.nanmean([s.contact_time for s in hits])) if any(s.hit for s in shots) else 0.0,
         sum(s.hit for s in shots) / len(shots), sum(s.fell for s in shots),
-        action.motion.duration, len(shots))
+        max(s.max_tilt for s in shots), action.motion.duration, len(shots))
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,0 +1,162 @@
+"""Kick optimisation in MuJoCo: CMA-ES over a kick's keyframes, for ball speed and aim.
+
+The middle keyframes of a kick (all but the first, which settles into the kick stance, and
+the last, which returns) are the search space: each named angle within ±40° of its start
+(and its joint range), each duration in 0.08..0.5 s, and the ball window's x shifted by up
+to ±20 mm. A shot that tips the trunk past `tilt_limit` is penalised: the seed wants kicks
+that keep the robot safe.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from spqr.control.actions import Action, BallWindow
+from spqr.control.gait import GaitParameters
+from spqr.control.joint import HIGH, LOW, index
+from spqr.control.keyframe import Keyframe, KeyframeMotion
+from spqr.control.mujoco.trials import KickEffect, kick_effect
+
+SPAN = math.radians(40.0)
+DURATION = (0.08, 0.5)
+SHIFT = 20.0  # mm
+FALL_PENALTY = 1000.0
+
+
+@dataclass(frozen=True, slots=True)
+class KickObjective:
+    """Score = speed x hit rate - aim x direction std (deg) - falls - tilt beyond the limit.
+
+    With a target speed (a precise kick) the speed term becomes (target - |speed - target|
+    - speed std) x hit rate: the ball should go as fast as asked, every time.
+    """
+
+    tilt_limit: float = 25.0  # deg
+    tilt_weight: float = 20.0  # score per degree beyond the limit
+    aim_weight: float = 3.0
+    target_speed: float | None = None  # mm/s
+
+    def score(self, e: KickEffect) -> float:
+        if self.target_speed is None:
+            speed = e.speed_mean
+        else:
+            speed = self.target_speed - abs(e.speed_mean - self.target_speed) - e.speed_std
+        return (speed * e.hit_rate - self.aim_weight * e.direction_std
+                - FALL_PENALTY * e.falls / e.shots
+                - self.tilt_weight * max(0.0, e.max_tilt - self.tilt_limit))
+
+
+@dataclass(slots=True)
+class KickSpace:
+    """Unit cube ↔ the middle keyframes of a kick (angles, durations) and its window shift."""
+
+    base: Action
+    slots: list[tuple[int, str]] = field(init=False)
+
+    def __post_init__(self) -> None:
+        middle = range(1, len(self.base.motion.frames) - 1)
+        self.slots = [(i, n) for i in middle for n in self.base.motion.frames[i].joints]
+
+    def _bounds(self, i: int, name: str) -> tuple[float, float]:
+        start = self.base.motion.frames[i].joints[name]
+        j = index(name)
+        return max(LOW[j], start - SPAN), min(HIGH[j], start + SPAN)
+
+    @property
+    def size(self) -> int:
+        return len(self.slots) + len(self.base.motion.frames) - 2 + 1
+
+    def encode(self) -> np.ndarray:
+        angles = [(self.base.motion.frames[i].joints[n] - lo) / (hi - lo)
+                  for (i, n), (lo, hi) in ((s, self._bounds(*s)) for s in self.slots)]
+        durations = [(f.duration - DURATION[0]) / (DURATION[1] - DURATION[0])
+                     for f in self.base.motion.frames[1:-1]]
+        return np.clip(np.array(angles + durations + [0.5]), 0.0, 1.0)
+
+    def decode(self, x: np.ndarray) -> Action:
+        x = np.clip(x, 0.0, 1.0)
+        frames = [dict(f.joints) for f in self.base.motion.frames]
+        for k, (i, name) in enumerate(self.slots):
+            lo, hi = self._bounds(i, name)
+            frames[i][name] = lo + float(x[k]) * (hi - lo)
+        n = len(self.slots)
+        durations = [f.duration for f in self.base.motion.frames]
+        for k in range(1, len(durations) - 1):
+            durations[k] = DURATION[0] + float(x[n + k - 1]) * (DURATION[1] - DURATION[0])
+        motion = KeyframeMotion(self.base.name, tuple(
+            Keyframe(d, j) for d, j in zip(durations, frames, strict=True)))
+        window = self.base.window
+        if window is not None:
+            shift = (float(x[-1]) - 0.5) * 2 * SHIFT
+            window = BallWindow((window.x[0] + shift, window.x[1] + shift), window.y)
+        return dataclasses.replace(self.base, motion=motion, window=window)
+
+
+@dataclass(slots=True)
+class KickResult:
+    best: Action
+    effect: KickEffect
+    start: KickEffect
+    curve: list[dict[str, float]]
+
+
+def _evaluate(args: tuple[Action, GaitParameters, KickObjective]) -> tuple[float, KickEffect]:
+    action, gait, objective = args
+    effect = kick_effect(action, gait)
+    return objective.score(effect), effect
+
+
+def optimize_kick(action: Action, gait: GaitParameters, generations: int = 15,
+                  population: int = 10, sigma: float = 0.2, seed: int = 1,
+                  objective: KickObjective = KickObjective(),
+                  mapper: Callable[[Callable, list], list] | None = None,
+                  progress: Callable[[int, float], None] | None = None) -> KickResult:
+    """CMA-ES from `action`'s keyframes; returns the best kick and its measured effect."""
+    import cma
+
+    space = KickSpace(action)
+    run = mapper or (lambda fn, items: list(map(fn, items)))
+    start_score, start = _evaluate((action, gait, objective))
+    best = (start_score, action, start)
+    es = cma.CMAEvolutionStrategy(space.encode(), sigma, {
+        "bounds": [0.0, 1.0], "popsize": population, "seed": seed, "verbose": -9})
+    curve: list[dict[str, float]] = []
+    for generation in range(generations):
+        xs = es.ask()
+        kicks = [space.decode(x) for x in xs]
+        results = run(_evaluate, [(k, gait, objective) for k in kicks])
+        scores = [s for s, _ in results]
+        es.tell(xs, [-s for s in scores])
+        i = int(np.argmax(scores))
+        if scores[i] > best[0]:
+            best = (scores[i], kicks[i], results[i][1])
+        curve.append({"generation": generation + 1, "best": best[0],
+                      "median": float(np.median(scores))})
+        if progress:
+            progress(generation + 1, best[0])
+    return KickResult(best[1], best[2], start, curve)
+
+
+_PARTS = ("lf", "rf", "lh", "rh", "head")
+
+
+def action_to_toml(action: Action) -> str:
+    """`[kick.<name>]` with its window and keyframes, in the motion-actions format."""
+    lines = [f"[{action.kind}.{action.name}]", f'doc = "{action.doc}"']
+    if action.window is not None:
+        lines += [f"ball_x = [{action.window.x[0]:.1f}, {action.window.x[1]:.1f}]",
+                  f"ball_y = [{action.window.y[0]:.1f}, {action.window.y[1]:.1f}]"]
+    for frame in action.motion.frames:
+        lines += [f"[[{action.kind}.{action.name}.frame]]", f"duration = {frame.duration:.3f}"]
+        for part in _PARTS:
+            names = (("head_tilt", "head_pan", "head_nod") if part == "head" else
+                     (f"{part}_rotator", f"{part}_elevator", f"{part}_knee"))
+            if all(n in frame.joints for n in names):
+                values = ", ".join(f"{math.degrees(frame.joints[n]):.1f}" for n in names)
+                lines.append(f"{part} = [{values}]")
+    return "\n".join(lines) + "\n"
