@@ -135,3 +135,54 @@ def test_each_robot_can_log_its_replica(data, tmp_path):
     assert replay.path == "multirobot@robot_1" and replay.frames[-1].status == "goal"
     fired = [t for f in replay.frames for t in f.fired]
     assert "t4" in fired and "t1" in fired       # its own start and the leader's fork
+
+
+def test_two_robots_synchronise_over_real_udp_sockets(data):
+    import time
+
+    from spqr.deliberation.pnp.multirobot import RobotAgent
+    from spqr.deliberation.pnp.transport import UdpTransport
+
+    net = load(data / "multirobot.pnml")
+    owner, plans = owners(net), split(net)
+    ends = {r: UdpTransport(r, {}) for r in ROBOTS}
+    for r, end in ends.items():
+        end.peers = {p: ends[p].address for p in ROBOTS if p != r}
+    registries, journal = recording_registries({"pathLeft": 3})
+    agents = [RobotAgent(r, plans[r], owner, [p for p in ROBOTS if p != r], ends[r],
+                         registries[r]) for r in ROBOTS]
+    try:
+        for _ in range(400):
+            statuses = [a.tick() for a in agents]
+            if all(s is Status.GOAL for s in statuses) and all(a.synchronised for a in agents):
+                break
+            time.sleep(0.001)            # let datagrams arrive; no timing is asserted
+    finally:
+        for end in ends.values():
+            end.close()
+    assert statuses == [Status.GOAL, Status.GOAL]
+    home = journal.index(("robot_1", "home", "start"))
+    assert home > journal.index(("robot_0", "pathLeft", "end"))
+
+
+def test_garbage_datagrams_are_ignored():
+    import socket
+
+    from spqr.deliberation.pnp.transport import UdpTransport
+
+    end = UdpTransport("robot_0", {})
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.sendto(b"not json", end.address)
+            s.sendto(b'{"type": "beat", "from": "robot_1"}', end.address)
+            s.sendto(b"[1, 2]", end.address)
+        import time
+        got = []
+        for _ in range(200):
+            got += end.receive("robot_0")
+            if got:
+                break
+            time.sleep(0.001)
+        assert got == [{"type": "beat", "from": "robot_1"}]
+    finally:
+        end.close()
