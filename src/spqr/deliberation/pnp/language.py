@@ -19,33 +19,11 @@ from __future__ import annotations
 
 import re
 
-from .builder import (
-    THEN,
-    Choose,
-    Do,
-    Interrupt,
-    Jump,
-    Loop,
-    Parallel,
-    Sense,
-    Seq,
-    Step,
-    _action_of,
-    _children,
-    build,
-    call,
-    fail,
-    goal,
-    goto,
-    interrupt,
-    label,
-    parallel,
-    seq,
-    timed,
-)
+from .builder import build, call, fail, goal, goto, interrupt, label, parallel, seq, timed
 from .errors import LocatedError, PlanLanguageError
 from .guard import Guard, parse_guard
 from .net import PetriNet
+from .steps import THEN, Choose, Do, Interrupt, Jump, Loop, Parallel, Sense, Seq, Step, action_of, children
 
 _NAME = re.compile(r"[A-Za-z_][\w#.]*")
 _NUMBER = re.compile(r"\d+(?:\.\d+)?")
@@ -217,7 +195,7 @@ def apply_rules(step: Step, rules: list[tuple[Guard, str, Step, str]]) -> Step:
     if isinstance(step, (Do, Interrupt)):      # recoveries are left as written, as in PNPgen
         wrapped: Step = step
         for cond, during, recovery, then in rules:
-            if _matches(_action_of(step).name, during):
+            if _matches(action_of(step).name, during):
                 wrapped = interrupt(wrapped, cond, recovery, then)
         return wrapped
     if isinstance(step, Seq):
@@ -230,7 +208,7 @@ def apply_rules(step: Step, rules: list[tuple[Guard, str, Step, str]]) -> Step:
         return Loop(step.condition, apply_rules(step.body, rules))
     if isinstance(step, Parallel):
         return Parallel(tuple(apply_rules(s, rules) for s in step.branches))
-    assert not _children(step)
+    assert not children(step)
     return step
 
 
@@ -273,10 +251,10 @@ def to_text(step: Step) -> str:
     if isinstance(step, Do):
         return step.name
     if isinstance(step, Interrupt):
-        timeout = f"{_action_of(step).name}.timeout_"
+        timeout = f"{action_of(step).name}.timeout_"
         cond = str(step.condition)
         if (isinstance(step.action, Do) and cond.startswith(timeout) and step.then ==
-                "skip_action" and not _children(step.recovery)):
+                "skip_action" and not children(step.recovery)):
             return f"{step.action.name}|{cond[len(timeout):]}"
         raise ValueError("only timeouts have a text form; write other interrupts as rules")
     if isinstance(step, (Sense, Choose)):
