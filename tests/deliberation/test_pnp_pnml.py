@@ -48,10 +48,16 @@ def test_file_model_file_round_trip_is_lossless(data, name):
 
 
 def test_dialects_convert_both_ways_without_loss(data):
-    net = load(data / "interrupt.pnml")
-    iso = loads(dumps(net, "iso"), "interrupt.pnml")
-    back = loads(dumps(iso, "jarp"), "interrupt.pnml")
-    assert iso.dialect == "iso" and replace(back, source=None) == replace(net, source=None)
+    net = load(data / "approach_ball.pnml")          # has a PLAN NAME comment
+    iso = loads(dumps(net, "iso"), "x.pnml")
+    back = loads(dumps(iso, "jarp"), "x.pnml")
+    assert iso.dialect == "iso" and iso.name == "approach" and b"<comment" not in dumps(iso)
+    assert replace(back, source=None) == replace(net, source=None)
+
+
+def test_iso_page_id_is_kept(data):
+    net = load(data / "iso_sequence.pnml")
+    assert net.page == "page1" and b'<page id="page1">' in dumps(net)
 
 
 @pytest.mark.parametrize("file,match", [

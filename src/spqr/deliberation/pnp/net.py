@@ -87,6 +87,7 @@ class PetriNet:
     title: str = ""                      # the net's own <name>, e.g. "P/T net" from Jarp
     dialect: str = "jarp"                # "jarp" (PetriNetPlans) or "iso" (PNML 2009)
     name_comment: str | None = None      # id of the PLAN NAME comment, if the file had one
+    page: str = "page0"                  # id of the ISO page the nodes are written in
     source: str | None = field(default=None, compare=False)
 
     def add_place(self, id: str, label: str = "", initial: int = 0, **kw) -> Place:

@@ -3,7 +3,7 @@
 Jarp (what PetriNetPlans reads): root `pnml`, first `net`, `place/name/value`,
 `initialMarking/value` ("1" or "Default,1"), `arc/inscription/value`, a `comment` whose text
 is `PLAN NAME: x`. ISO 2009: the pnml namespace, nodes inside `page`, `text` instead of
-`value`. Graphics (position, size, label offset, arc bend points) and unknown tool-specific
+`value`, the plan name in `net/toolspecific[@tool="spqr"]/planName` (comments also read). Graphics (position, size, label offset, arc bend points) and unknown tool-specific
 children are kept, so a plan read and written back stays editable.
 """
 
@@ -161,7 +161,11 @@ def loads(data: bytes | str, file: str | None = None) -> PetriNet:
     net = PetriNet(_stem(file), net_id=net_el.get("id", "n1"),
                    dialect="iso" if reader.iso else "jarp", source=file)
     net.title = reader.text_of(reader.child(net_el, "name")) or ""
-    containers = [net_el, *(c for c in net_el if reader.tag(c) == "page")]
+    pages = [c for c in net_el if reader.tag(c) == "page"]
+    if pages:
+        net.page = pages[0].get("id", "page0")
+    _read_spqr_name(reader, net_el, net)
+    containers = [net_el, *pages]
     for container in containers:
         _read_nodes(reader, container, net)
     net.validate()
@@ -188,6 +192,15 @@ def _read_nodes(reader: _Reader, container: etree._Element, net: PetriNet) -> No
             name = reader.plan_name(el)
             if name:
                 net.name, net.name_comment = name, el.get("id", "plan_name")
+
+
+def _read_spqr_name(reader: _Reader, net_el: etree._Element, net: PetriNet) -> None:
+    """ISO files carry the plan name in a tool-specific element (they have no comments)."""
+    for el in net_el:
+        if reader.tag(el) == "toolspecific" and el.get("tool") == "spqr":
+            name = reader.child(el, "planName")
+            if name is not None and (name.text or "").strip():
+                net.name, net.name_comment = name.text.strip(), name.get("id", "plan_name")
 
 
 def _check_unique(reader: _Reader, net: PetriNet, node_id: str, el: etree._Element) -> None:
@@ -270,7 +283,10 @@ def dumps(net: PetriNet, dialect: str | None = None) -> bytes:
     net_el = w.el(root, "net", id=net.net_id, type=ISO_PTNET if iso else "PTNet")
     if net.title:
         w.text(net_el, "name", net.title)
-    container = w.el(net_el, "page", id="page0") if iso else net_el
+    if iso and net.name_comment is not None:
+        tool = w.el(net_el, "toolspecific", tool="spqr", version="1")
+        w.el(tool, "planName", id=net.name_comment).text = net.name
+    container = w.el(net_el, "page", id=net.page) if iso else net_el
     for place in net.places.values():
         el = w.node(container, "place", place)
         w.text(el, "initialMarking", str(place.initial))
@@ -279,7 +295,7 @@ def dumps(net: PetriNet, dialect: str | None = None) -> bytes:
         w.extras(w.node(container, "transition", transition), transition.extra)
     for arc in net.arcs.values():
         w.arc(container, arc)
-    if net.name_comment is not None:
+    if net.name_comment is not None and not iso:
         comment = w.el(container, "comment", id=net.name_comment)
         w.text(comment, "text", f"{PLAN_NAME} {net.name}")
     return etree.tostring(root, xml_declaration=True, encoding="UTF-8", pretty_print=True)
