@@ -3,8 +3,9 @@
 Jarp (what PetriNetPlans reads): root `pnml`, first `net`, `place/name/value`,
 `initialMarking/value` ("1" or "Default,1"), `arc/inscription/value`, a `comment` whose text
 is `PLAN NAME: x`. ISO 2009: the pnml namespace, nodes inside `page`, `text` instead of
-`value`, the plan name in `net/toolspecific[@tool="spqr"]/planName` (comments also read). Graphics (position, size, label offset, arc bend points) and unknown tool-specific
-children are kept, so a plan read and written back stays editable.
+`value`, the plan name in `net/toolspecific[@tool="spqr"]/planName` (comments also read).
+Graphics (position, size, label offset, arc bend points) and unknown tool-specific children
+are kept, so a plan read and written back stays editable.
 """
 
 from __future__ import annotations
