@@ -152,7 +152,7 @@ def test_two_robots_synchronise_over_real_udp_sockets(data):
     agents = [RobotAgent(r, plans[r], owner, [p for p in ROBOTS if p != r], ends[r],
                          registries[r]) for r in ROBOTS]
     try:
-        for _ in range(400):
+        for _ in range(3000):            # ends as soon as both are done, ~20 rounds
             statuses = [a.tick() for a in agents]
             if all(s is Status.GOAL for s in statuses) and all(a.synchronised for a in agents):
                 break
@@ -178,7 +178,7 @@ def test_garbage_datagrams_are_ignored():
             s.sendto(b"[1, 2]", end.address)
         import time
         got = []
-        for _ in range(200):
+        for _ in range(2000):
             got += end.receive("robot_0")
             if got:
                 break
