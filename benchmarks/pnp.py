@@ -239,9 +239,12 @@ def cpp_figures() -> tuple[list[Figure], str]:
             cpp.append(float(subprocess.run([str(binary), str(path), str(steps),
                                              str(10 * CPP_TICKS)], capture_output=True,
                                             text=True, check=True).stdout))
+        spread = {"min": min(ours), "max": max(ours), "baseline_min": min(cpp),
+                  "baseline_max": max(cpp)}
         ours, cpp = statistics.median(ours), statistics.median(cpp)
         figures.append(Figure(f"tick {plan}.pnml ({what})", ours, "us",
-                              "PetriNetPlans C++ executor, same plan", cpp, target="<= 2"))
+                              "PetriNetPlans C++ executor, same plan", cpp, spread,
+                              target="<= 2"))
     return figures, "C++ executor built from PNP_CPP_SRC and run in this benchmark"
 
 
