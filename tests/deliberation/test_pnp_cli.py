@@ -93,3 +93,14 @@ def test_every_command_reports_a_bad_plan_in_one_line(data, tmp_path):
         result = runner.invoke(app, args)
         assert result.exit_code == 2, (args, result.output)
         assert result.output.startswith("error: ") and result.output.count("\n") == 1
+
+
+def test_check_json_report_carries_the_counterexample(data):
+    import json
+
+    result = runner.invoke(app, ["check", str(data / "patrol_loop.pnml"), "--json"])
+    assert result.exit_code == 1
+    report = json.loads(result.output)
+    assert report["plan"] == "patrol_loop" and report["markings"] == 4
+    assert report["findings"][0]["kind"] == "goal-unreachable"
+    assert report["findings"][0]["marking"] == {"p1": 1}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import tomllib
 from pathlib import Path
 from typing import Annotated
@@ -59,6 +60,7 @@ def check(
     = None,
     max_states: Annotated[int, typer.Option(help="stop exploring after this many markings")]
     = 2_000_000,
+    as_json: Annotated[bool, typer.Option("--json", help="print the report as JSON")] = False,
 ) -> None:
     """Verify a plan; each finding with a counterexample firing sequence.
 
@@ -75,6 +77,9 @@ def check(
         report = verify(net, uses, max_states=max_states)
     except PNPError as err:
         raise _fail(str(err)) from None
+    if as_json:
+        typer.echo(json.dumps(report.as_dict()))
+        raise typer.Exit(0 if report.ok else 1)
     labels = {t.id: t.label for t in net.transitions.values()}
     for finding in report.findings:
         console.print(finding.describe(labels), markup=False)

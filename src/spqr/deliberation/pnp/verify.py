@@ -63,6 +63,14 @@ class Report:
     def kinds(self) -> set[str]:
         return {f.kind for f in self.findings}
 
+    def as_dict(self) -> dict:
+        """Plain data for JSON: plan, markings, complete, findings with their traces."""
+        return {"plan": self.plan, "markings": self.markings, "complete": self.complete,
+                "findings": [{"kind": f.kind, "message": f.message, "element": f.element,
+                              "trace": list(f.trace),
+                              "marking": dict(f.marking) if f.marking is not None else None}
+                             for f in self.findings]}
+
 
 def verify(net: PetriNet | CompiledPlan, resources: Mapping[str, frozenset[str]] | None = None,
            max_states: int = 2_000_000, bound: int = 64, counts: bool = False) -> Report:
