@@ -39,7 +39,7 @@ def run(players: int, seconds: float, split: bool) -> tuple[float, float, dict[s
     if split:
         match.world.step = Timed(totals, "physics", match.world.step)
         match.referee.update = Timed(totals, "referee", match.referee.update)
-        match.oracle.perceive = Timed(totals, "oracle", match.oracle.perceive)
+        match.oracle.perceive_team = Timed(totals, "oracle", match.oracle.perceive_team)
         for agent in match.agents:
             agent.think = Timed(totals, "robot code", agent.think)
     start, cpu = time.perf_counter(), time.process_time()

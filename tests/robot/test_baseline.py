@@ -77,12 +77,14 @@ def test_head_looks_down_at_near_balls_and_up_at_far_ones():
     assert look_at(500.0, 500.0)[1] > 0.5 > look_at(500.0, -500.0)[1]
 
 
-def test_a_lone_striker_scores_past_a_keeper():
-    """Scenario: baseline player 2 against a baseline goalkeeper, from kick-off."""
-    match = Match(MatchConfig(seed=4, half_duration=90.0, halves=1, numbers=((2,), (1,))))
-    result = match.run()
-    assert result.score["red"] >= 1
-    assert result.stats.kicks[0] >= 1
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_baseline_against_baseline_scores_goals(seed):
+    """Scenario: a 5-minute half of 4 v 4 has goals and every robot plays the ball."""
+    result = Match(MatchConfig(seed=seed, half_duration=300.0, halves=1)).run()
+    assert sum(result.score.values()) >= 1
+    field_players = [i for i, name in enumerate(result.stats.names) if not name.endswith(" 1")]
+    assert all(result.stats.distance[i] > 20_000 for i in field_players)  # mm walked
+    assert sum(result.stats.kicks) >= 10
 
 
 def test_baseline_needs_no_manual_placement_at_kickoff():

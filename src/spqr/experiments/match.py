@@ -157,18 +157,18 @@ class Match:
         on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
         bodies = np.ascontiguousarray(world.robots[on_field][:, [S.X, S.Y, S.TH]])
         teams = world.robots[on_field, S.TEAM].astype(np.int64)
-        row_of = {int(i): row for row, i in enumerate(on_field)}
+        heads = np.array([world.slots[i].head for i in on_field]).reshape(-1, 3)
+        seen = self.oracle.perceive_team(bodies, heads, world.ball_position, teams,
+                                         self.oracle_rng) if len(on_field) else []
+        percepts_of = dict(zip(on_field.tolist(), seen, strict=True))
         poses = world.robots[:, [S.X, S.Y, S.TH]].tolist()
         odometry = world.odometry_all()
         frame_info = FrameInfo(self.frame, now)
-        ball = world.ball_position
         views = []
         for i, agent in enumerate(self.agents):
             flip = flips[world.slots[i].team]
-            row = row_of.get(i, -1)
-            percepts = (self.oracle.perceive(poses[i], world.head_angles(i), ball, bodies, teams,
-                                             self.oracle_rng, row)
-                        if row >= 0 else NOTHING_SEEN)  # a penalized robot is off the field
+            # a penalized robot is off the field and sees nothing
+            percepts = percepts_of.get(i, NOTHING_SEEN)
             x, y, theta = poses[i]
             truth = (GroundTruthPose(-x, -y, normalize_angle(theta + math.pi)) if flip
                      else GroundTruthPose(x, y, theta))
@@ -177,7 +177,7 @@ class Match:
                 percepts.ball, percepts.landmarks, percepts.lines, percepts.robots,
             ))
             world.command(i, request, dt)
-            views.append(self.view(agent, flip, request, row < 0))
+            views.append(self.view(agent, flip, request, i not in percepts_of))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)

@@ -12,7 +12,8 @@ from spqr.representations.motion import BlockType, KickType, MotionRequest, Moti
 from spqr.robot.baseline.head import look_at
 from spqr.robot.baseline.walk import walk_to
 
-OPPONENT_GOAL = (FIELD.half_length, 0.0)
+# Aim inside the goal, not at its line: a ball on the goal line still has a forward aim.
+OPPONENT_GOAL = (FIELD.half_length + FIELD.goal_depth / 2, 0.0)
 OWN_GOAL = (-FIELD.half_length, 0.0)
 
 
@@ -61,15 +62,19 @@ def walk_to_position(pose: Pose2D, x: float, y: float, heading: float, gait: str
     return walk_to(pose, x, y, heading, gait=gait)
 
 
-def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionRequest:
+def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselineParams
+                 ) -> MotionRequest:
     if not ball.known:
         return search(pose, ball)
     if not chases(number, ball):
-        x, y = home_position(number, ball)
-        return walk_to(pose, *legal_target(x, y, params), heading=math.atan2(ball.y - y, ball.x - x))
-    goal_dir = math.atan2(OPPONENT_GOAL[1] - ball.y, OPPONENT_GOAL[0] - ball.x)
+        x, y = legal_target(*home_position(number, ball), params)
+        return walk_to(pose, x, y, heading=math.atan2(ball.y - y, ball.x - x))
+    aim = kick_aim(ball, params, may_defend=number == 2)
     lx, ly = pose.to_local(ball.x, ball.y)
-    heading_error = normalize_angle(goal_dir - pose.theta)
+    if ball.age > params.kick_memory and math.hypot(lx, ly) < 300.0:
+        # remembered at the feet, where the camera cannot see it: step back until it can
+        return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0)
+    heading_error = normalize_angle(aim - pose.theta)
     lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
     fresh = ball.age < params.kick_memory
     if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
@@ -77,20 +82,33 @@ def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselinePar
         return MotionRequest(MotionType.KICK, kick=KickType.SHORT if near_goal else KickType.FORWARD)
     if lined_up and 0.0 < lx < params.approach_distance + 60.0:  # final approach, slowly
         return MotionRequest(MotionType.WALK, 160.0, 2.0 * ly, 1.5 * heading_error)
-    x, y = approach_point(pose, ball, goal_dir, params)
-    return walk_to(pose, *legal_target(x, y, params), heading=goal_dir)
+    x, y = approach_point(pose, ball, aim, params)
+    return walk_to(pose, *legal_target(x, y, params, may_defend=number == 2), heading=aim)
+
+
+def kick_aim(ball: BallModel, params: BaselineParams, may_defend: bool) -> float:
+    """Towards the opponent goal; towards the field centre when the spot behind the ball is
+    off limits (a ball on a line or in a corner, or in the own penalty area)."""
+    goal_dir = math.atan2(OPPONENT_GOAL[1] - ball.y, OPPONENT_GOAL[0] - ball.x)
+    bx = ball.x - math.cos(goal_dir) * params.approach_distance
+    by = ball.y - math.sin(goal_dir) * params.approach_distance
+    lx, ly = legal_target(bx, by, params, may_defend)
+    if math.hypot(lx - bx, ly - by) < 50.0:
+        return goal_dir
+    return math.atan2(-ball.y, -ball.x)
 
 
 def search(pose: Pose2D, ball: BallModel) -> MotionRequest:
-    """Lost ball: back off (it is often at the feet), turn a full circle, then walk to where
-    it was last seen, or to the centre once that memory is old."""
+    """Lost ball: stand and look around (it is often close), turn a full circle, then walk
+    to where it was last seen, or to the centre once that memory is old."""
     if ball.age < 5.5:
-        return MotionRequest(MotionType.WALK, -120.0, 0.0, 0.0)
+        return MotionRequest(MotionType.STAND)
     if ball.age < 13.0:
         lx, ly = pose.to_local(ball.x, ball.y)
         clockwise = math.atan2(ly, lx) < -0.5  # keep one direction unless it was clearly right
         return MotionRequest(MotionType.WALK, 0.0, 0.0, -0.8 if clockwise else 0.8)
-    x, y = (ball.x, ball.y) if ball.age < 25.0 else (0.0, 0.0)
+    params = BaselineParams()
+    x, y = legal_target(ball.x, ball.y, params, may_defend=True) if ball.age < 25.0 else (0.0, 0.0)
     if math.hypot(x - pose.x, y - pose.y) < 300.0:
         return MotionRequest(MotionType.WALK, 0.0, 0.0, 0.8)
     return walk_to(pose, x, y)
@@ -123,13 +141,15 @@ def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float,
     return behind_x, behind_y
 
 
-def legal_target(x: float, y: float, params: BaselineParams) -> tuple[float, float]:
-    """A field player's target kept inside the lines and out of its own penalty area
-    (leaving the field and a third defender in the box are penalties)."""
+def legal_target(x: float, y: float, params: BaselineParams, may_defend: bool = False
+                 ) -> tuple[float, float]:
+    """A field player's target kept inside the lines and, unless it `may_defend` (the one
+    player allowed beside the goalkeeper), out of its own penalty area: leaving the field
+    and a third robot in the own penalty area are penalties."""
     x = max(-FIELD.half_length + params.line_margin, min(FIELD.half_length - params.line_margin, x))
     y = max(-FIELD.half_width + params.line_margin, min(FIELD.half_width - params.line_margin, y))
     front = -FIELD.half_length + FIELD.penalty_area_depth + params.box_margin
-    if x < front and abs(y) < FIELD.penalty_area_width / 2 + params.box_margin:
+    if not may_defend and x < front and abs(y) < FIELD.penalty_area_width / 2 + params.box_margin:
         return front, y
     return x, y
 

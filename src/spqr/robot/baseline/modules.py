@@ -31,14 +31,15 @@ class TruePoseProvider(Module):
 
 @register("ball_tracker")
 class BallTracker(Module):
-    """Ball position from the latest percept and pose; velocity from smoothed differences."""
+    """An alpha-beta filter on the ball: percepts are noisy (~8 % of the distance), so the
+    velocity must come from many frames, not from one difference."""
 
     requires = (BallPercept, RobotPose, FrameInfo)
     provides = (BallModel,)
 
-    def __init__(self, smoothing: float = 0.5, **params: object) -> None:
-        super().__init__(smoothing=smoothing, **params)
-        self.smoothing = smoothing
+    def __init__(self, alpha: float = 0.5, beta: float = 0.08, **params: object) -> None:
+        super().__init__(alpha=alpha, beta=beta, **params)
+        self.alpha, self.beta = alpha, beta
         self.model = BallModel()
         self.last_time = 0.0
 
@@ -47,17 +48,19 @@ class BallTracker(Module):
         dt = frame.time - self.last_time
         self.last_time = frame.time
         old = self.model
-        if percept.seen:
-            x, y = Pose2D(pose.x, pose.y, pose.theta).to_global(percept.x, percept.y)
-            if old.age < 0.5 and dt > 0:
-                a = self.smoothing
-                vx = a * old.vx + (1 - a) * (x - old.x) / (dt + old.age)
-                vy = a * old.vy + (1 - a) * (y - old.y) / (dt + old.age)
-            else:
-                vx = vy = 0.0
-            self.model = BallModel(x, y, vx, vy, 0.0)
-        else:
+        if not percept.seen:
             self.model = BallModel(old.x, old.y, old.vx, old.vy, old.age + dt)
+        else:
+            zx, zy = Pose2D(pose.x, pose.y, pose.theta).to_global(percept.x, percept.y)
+            gap = old.age + dt  # time since the previous estimate was last corrected
+            if old.age > 0.5 or gap <= 0.0:  # lost for a while: start again from this percept
+                self.model = BallModel(zx, zy, 0.0, 0.0, 0.0)
+            else:
+                px, py = old.x + old.vx * gap, old.y + old.vy * gap
+                rx, ry = zx - px, zy - py
+                self.model = BallModel(px + self.alpha * rx, py + self.alpha * ry,
+                                       old.vx + self.beta / gap * rx, old.vy + self.beta / gap * ry,
+                                       0.0)
         bb[BallModel] = self.model
 
 
