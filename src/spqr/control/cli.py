@@ -178,7 +178,7 @@ def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, nam
     ax.axhline(start, color="grey", ls="--", label=f"start ({name})")
     ax.set_xlabel("generation")
     ax.set_ylabel("score (mm/s - penalties)")
-    ax.set_title(f"CMA-ES gait optimisation from {name}")
+    ax.set_title(f"CMA-ES optimisation from {name}")
     ax.legend(loc="lower right")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
