@@ -3,7 +3,7 @@ counterexample firing sequence that really leads to the defect."""
 
 import pytest
 
-from spqr.deliberation.pnp import Executor, Instant, Registry, compile_plan, load
+from spqr.deliberation.pnp import Executor, Instant, PetriNet, Registry, compile_plan, load
 from spqr.deliberation.pnp.verify import verify
 
 CORRECT = ["sequence", "sensing", "fork_join", "interrupt", "failing", "attack", "approach_ball",
@@ -15,6 +15,20 @@ def test_correct_plans_have_no_findings(data, name):
     report = verify(load(data / f"{name}.pnml"))
     assert report.ok, [str(f) for f in report.findings]
     assert report.complete
+
+
+def toggles(n):
+    """n independent two-place cycles: 2^n reachable markings, no goal."""
+    net = PetriNet("toggles")
+    for i in range(n):
+        net.add_place(f"a{i}", initial=1)
+        net.add_place(f"b{i}")
+        net.add_transition(f"t{i}")
+        net.add_transition(f"u{i}")
+        for source, target in ((f"a{i}", f"t{i}"), (f"t{i}", f"b{i}"), (f"b{i}", f"u{i}"),
+                               (f"u{i}", f"a{i}")):
+            net.add_arc(source, target)
+    return net
 
 
 def replay(net, trace):
@@ -138,16 +152,14 @@ def test_counts_encoding_agrees_with_the_executor_on_weighted_nets(data):
 
 
 def test_state_space_of_parallel_toggles_is_counted_exactly(data):
-    from spqr.deliberation.pnp import PetriNet
-    net = PetriNet("toggles")
-    for i in range(10):
-        net.add_place(f"a{i}", initial=1)
-        net.add_place(f"b{i}")
-        net.add_transition(f"t{i}")
-        net.add_transition(f"u{i}")
-        net.add_arc(f"a{i}", f"t{i}")
-        net.add_arc(f"t{i}", f"b{i}")
-        net.add_arc(f"b{i}", f"u{i}")
-        net.add_arc(f"u{i}", f"a{i}")
+    net = toggles(10)
     report = verify(net)
     assert report.markings == 2 ** 10 and report.kinds() == {"no-goal"}
+
+
+@pytest.mark.parametrize("limit", [5, 100, 1023])
+def test_a_state_limit_makes_the_report_incomplete_not_wrong(limit):
+    net = toggles(10)
+    report = verify(net, max_states=limit)
+    assert not report.complete and report.markings == limit
+    assert report.kinds() == {"no-goal", "incomplete"}     # no deadlock invented

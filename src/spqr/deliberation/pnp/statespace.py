@@ -95,8 +95,8 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
     markings, parent, via, edges, enabled = [start], [-1], [-1], [], []
     ever = set()
     append_edge = edges.append
-    head = 0
-    while head < len(markings):
+    head, cut = 0, False
+    while head < len(markings) and not cut:
         m = markings[head]
         count = 0
         if (goal and m & goal == goal) or (fail and m & fail == fail):
@@ -113,6 +113,7 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
                 j = index.get(n)
                 if j is None:
                     if len(markings) >= max_states:
+                        cut = True       # this marking is not fully expanded: stop here
                         break
                     j = index[n] = len(markings)
                     markings.append(n)
@@ -122,11 +123,7 @@ def _explore_bits(plan: CompiledPlan, max_states: int) -> StateSpace | None:
                 ever.add(t)
         enabled.append(count)
         head += 1
-        if len(markings) >= max_states and head < len(markings):
-            complete = False
-            break
-    else:
-        complete = True
+    complete = not cut
     if not complete:
         enabled.extend([1] * (len(markings) - len(enabled)))
 
