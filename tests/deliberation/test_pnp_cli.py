@@ -7,6 +7,13 @@ from spqr.deliberation.pnp.cli import app
 runner = CliRunner()
 
 
+def write(tmp_path, name: str, text: str) -> str:
+    """A small input file (resources, condition script) for one command."""
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
 def test_check_ok_plan_exits_0(data):
     result = runner.invoke(app, ["check", str(data / "sequence.pnml")])
     assert result.exit_code == 0 and "7 reachable markings, ok" in result.output
@@ -19,9 +26,9 @@ def test_check_plan_with_findings_exits_1_and_prints_the_counterexample(data):
 
 
 def test_check_resource_file_finds_conflicts(data, tmp_path):
-    toml = tmp_path / "resources.toml"
-    toml.write_text('[resources]\ngotopose = ["legs"]\ntrackball = ["legs", "head"]\n')
-    result = runner.invoke(app, ["check", str(data / "fork_join.pnml"), "--resources", str(toml)])
+    toml = write(tmp_path, "resources.toml",
+                 '[resources]\ngotopose = ["legs"]\ntrackball = ["legs", "head"]\n')
+    result = runner.invoke(app, ["check", str(data / "fork_join.pnml"), "--resources", toml])
     assert result.exit_code == 1 and "resource-conflict" in result.output
 
 
@@ -33,11 +40,10 @@ def test_unreadable_plan_exits_2_with_one_line_and_no_traceback(data):
 
 
 def test_run_with_a_condition_script_reaches_the_goal_and_writes_a_log(data, tmp_path):
-    script = tmp_path / "script.toml"
-    script.write_text('ticks = 30\n[conditions]\nball_seen = [false, true]\n'
-                      '[actions]\nkick = { ticks = 2 }\n')
+    script = write(tmp_path, "script.toml", 'ticks = 30\n[conditions]\nball_seen = [false, true]\n'
+                   '[actions]\nkick = { ticks = 2 }\n')
     log = tmp_path / "run.jsonl"
-    result = runner.invoke(app, ["run", str(data / "sensing.pnml"), "--conditions", str(script),
+    result = runner.invoke(app, ["run", str(data / "sensing.pnml"), "--conditions", script,
                                  "--log", str(log)])
     assert result.exit_code == 0, result.output
     assert "sensing: goal after" in result.output and "kick.start" in result.output
@@ -46,9 +52,8 @@ def test_run_with_a_condition_script_reaches_the_goal_and_writes_a_log(data, tmp
 
 
 def test_run_exits_1_when_the_plan_fails(data, tmp_path):
-    script = tmp_path / "script.toml"
-    script.write_text('[actions]\ngrab = { ticks = 1, outcome = "failed" }\n')
-    result = runner.invoke(app, ["run", str(data / "failing.pnml"), "--conditions", str(script)])
+    script = write(tmp_path, "script.toml", '[actions]\ngrab = { ticks = 1, outcome = "failed" }\n')
+    result = runner.invoke(app, ["run", str(data / "failing.pnml"), "--conditions", script])
     assert result.exit_code == 1 and "failing: fail after 2 ticks" in result.output
 
 
@@ -59,9 +64,8 @@ def test_run_with_a_subplan_library(data):
 
 
 def test_bad_condition_script_is_a_one_line_error(data, tmp_path):
-    script = tmp_path / "script.toml"
-    script.write_text('[conditions]\nball_seen = "yes"\n')
-    result = runner.invoke(app, ["run", str(data / "sensing.pnml"), "--conditions", str(script)])
+    script = write(tmp_path, "script.toml", '[conditions]\nball_seen = "yes"\n')
+    result = runner.invoke(app, ["run", str(data / "sensing.pnml"), "--conditions", script])
     assert result.exit_code == 2 and "condition 'ball_seen' must be true/false" in result.output
 
 
