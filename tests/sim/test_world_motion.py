@@ -109,12 +109,30 @@ def test_a_kick_without_the_ball_in_its_window_does_nothing_to_the_ball(ball_loc
     assert kicks == 0 and not velocity.any()
 
 
-def test_a_kick_is_reported_in_the_step_events():
+def test_a_kick_is_counted_once_as_a_kick_and_a_touch():
     world = one_robot()
     world.place_ball(*in_window(KickType.FORWARD))
     world.command(0, MotionRequest(MotionType.KICK), TICK)
-    kicks = [world.step(5).kicks for _ in range(30)]
-    assert [k for k in kicks if k] == [[0]]
+    counts = []
+    for _ in range(30):
+        world.step(5)
+        counts.append(int(world.kick_count[0]))
+    assert counts[-1] == 1 and counts[0] == 0  # the contact comes during the kick, once
+    assert world.touch_count[0] == 1
+
+
+def test_distance_walked_counts_own_walking_only():
+    world = one_robot()
+    world.command(0, MotionRequest(MotionType.WALK, 200.0), TICK)
+    for _ in range(125):  # 125 steps of 4 ticks of 8 ms: 4 s
+        world.step(4)
+    x0 = world.pose(0).x
+    walked = world.distance_walked[0]
+    world.place_robot(0, x0 + 1000.0, world.pose(0).y, 0.0)  # a teleport is not walking
+    world.set_penalized(0, True)
+    world.step(4)
+    assert walked == world.distance_walked[0]
+    assert 700.0 < walked < 800.0  # 4 s at 200 mm/s, less the acceleration phase
 
 
 # --- the ball ------------------------------------------------------------------------------

@@ -89,10 +89,10 @@ def _segment_closest_pair(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y):
 
 
 @njit(cache=True)
-def _move_robot(robots: np.ndarray, i: int, dt: float) -> None:
+def _move_robot(robots: np.ndarray, i: int, dt: float) -> float:
     posture = robots[i, POSTURE]
     if posture == POSTURE_PENALIZED:
-        return
+        return 0.0
     walking = posture == POSTURE_STANDING or posture == POSTURE_WALKING
     tx = min(robots[i, MAX_FWD], max(-robots[i, MAX_BWD], robots[i, CVX])) if walking else 0.0
     ty = min(robots[i, MAX_SIDE], max(-robots[i, MAX_SIDE], robots[i, CVY])) if walking else 0.0
@@ -114,6 +114,7 @@ def _move_robot(robots: np.ndarray, i: int, dt: float) -> None:
         if robots[i, TIMER] <= 0.0:
             robots[i, TIMER] = 0.0
             robots[i, POSTURE] = POSTURE_STANDING
+    return math.sqrt(robots[i, VX] ** 2 + robots[i, VY] ** 2) * dt
 
 
 @njit(cache=True)
@@ -309,13 +310,14 @@ def _roll_ball(ball: np.ndarray, p: np.ndarray, dt: float) -> None:
 @njit(cache=True)
 def step_world(robots: np.ndarray, ball: np.ndarray, p: np.ndarray, n_ticks: int,
                push: np.ndarray, touches: np.ndarray, kicks: np.ndarray,
-               events: np.ndarray) -> int:
+               events: np.ndarray, walked: np.ndarray) -> int:
     """Advance `n_ticks` ticks; returns the tick (1-based) at which a goal was scored, else 0.
 
     `push[i, j]` counts ticks robot i pushed robot j, `touches[i]` the times robot i became
     the last robot to touch the ball (kicks included),
     `kicks[i]` kicks that hit the ball; `events[E_GOAL]` is +1/-1 for a goal at +x/-x and
-    `events[E_LAST_TOUCH]` the last robot to touch the ball (-1 if none yet).
+    `events[E_LAST_TOUCH]` the last robot to touch the ball (-1 if none yet), `walked[i]`
+    the distance robot i walked by its own motion (mm; pushes by others not included).
     """
     dt = p[P_DT]
     statics = _static_capsules(p)
@@ -323,7 +325,7 @@ def step_world(robots: np.ndarray, ball: np.ndarray, p: np.ndarray, n_ticks: int
     br = p[P_BALL_R]
     for tick in range(1, n_ticks + 1):
         for i in range(n):
-            _move_robot(robots, i, dt)
+            walked[i] += _move_robot(robots, i, dt)
             if _kick_contact(robots, i, ball):
                 kicks[i] += 1
                 touches[i] += 1

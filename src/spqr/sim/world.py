@@ -41,8 +41,6 @@ class StepEvents:
 
     goal: int = 0  # +1 ball entered the goal at +x, -1 at -x, 0 none
     ticks: int = 0  # ticks actually simulated (a goal stops the step early)
-    kicks: list[int] = field(default_factory=list)  # robots whose kick hit the ball
-    touches: list[int] = field(default_factory=list)  # robots that took the ball
 
 
 @dataclass(slots=True)
@@ -215,21 +213,13 @@ class World:
 
     def step(self, n_ticks: int) -> StepEvents:
         """Advance n ticks of 8 ms (stops early at a goal so the referee sees the ball in it)."""
-        before = self.robots[:, [S.X, S.Y]].copy()
-        touches, kicks = self.touch_count.copy(), self.kick_count.copy()
         self.events[S.E_GOAL] = 0
         goal_tick = step_world(self.robots, self.ball, self.kernel_params, n_ticks, self.push,
-                               self.touch_count, self.kick_count, self.events)
+                               self.touch_count, self.kick_count, self.events,
+                               self.distance_walked)
         ticks = goal_tick or n_ticks
         self.tick += ticks
-        moved = np.hypot(*(self.robots[:, [S.X, S.Y]] - before).T)
-        active = self.robots[:, S.POSTURE] != S.POSTURE_PENALIZED
-        self.distance_walked += np.where(active, moved, 0.0)
-        return StepEvents(
-            goal=int(self.events[S.E_GOAL]), ticks=ticks,
-            kicks=np.flatnonzero(self.kick_count > kicks).tolist(),
-            touches=np.flatnonzero(self.touch_count > touches).tolist(),
-        )
+        return StepEvents(goal=int(self.events[S.E_GOAL]), ticks=ticks)
 
     def odometry(self, i: int, noise: tuple[float, float, float] | None = None) -> OdometryData:
         """Noisy accumulated odometry: the true displacement since the last call, in the robot
