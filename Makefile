@@ -18,6 +18,7 @@ $(STAMP): pyproject.toml | $(PY)
 
 $(DEVSTAMP): pyproject.toml | $(PY)
 	$(PIP) install --quiet -e '.[dev]'
+	bash scripts/system-deps
 	touch $(STAMP) $@
 
 match: $(STAMP)
