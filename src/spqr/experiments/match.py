@@ -128,7 +128,10 @@ class Match:
             "frames_per_second": FRAMES_PER_SECOND,
         }
 
-    def run(self, progress: Callable[[float, GameState], None] | None = None) -> MatchResult:
+    def run(self, progress: Callable[[float, GameState], None] | None = None,
+            on_frame: Callable[[dict[str, Any]], None] | None = None) -> MatchResult:
+        """Play to the end; `progress` is called once per simulated second, `on_frame` with
+        every frame's replay record (live viewers)."""
         start = time.perf_counter()
         writer = ReplayWriter(self.config.out, self.header()) if self.config.out else None
         try:
@@ -136,6 +139,8 @@ class Match:
                 record = self.step()
                 if writer:
                     writer.frame(record)
+                if on_frame:
+                    on_frame(record)
                 if progress and self.frame % FRAMES_PER_SECOND == 0:
                     progress(self.world.tick * TICK, self.referee.state)
             result = self.result(time.perf_counter() - start)
