@@ -69,6 +69,15 @@ def _direction_figures(d: Direction, gait: GaitParameters, trace: WalkTrace
     }
 
 
+def speed_map(gait: GaitParameters, fractions: tuple[float, ...] = (0.25, 0.5, 0.75, 1.0)
+              ) -> tuple[list[float], list[float]]:
+    """Forward requests (mm/s) and the steady speeds they walk: the walk is not linear."""
+    requests = [f * gait.max_forward for f in fractions]
+    measured = [metrics(trace, round(WARMUP / 0.008)).forward for trace in
+                (walk_trace(gait, WalkRequest(r, 0.0, 0.0), TRIAL_SECONDS) for r in requests)]
+    return requests, measured
+
+
 def calibrate_gait(gait: GaitParameters) -> dict[str, float]:
     """Measured limits, accelerations, odometry error, stability and width of one gait."""
     out: dict[str, float] = {}
@@ -84,6 +93,8 @@ def calibrate_gait(gait: GaitParameters) -> dict[str, float]:
                     "camera_height_std": f["camera_height_std"], "paw_slip": f["slip"]}
         falls += int(f["falls"])
         seconds += f["seconds"]
+    requests, measured = speed_map(gait)
+    out["forward_requests"], out["forward_measured"] = requests, measured
     out["falls_per_minute"] = falls / (seconds / 60.0)
     cover = stance_coverage(gait)
     out["body_width"] = cover.width
