@@ -41,8 +41,8 @@ def test_camera_in_mujoco_matches_the_shared_head_chain():
     sim.reset(frame, gait.body_pitch)
     want = camera_transform(head["head_tilt"], head["head_pan"], head["head_nod"],
                             body_height=gait.body_height, body_pitch=gait.body_pitch)[:3, 3]
-    trunk = sim.data.xpos[sim._trunk] / 1e-3
-    got = sim.data.site_xpos[sim._camera] / 1e-3 - trunk + [0, 0, gait.body_height]
+    trunk = sim.data.xpos[sim.trunk_body] / 1e-3
+    got = sim.data.site_xpos[sim.camera_site] / 1e-3 - trunk + [0, 0, gait.body_height]
     assert np.allclose(got, want, atol=0.5)
 
 

@@ -63,6 +63,8 @@ def optimize(
     request: Annotated[float, typer.Option(help="Forward request (mm/s) while scoring.")] = 420.0,
     stability_weight: Annotated[float, typer.Option(
         help="mm/s of speed traded per degree of roll+pitch std.")] = 10.0,
+    camera_weight: Annotated[float, typer.Option(
+        help="mm/s of speed traded per mm of camera height std.")] = 2.0,
     keep_pose: Annotated[bool, typer.Option(
         help="Hold front height and width fixed (the goalkeeper pose).")] = False,
     workers: Annotated[int, typer.Option(min=1, help="Local worker processes.")] = 1,
@@ -76,7 +78,8 @@ def optimize(
     from spqr.control import optimize as opt
 
     base = load_gait(gait)
-    objective = opt.Objective(request=request, stability_weight=stability_weight)
+    objective = opt.Objective(request=request, stability_weight=stability_weight,
+                              camera_weight=camera_weight)
     mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
         "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())

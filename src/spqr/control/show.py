@@ -29,7 +29,7 @@ def _renderer(sim, azimuth: float):
     renderer = mujoco.Renderer(sim.model, HEIGHT, WIDTH)
     camera = mujoco.MjvCamera()
     camera.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-    camera.trackbodyid = sim._trunk
+    camera.trackbodyid = sim.trunk_body
     camera.distance, camera.azimuth, camera.elevation = 0.55, azimuth, -12.0
     return renderer, camera
 

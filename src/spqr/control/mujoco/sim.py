@@ -24,8 +24,8 @@ class Sim:
         self.substeps = round(FRAME / self.model.opt.timestep)
         self._qadr = np.array([self.model.jnt_qposadr[self._id(mujoco.mjtObj.mjOBJ_JOINT, n)]
                                for n in JOINT_NAMES])
-        self._trunk = self._id(mujoco.mjtObj.mjOBJ_BODY, "trunk")
-        self._camera = self._id(mujoco.mjtObj.mjOBJ_SITE, "camera")
+        self.trunk_body = self._id(mujoco.mjtObj.mjOBJ_BODY, "trunk")
+        self.camera_site = self._id(mujoco.mjtObj.mjOBJ_SITE, "camera")
         self._paws = [self._id(mujoco.mjtObj.mjOBJ_SITE, f"{leg}_paw") for leg in LEGS]
         self._ball = self._id(mujoco.mjtObj.mjOBJ_BODY, "ball") if ball else -1
         self.time = 0.0
@@ -69,23 +69,23 @@ class Sim:
     @property
     def pose(self) -> np.ndarray:
         """Trunk (x mm, y mm, yaw rad) on the carpet."""
-        x, y = self.data.xpos[self._trunk][:2] / MM
-        r = self.data.xmat[self._trunk].reshape(3, 3)
+        x, y = self.data.xpos[self.trunk_body][:2] / MM
+        r = self.data.xmat[self.trunk_body].reshape(3, 3)
         return np.array([x, y, math.atan2(r[1, 0], r[0, 0])])
 
     @property
     def roll_pitch(self) -> tuple[float, float]:
         """Trunk roll and pitch (rad, pitch positive nose down)."""
-        r = self.data.xmat[self._trunk].reshape(3, 3)
+        r = self.data.xmat[self.trunk_body].reshape(3, 3)
         return math.atan2(r[2, 1], r[2, 2]), math.asin(-np.clip(r[2, 0], -1.0, 1.0))
 
     @property
     def trunk_height(self) -> float:
-        return float(self.data.xpos[self._trunk][2] / MM)
+        return float(self.data.xpos[self.trunk_body][2] / MM)
 
     @property
     def camera_height(self) -> float:
-        return float(self.data.site_xpos[self._camera][2] / MM)
+        return float(self.data.site_xpos[self.camera_site][2] / MM)
 
     @property
     def paws(self) -> np.ndarray:
@@ -103,7 +103,7 @@ class Sim:
 
     @property
     def fallen(self) -> bool:
-        up_z = self.data.xmat[self._trunk][8]
+        up_z = self.data.xmat[self.trunk_body][8]
         return bool(up_z < FALLEN_UP_Z or self.trunk_height < FALLEN_HEIGHT)
 
     def geom_extent_y(self, below: float) -> tuple[float, float]:
