@@ -21,7 +21,12 @@ from spqr.control.actions import load_actions  # noqa: E402
 from spqr.control.gait import GaitParameters, load_gaits  # noqa: E402
 from spqr.control.mujoco.harness import WalkMetrics, walk_trial  # noqa: E402
 from spqr.control.mujoco.model import Carpet  # noqa: E402
-from spqr.control.mujoco.trials import block_coverage, kick_effect, stance_coverage  # noqa: E402
+from spqr.control.mujoco.trials import (  # noqa: E402
+    block_coverage,
+    gaze_while_walking,
+    kick_effect,
+    stance_coverage,
+)
 from spqr.control.walk import WalkRequest  # noqa: E402
 
 KOHL_STONE_2004 = 291.0  # mm/s, ERS-210, learned walk (cited; cannot be run here)
@@ -68,6 +73,8 @@ def main() -> None:
     blocks = {b: block_coverage(actions["block", b], keeper) for b in ("center", "left")}
     normal_block = block_coverage(actions["block", "center"], normal)
     kicks = {k: kick_effect(actions["kick", k], normal) for k in ("forward", "short", "side_left")}
+    gaze = {n: gaze_while_walking(g, WalkRequest(slow, 0, 0)) for n, g in (
+        ("normal", normal), ("goalkeeper", keeper), ("handset", handset))}
     realtime = measure(lambda: walk_trial(normal, WalkRequest(300, 0, 0), 10.0), repeats=3)
 
     f = []
@@ -106,6 +113,13 @@ def main() -> None:
                     "normal falls", falls_per_minute([fwd["normal"], steady["normal"],
                                                       turn["normal"], side["normal"]]),
                     {}, "0"))
+    f.append(Figure("goalkeeper gaze error tracking a point @150", gaze["goalkeeper"].mean, "deg",
+                    "normal gaze error @150", gaze["normal"].mean,
+                    {"p95": gaze["goalkeeper"].p95, "baseline_p95": gaze["normal"].p95},
+                    "ratio < 1"))
+    f.append(Figure("normal (optimised) gaze error @150", gaze["normal"].mean, "deg",
+                    "normal_handset gaze error @150", gaze["handset"].mean,
+                    {"p95": gaze["normal"].p95, "baseline_p95": gaze["handset"].p95}))
     f.append(Figure("goalkeeper turn rate", mean(turn["goalkeeper"], "turn"), "rad/s",
                     "normal turn rate", mean(turn["normal"], "turn"),
                     spread(turn["goalkeeper"], "turn")))

@@ -109,3 +109,10 @@ def test_calibration_measures_a_gait_without_falls():
     assert figures["falls_per_minute"] == 0.0
     assert 0.5 < figures["odometry_scale_forward"] < 1.5
     assert figures["max_side"] > 50.0 and figures["max_turn"] > 0.5
+
+
+def test_head_keeps_a_tracked_point_near_the_image_centre_while_walking():
+    from spqr.control.mujoco.trials import gaze_while_walking
+
+    error = gaze_while_walking(load_gait("goalkeeper"), WalkRequest(150, 0, 0), seconds=3.0)
+    assert error.mean < 10.0  # degrees; half the camera's vertical field of view is 22.6

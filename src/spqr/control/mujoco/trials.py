@@ -161,3 +161,43 @@ def stance_coverage(gait: GaitParameters, seconds: float = 3.0) -> Coverage:
         lefts.append(hi - y0)
         rights.append(lo - y0)
     return Coverage(float(np.mean(lefts)), float(np.mean(rights)), 0.0)
+
+
+@dataclass(frozen=True, slots=True)
+class GazeError:
+    """Angle (deg) between the camera axis and a tracked point while walking."""
+
+    mean: float
+    p95: float
+    max: float
+
+
+def gaze_while_walking(gait: GaitParameters, request: WalkRequest,
+                       point: tuple[float, float, float] = (1500.0, 300.0, BALL_RADIUS),
+                       seconds: float = 6.0, warmup: float = 2.0) -> GazeError:
+    """Track a fixed carpet point with the head while walking; the head knows the robot's
+    true pose on the carpet but not the body's sway, so the error is what walking costs
+    the camera."""
+    from spqr.control.motion import MotionEngine
+
+    sim = Sim(ball=False)
+    motion = MotionEngine(gait_name=gait.name, gaits={gait.name: gait})
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch)
+    sim.hold(pose, 0.3)
+    target = np.array(point)
+    errors = []
+    for i in range(round(seconds / FRAME)):
+        x, y, yaw = sim.pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        dx, dy = target[0] - x, target[1] - y
+        motion.head.look_at((c * dx + s * dy, -s * dx + c * dy, target[2]))
+        sim.frame(motion.step(request))
+        if i * FRAME >= warmup:
+            cam = sim.data.site_xpos[sim.camera_site] / 1e-3
+            axis = sim.data.site_xmat[sim.camera_site].reshape(3, 3)[:, 0]
+            ray = target - cam
+            cos = float(axis @ ray / np.linalg.norm(ray))
+            errors.append(math.degrees(math.acos(min(1.0, max(-1.0, cos)))))
+    e = np.array(errors)
+    return GazeError(float(e.mean()), float(np.percentile(e, 95)), float(e.max()))
