@@ -100,13 +100,13 @@ def optimize(
     table = Table(title=f"{gait} → {result.best.name}")
     for col in ("", "score", "forward mm/s", "roll std deg", "pitch std deg", "falls"):
         table.add_column(col)
-    best = result.best_trials
-    table.add_row("start", f"{result.start_score:.1f}", "", "", "", "")
-    table.add_row("best", f"{result.best_score:.1f}",
-                  f"{sum(t.forward for t in best) / len(best):.0f}",
-                  f"{sum(t.roll_std for t in best) / len(best):.2f}",
-                  f"{sum(t.pitch_std for t in best) / len(best):.2f}",
-                  str(sum(t.falls for t in best)))
+    for label, score, trials in (("start", result.start_score, result.start_trials),
+                                 ("best", result.best_score, result.best_trials)):
+        n = len(trials)
+        table.add_row(label, f"{score:.1f}", f"{sum(t.forward for t in trials) / n:.0f}",
+                      f"{sum(t.roll_std for t in trials) / n:.2f}",
+                      f"{sum(t.pitch_std for t in trials) / n:.2f}",
+                      str(sum(t.falls for t in trials)))
     console.print(table)
     console.print(f"best gait written to {out}; learning curve {figure}")
 

@@ -103,13 +103,15 @@ class Result:
     best_score: float
     start_score: float
     best_trials: list[WalkMetrics]
+    start_trials: list[WalkMetrics] = field(default_factory=list)
     curve: list[dict[str, float]] = field(default_factory=list)
 
     def as_dict(self) -> dict:
         return {
             "best": self.best.to_dict() | {"name": self.best.name},
             "best_score": self.best_score, "start_score": self.start_score,
-            "best_trials": [t.as_dict() for t in self.best_trials], "curve": self.curve,
+            "best_trials": [t.as_dict() for t in self.best_trials],
+            "start_trials": [t.as_dict() for t in self.start_trials], "curve": self.curve,
         }
 
 
@@ -168,7 +170,8 @@ def optimize(base: GaitParameters, generations: int = 20, population: int = 10,
         if progress:
             progress(generation + 1, best[0])
     name = f"{base.name}_optimized"
-    return Result(dataclasses.replace(best[1], name=name), best[0], start_score, best[2], curve)
+    return Result(dataclasses.replace(best[1], name=name), best[0], start_score, best[2],
+                  start_trials, curve)
 
 
 def to_toml(gait: GaitParameters) -> str:
