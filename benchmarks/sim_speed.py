@@ -9,8 +9,10 @@ split (wall clock) shows where the time goes.
 
 from __future__ import annotations
 
+import tempfile
 import time
 from collections import defaultdict
+from pathlib import Path
 
 from benchmarks.common import Figure, report
 from spqr.experiments.match import Match, MatchConfig
@@ -32,9 +34,11 @@ class Timed:
             self.totals[self.label] += time.perf_counter() - start
 
 
-def run(players: int, seconds: float, split: bool) -> tuple[float, float, dict[str, float], int]:
+def run(players: int, seconds: float, split: bool, replay: Path | None = None
+        ) -> tuple[float, float, dict[str, float], int]:
     """(real-time factor by CPU time, by wall time, per-part seconds, frames)."""
-    match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, players_per_team=players))
+    match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, players_per_team=players,
+                              out=replay))
     totals: dict[str, float] = defaultdict(float)
     if split:
         match.world.step = Timed(totals, "physics", match.world.step)
@@ -58,6 +62,10 @@ def main() -> None:
                               by_cpu, "x", "real time", 1.0, target=">= 100x for 8 robots"))
         figures.append(Figure(f"real-time factor (wall clock), {robots} robots", by_wall, "x",
                               "real time", 1.0))
+    with tempfile.TemporaryDirectory() as tmp:
+        by_cpu, by_wall, _, _ = run(4, 600.0, False, Path(tmp) / "bench.jsonl.gz")
+    figures.append(Figure("real-time factor (CPU time), 8 robots, writing the replay", by_cpu, "x",
+                          "real time", 1.0))
     _, _, totals, frames = run(4, 120.0, True)
     per_frame = {k: v / frames * 1e6 for k, v in totals.items()}
     accounted = sum(totals.values())

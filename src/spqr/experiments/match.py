@@ -113,7 +113,7 @@ class Match:
             rules, half_duration=config.half_duration, halves=config.halves))
         self.oracle = Oracle()
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
-        self.stats = MatchStats.for_world(self.world)
+        self.stats = MatchStats(self.world)
         self.frame = 0
 
     def header(self) -> dict[str, Any]:
@@ -135,8 +135,9 @@ class Match:
         start = time.perf_counter()
         writer = ReplayWriter(self.config.out, self.header()) if self.config.out else None
         try:
+            keep = writer is not None or on_frame is not None
             while not self.referee.finished:
-                record = self.step()
+                record = self.step(keep)
                 if writer:
                     writer.frame(record)
                 if on_frame:
@@ -152,8 +153,8 @@ class Match:
                 writer.close()
         return result
 
-    def step(self) -> dict[str, Any]:
-        """One cognition frame; returns its replay record."""
+    def step(self, record: bool = True) -> dict[str, Any] | None:
+        """One cognition frame; returns its replay record (None when `record` is False)."""
         game = self.referee.state
         world = self.world
         now = world.tick * TICK
@@ -182,18 +183,20 @@ class Match:
                 percepts.ball, percepts.landmarks, percepts.lines, percepts.robots,
             ))
             world.command(i, request, dt)
-            views.append(self.view(agent, flip, request, i not in percepts_of))
+            if record:
+                views.append(self.view(agent, flip, request, i not in percepts_of))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)
-        self.stats.record(world, game, events.ticks * TICK)
-        record = {
-            "frame": self.frame, "tick": world.tick, "time": round(world.tick * TICK, 3),
+        self.stats.record(events.ticks * TICK)
+        self.frame += 1
+        if not record:
+            return None
+        return {
+            "frame": self.frame - 1, "tick": world.tick, "time": round(world.tick * TICK, 3),
             "game": game_record(game), "truth": self.truth(), "robots": views,
             "events": [e.to_dict() for e in self.referee.events[n_before:]],
         }
-        self.frame += 1
-        return record
 
     @staticmethod
     def view(agent: Agent, flip: bool, request: MotionRequest, penalized: bool) -> dict[str, Any]:

@@ -2,37 +2,38 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
-from spqr.representations.game import GameState, Penalty
+from spqr.representations.game import GameState
+from spqr.sim import state as S
 from spqr.sim.world import World
 
 
-@dataclass(slots=True)
 class MatchStats:
-    names: list[str]
-    penalized_seconds: np.ndarray
-    distance: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    touches: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
-    kicks: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    """Counters of one match's robots: the world keeps distance, touches and kicks; the time
+    spent penalized is summed here frame by frame."""
 
-    @classmethod
-    def for_world(cls, world: World) -> MatchStats:
-        n = len(world)
-        return cls([f"{s.team.value} {s.number}" for s in world.slots], np.zeros(n))
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self.names = [f"{s.team.value} {s.number}" for s in world.slots]
+        self.penalized_seconds = np.zeros(len(world))
 
-    def record(self, world: World, game: GameState, dt: float) -> None:
-        penalized = {(t.color, n): p.penalty is not Penalty.NONE
-                     for t in game.teams for n, p in enumerate(t.players, start=1)}
-        for i, slot in enumerate(world.slots):
-            if penalized.get((slot.team, slot.number), False):
-                self.penalized_seconds[i] += dt
-        self.distance = world.distance_walked.copy()
-        self.touches = world.touch_count.copy()
-        self.kicks = world.kick_count.copy()
+    def record(self, dt: float) -> None:
+        self.penalized_seconds += dt * (self.world.robots[:, S.POSTURE] == S.POSTURE_PENALIZED)
+
+    @property
+    def distance(self) -> np.ndarray:
+        return self.world.distance_walked
+
+    @property
+    def touches(self) -> np.ndarray:
+        return self.world.touch_count
+
+    @property
+    def kicks(self) -> np.ndarray:
+        return self.world.kick_count
 
     def rows(self) -> list[dict[str, Any]]:
         return [{"robot": name, "distance_m": round(float(self.distance[i]) / 1000.0, 1),
