@@ -21,7 +21,7 @@ class ReplayWriter:
         self.path = Path(path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=6)
+            self._file = gzip.open(self.path, "wt", encoding="utf-8", compresslevel=3)
         except OSError as err:
             raise ReplayError(f"{self.path}: cannot write replay: {err.strerror}") from None
         self.frames = 0
