@@ -53,6 +53,22 @@ def _merge_gait_table(path: Path, toml_table: str, name: str) -> None:
                     + toml_table)
 
 
+def _search(description: str, generations: int, workers: int, ray: str | None, quiet: bool,
+            run: Callable[[Any, Callable[[int, float], None]], Any]) -> Any:
+    """Run a CMA-ES search on a process pool or Ray with a progress bar of generations."""
+    from spqr.control import optimize as opt
+
+    mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
+        "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())
+    try:
+        with Progress(*columns, console=console, disable=quiet) as bar:
+            task = bar.add_task(description, total=generations, best=float("nan"))
+            return run(mapper, lambda g, b: bar.update(task, completed=g, best=b))
+    finally:
+        shutdown()
+
+
 @app.command()
 @_errors
 def optimize(
@@ -80,17 +96,10 @@ def optimize(
     base = load_gait(gait)
     objective = opt.Objective(request=request, stability_weight=stability_weight,
                               camera_weight=camera_weight)
-    mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
-        "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())
-    try:
-        with Progress(*columns, console=console, disable=as_json) as bar:
-            task = bar.add_task(f"optimising {gait}", total=generations, best=float("nan"))
-            result = opt.optimize(base, generations, population, seed=seed, objective=objective,
-                                  keep_pose=keep_pose, mapper=mapper,
-                                  progress=lambda g, b: bar.update(task, completed=g, best=b))
-    finally:
-        shutdown()
+    result = _search(f"optimising {gait}", generations, workers, ray, as_json,
+                     lambda mapper, progress: opt.optimize(
+                         base, generations, population, seed=seed, objective=objective,
+                         keep_pose=keep_pose, mapper=mapper, progress=progress))
     _merge_gait_table(out, opt.to_toml(result.best), result.best.name)
     figure = plot or IMG_DIR / f"gait_learning_{gait}.png"
     _learning_curve(result.curve, result.start_score, figure, gait)
@@ -132,7 +141,6 @@ def optimize_kick(
 ) -> None:
     """CMA-ES over a kick's keyframes in MuJoCo, for ball speed and aim, safely."""
     from spqr.control import kick_search
-    from spqr.control import optimize as opt
     from spqr.control.actions import load_actions
 
     actions = load_actions()
@@ -141,18 +149,10 @@ def optimize_kick(
                            f"{', '.join(n for k, n in sorted(actions) if k == 'kick')})")
     objective = kick_search.KickObjective(tilt_limit=tilt_limit, aim_weight=aim_weight,
                                           target_speed=target_speed)
-    mapper, shutdown = opt.ray_mapper(ray) if ray else opt.local_mapper(workers)
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), TextColumn(
-        "gen {task.completed}/{task.total}  best {task.fields[best]:.1f}"), TimeElapsedColumn())
-    try:
-        with Progress(*columns, console=console) as bar:
-            task = bar.add_task(f"optimising kick {kick}", total=generations, best=float("nan"))
-            result = kick_search.optimize_kick(
-                actions["kick", kick], load_gait(gait), generations, population, seed=seed,
-                objective=objective, mapper=mapper,
-                progress=lambda g, b: bar.update(task, completed=g, best=b))
-    finally:
-        shutdown()
+    result = _search(f"optimising kick {kick}", generations, workers, ray, False,
+                     lambda mapper, progress: kick_search.optimize_kick(
+                         actions["kick", kick], load_gait(gait), generations, population,
+                         seed=seed, objective=objective, mapper=mapper, progress=progress))
     out.write_text("# Kicks found by `spqr gait optimize-kick` (CMA-ES in MuJoCo).\n\n"
                    + kick_search.action_to_toml(result.best))
     figure = plot or IMG_DIR / f"gait_learning_kick_{kick}.png"

@@ -10,6 +10,7 @@ that keep the robot safe.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -21,6 +22,7 @@ from spqr.control.gait import GaitParameters
 from spqr.control.joint import HIGH, LOW, index
 from spqr.control.keyframe import Keyframe, KeyframeMotion
 from spqr.control.mujoco.trials import KickEffect, kick_effect
+from spqr.control.optimize import Mapper, cma_search
 
 SPAN = math.radians(40.0)
 DURATION = (0.08, 0.5)
@@ -99,47 +101,32 @@ class KickSpace:
 
 @dataclass(slots=True)
 class KickResult:
+    """Best kick found, its measured effect, the start kick's effect, the learning curve."""
+
     best: Action
     effect: KickEffect
     start: KickEffect
     curve: list[dict[str, float]]
 
 
-def _evaluate(args: tuple[Action, GaitParameters, KickObjective]) -> tuple[float, KickEffect]:
-    action, gait, objective = args
+def evaluate_kick(action: Action, gait: GaitParameters, objective: KickObjective
+                  ) -> tuple[float, KickEffect]:
     effect = kick_effect(action, gait)
     return objective.score(effect), effect
 
 
 def optimize_kick(action: Action, gait: GaitParameters, generations: int = 15,
                   population: int = 10, sigma: float = 0.2, seed: int = 1,
-                  objective: KickObjective = KickObjective(),
-                  mapper: Callable[[Callable, list], list] | None = None,
+                  objective: KickObjective = KickObjective(), mapper: Mapper | None = None,
                   progress: Callable[[int, float], None] | None = None) -> KickResult:
     """CMA-ES from `action`'s keyframes; returns the best kick and its measured effect."""
-    import cma
-
     space = KickSpace(action)
-    run = mapper or (lambda fn, items: list(map(fn, items)))
-    start_score, start = _evaluate((action, gait, objective))
-    best = (start_score, action, start)
-    es = cma.CMAEvolutionStrategy(space.encode(), sigma, {
-        "bounds": [0.0, 1.0], "popsize": population, "seed": seed, "verbose": -9})
-    curve: list[dict[str, float]] = []
-    for generation in range(generations):
-        xs = es.ask()
-        kicks = [space.decode(x) for x in xs]
-        results = run(_evaluate, [(k, gait, objective) for k in kicks])
-        scores = [s for s, _ in results]
-        es.tell(xs, [-s for s in scores])
-        i = int(np.argmax(scores))
-        if scores[i] > best[0]:
-            best = (scores[i], kicks[i], results[i][1])
-        curve.append({"generation": generation + 1, "best": best[0],
-                      "median": float(np.median(scores))})
-        if progress:
-            progress(generation + 1, best[0])
-    return KickResult(best[1], best[2], start, curve)
+    start_score, start = evaluate_kick(action, gait, objective)
+    found = cma_search(space.encode(), space.decode,
+                       functools.partial(evaluate_kick, gait=gait, objective=objective),
+                       (start_score, action, start), generations, population, sigma, seed,
+                       mapper, progress)
+    return KickResult(found.candidate, found.info, start, found.curve)
 
 
 _PARTS = ("lf", "rf", "lh", "rh", "head")

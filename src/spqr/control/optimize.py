@@ -8,10 +8,12 @@ frictions, for robustness) and the search runs over a local process pool or a Ra
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -91,10 +93,6 @@ def evaluate(gait: GaitParameters, objective: Objective) -> tuple[float, list[Wa
     return objective.score(trials), trials
 
 
-def _evaluate_packed(args: tuple[GaitParameters, Objective]) -> tuple[float, list[WalkMetrics]]:
-    return evaluate(*args)
-
-
 @dataclass(slots=True)
 class Result:
     """Best gait found, its score and trials, and the learning curve (best/median per gen)."""
@@ -115,30 +113,76 @@ class Result:
         }
 
 
-Mapper = Callable[[Callable, list], list]
+Job = tuple[Callable[[Any], Any], Any]
+Mapper = Callable[[list[Job]], list]
+
+
+def _call(job: Job) -> Any:
+    """Run one (function, argument) job; module-level so pools and Ray can pickle it."""
+    fn, arg = job
+    return fn(arg)
 
 
 def local_mapper(workers: int) -> tuple[Mapper, Callable[[], None]]:
-    """A process-pool map (or plain map for one worker) and its shutdown."""
+    """Run jobs in a process pool (or in this process for one worker); and its shutdown."""
     if workers <= 1:
-        return (lambda fn, items: list(map(fn, items))), (lambda: None)
+        return (lambda jobs: [_call(j) for j in jobs]), (lambda: None)
     pool = ProcessPoolExecutor(max_workers=workers)
-    return (lambda fn, items: list(pool.map(fn, items))), (lambda: pool.shutdown())
+    return (lambda jobs: list(pool.map(_call, jobs))), (lambda: pool.shutdown())
 
 
 def ray_mapper(address: str) -> tuple[Mapper, Callable[[], None]]:
-    """Map over a Ray cluster at `address`; Ray is the optional extra spqr[ray]."""
+    """Run jobs on a Ray cluster at `address`; Ray is the optional extra spqr[ray]."""
     try:
         import ray
     except ImportError:
         raise ControlError("--ray needs Ray: pip install 'spqr[ray]'") from None
     ray.init(address=address, ignore_reinit_error=True)
-    remote = ray.remote(_evaluate_packed)
+    remote = ray.remote(_call)
+    return (lambda jobs: ray.get([remote.remote(j) for j in jobs])), ray.shutdown
 
-    def mapper(fn: Callable, items: list) -> list:
-        return ray.get([remote.remote(item) for item in items])
 
-    return mapper, ray.shutdown
+@dataclass(slots=True)
+class Search:
+    """Outcome of a CMA-ES search: best score, candidate and its measurements, the curve."""
+
+    score: float
+    candidate: Any
+    info: Any
+    curve: list[dict[str, float]]
+
+
+def cma_search(x0: np.ndarray, decode: Callable[[np.ndarray], Any],
+               evaluate: Callable[[Any], tuple[float, Any]], start: tuple[float, Any, Any],
+               generations: int, population: int, sigma: float, seed: int,
+               mapper: Mapper | None = None,
+               progress: Callable[[int, float], None] | None = None) -> Search:
+    """Maximise `evaluate(decode(x))` over the unit cube from x0 with CMA-ES (`cma`).
+
+    `evaluate` must be picklable (a module-level function or a partial of one) so that the
+    mapper can run it in other processes; `start` is (score, candidate, info) of x0.
+    """
+    import cma
+
+    run = mapper or (lambda jobs: [_call(j) for j in jobs])
+    es = cma.CMAEvolutionStrategy(x0, sigma, {
+        "bounds": [0.0, 1.0], "popsize": population, "seed": seed, "verbose": -9})
+    best = start
+    curve: list[dict[str, float]] = []
+    for generation in range(generations):
+        xs = es.ask()
+        candidates = [decode(x) for x in xs]
+        results = run([(evaluate, c) for c in candidates])
+        scores = [score for score, _ in results]
+        es.tell(xs, [-score for score in scores])
+        i = int(np.argmax(scores))
+        if scores[i] > best[0]:
+            best = (scores[i], candidates[i], results[i][1])
+        curve.append({"generation": generation + 1, "best": best[0],
+                      "generation_best": float(scores[i]), "median": float(np.median(scores))})
+        if progress:
+            progress(generation + 1, best[0])
+    return Search(best[0], best[1], best[2], curve)
 
 
 def optimize(base: GaitParameters, generations: int = 20, population: int = 10,
@@ -146,32 +190,16 @@ def optimize(base: GaitParameters, generations: int = 20, population: int = 10,
              keep_pose: bool = False, mapper: Mapper | None = None,
              progress: Callable[[int, float], None] | None = None) -> Result:
     """Run CMA-ES from `base`; `progress(generation, best_score)` is called every generation."""
-    import cma
-
     space = SearchSpace.for_gait(base, keep_pose)
-    run = mapper or (lambda fn, items: list(map(fn, items)))
-    start_score, start_trials = evaluate(space.decode(space.encode(base), objective.request),
-                                         objective)
-    es = cma.CMAEvolutionStrategy(space.encode(base), sigma, {
-        "bounds": [0.0, 1.0], "popsize": population, "seed": seed, "verbose": -9})
-    best = (start_score, space.decode(space.encode(base), objective.request), start_trials)
-    curve: list[dict[str, float]] = []
-    for generation in range(generations):
-        xs = es.ask()
-        gaits = [space.decode(x, objective.request) for x in xs]
-        results = run(_evaluate_packed, [(g, objective) for g in gaits])
-        scores = [s for s, _ in results]
-        es.tell(xs, [-s for s in scores])
-        i = int(np.argmax(scores))
-        if scores[i] > best[0]:
-            best = (scores[i], gaits[i], results[i][1])
-        curve.append({"generation": generation + 1, "best": best[0],
-                      "generation_best": float(scores[i]), "median": float(np.median(scores))})
-        if progress:
-            progress(generation + 1, best[0])
+    start_gait = space.decode(space.encode(base), objective.request)
+    start_score, start_trials = evaluate(start_gait, objective)
+    found = cma_search(space.encode(base), lambda x: space.decode(x, objective.request),
+                       functools.partial(evaluate, objective=objective),
+                       (start_score, start_gait, start_trials), generations, population,
+                       sigma, seed, mapper, progress)
     name = f"{base.name}_optimized"
-    return Result(dataclasses.replace(best[1], name=name), best[0], start_score, best[2],
-                  start_trials, curve)
+    return Result(dataclasses.replace(found.candidate, name=name), found.score, start_score,
+                  found.info, start_trials, found.curve)
 
 
 def to_toml(gait: GaitParameters) -> str:
