@@ -34,10 +34,13 @@ class Timed:
             self.totals[self.label] += time.perf_counter() - start
 
 
-def run(players: int, seconds: float, split: bool, replay: Path | None = None
+ROSTERS = {1: ((2,), ()), 4: ((1, 2), (1, 2)), 8: ((1, 2, 3, 4), (1, 2, 3, 4))}
+
+
+def run(robots: int, seconds: float, split: bool, replay: Path | None = None
         ) -> tuple[float, float, dict[str, float], int]:
     """(real-time factor by CPU time, by wall time, per-part seconds, frames)."""
-    match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, players_per_team=players,
+    match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, numbers=ROSTERS[robots],
                               out=replay))
     totals: dict[str, float] = defaultdict(float)
     if split:
@@ -53,20 +56,20 @@ def run(players: int, seconds: float, split: bool, replay: Path | None = None
 
 
 def main() -> None:
-    run(1, 5.0, False)  # warm-up: numba compilation and caches
+    run(4, 5.0, False)  # warm-up: numba compilation and caches
     figures, extra = [], {}
-    for robots, players in ((2, 1), (4, 2), (8, 4)):
+    for robots in ROSTERS:
         seconds = 600.0 if robots == 8 else 120.0
-        by_cpu, by_wall, _, _ = run(players, seconds, False)
+        by_cpu, by_wall, _, _ = run(robots, seconds, False)
         figures.append(Figure(f"real-time factor (CPU time), {robots} robots, {seconds:.0f} s half",
                               by_cpu, "x", "real time", 1.0, target=">= 100x for 8 robots"))
         figures.append(Figure(f"real-time factor (wall clock), {robots} robots", by_wall, "x",
                               "real time", 1.0))
     with tempfile.TemporaryDirectory() as tmp:
-        by_cpu, by_wall, _, _ = run(4, 600.0, False, Path(tmp) / "bench.jsonl.gz")
+        by_cpu, by_wall, _, _ = run(8, 600.0, False, Path(tmp) / "bench.jsonl.gz")
     figures.append(Figure("real-time factor (CPU time), 8 robots, writing the replay", by_cpu, "x",
                           "real time", 1.0))
-    _, _, totals, frames = run(4, 120.0, True)
+    _, _, totals, frames = run(8, 120.0, True)
     per_frame = {k: v / frames * 1e6 for k, v in totals.items()}
     accounted = sum(totals.values())
     extra["split_us_per_frame_8_robots"] = per_frame
