@@ -99,3 +99,23 @@ def test_motion_request_walks_kicks_and_reports_posture():
     while info.busy:
         joints, info, _ = execute(motion, walk)
     assert within_limits(joints)
+
+
+def test_goalkeeper_request_blocks_and_reports_blocking():
+    from spqr.control.motion import execute
+    from spqr.representations.motion import BlockType, MotionRequest, MotionType, Posture
+
+    motion = MotionEngine()
+    keeper = MotionRequest(motion=MotionType.WALK, gait="goalkeeper", vy=100.0)
+    for _ in range(50):
+        execute(motion, keeper)
+    assert motion.walk.gait.name == "goalkeeper"
+    block = MotionRequest(motion=MotionType.BLOCK, block=BlockType.LEFT, gait="goalkeeper")
+    joints, info, _ = execute(motion, block)
+    assert info.posture is Posture.BLOCKING
+    frames = [joints]
+    while info.busy:
+        joints, info, _ = execute(motion, block)
+        frames.append(joints)
+    assert within_limits(np.array(frames))
+    assert np.all(speeds(np.array(frames)) <= MAX_SPEED + 1e-9)
