@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from spqr.core import Blackboard, ConfigError, ModuleManager, Representation, load_toml
+from spqr.representations.coordination import TeamMessages
 from spqr.representations.game import GameState
 from spqr.representations.modeling import FrameInfo, GroundTruthPose, PlayerIdentity
 from spqr.representations.motion import MotionInfo, MotionRequest, OdometryData
@@ -18,11 +19,11 @@ TEAMS_DIR = Path(__file__).parent / "teams"
 # What the body and the world put on every robot's blackboard each cognition frame.
 SENSOR_INPUTS: tuple[type[Representation], ...] = (
     GameState, FrameInfo, PlayerIdentity, OdometryData, MotionInfo, GroundTruthPose,
-    BallPercept, LandmarkPercept, LinePercept, RobotPercept,
+    BallPercept, LandmarkPercept, LinePercept, RobotPercept, TeamMessages,
 )
 
 # Packages whose import registers modules (each module registers itself by name).
-MODULE_PACKAGES = ("spqr.robot.baseline.modules",)
+MODULE_PACKAGES = ("spqr.robot.baseline.modules", "spqr.coordination.modules")
 
 
 def team_config_path(team: str) -> Path:

@@ -1,0 +1,89 @@
+"""Role assignment from every live robot's bid: the seed's ordered greedy algorithm and, for
+comparison, the optimal assignment (Hungarian method).
+
+Every robot runs `greedy` on the same bids and so reaches the same assignment. Ties are broken
+by the lower player number; `hysteresis` (in utility quanta) is added to the utility of the
+role a robot announced it plays, so that two robots with close utilities do not swap roles at
+every frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from spqr.coordination.roles import ROLES
+from spqr.representations.coordination import Role
+
+KEEPER_NUMBER = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Bid:
+    """One robot's offer: its quantized utilities in `ROLES` order and the role it plays now."""
+
+    player: int
+    utilities: tuple[int, ...]
+    role: Role = Role.NONE
+
+    @property
+    def able(self) -> bool:
+        return any(self.utilities)
+
+    def utility(self, role: Role) -> int:
+        return self.utilities[ROLES.index(role)]
+
+
+def keeper_split(bids: Iterable[Bid], order: Sequence[Role], keeper_fixed: bool
+                 ) -> tuple[dict[int, Role], list[Bid], list[Role]]:
+    """With a fixed goalkeeper, player 1 keeps the goal (when able) and nobody else may: the
+    rest is assigned among the others. Returns (fixed part, remaining bids, remaining roles)."""
+    able = sorted((b for b in bids if b.able), key=lambda b: b.player)
+    if not keeper_fixed:
+        return {}, able, list(order)
+    fixed = {b.player: Role.GOALKEEPER for b in able if b.player == KEEPER_NUMBER}
+    return fixed, [b for b in able if b.player != KEEPER_NUMBER], \
+        [r for r in order if r is not Role.GOALKEEPER]
+
+
+def greedy(bids: Iterable[Bid], order: Sequence[Role], hysteresis: int = 0,
+           keeper_fixed: bool = True) -> dict[int, Role]:
+    """Roles in order of importance, each to the free able robot that bids most for it
+    (ties: lower number). Robots left over, and unable robots, get `Role.NONE`."""
+    bids = list(bids)
+    result, free, roles = keeper_split(bids, order, keeper_fixed)
+    for role in roles:
+        if not free:
+            break
+        best = max(free, key=lambda b: (b.utility(role) + (hysteresis if b.role is role else 0),
+                                        -b.player))
+        result[best.player] = role
+        free.remove(best)
+    for b in bids:
+        result.setdefault(b.player, Role.NONE)
+    return result
+
+
+def optimal(bids: Iterable[Bid], order: Sequence[Role], keeper_fixed: bool = True
+            ) -> dict[int, Role]:
+    """The assignment of the same roles greedy fills (the most important ones, one per able
+    robot) that maximises the total utility (scipy's Hungarian method)."""
+    bids = list(bids)
+    result, free, roles = keeper_split(bids, order, keeper_fixed)
+    roles = roles[:len(free)]
+    if free and roles:
+        gain = np.array([[b.utility(r) for r in roles] for b in free], dtype=float)
+        rows, cols = linear_sum_assignment(gain, maximize=True)
+        result.update((free[i].player, roles[j]) for i, j in zip(rows, cols, strict=True))
+    for b in bids:
+        result.setdefault(b.player, Role.NONE)
+    return result
+
+
+def total_utility(bids: Iterable[Bid], assignment: Mapping[int, Role]) -> int:
+    """Sum of the utilities of the assigned roles (hysteresis not counted)."""
+    return sum(b.utility(assignment[b.player]) for b in bids
+               if assignment.get(b.player, Role.NONE) is not Role.NONE)

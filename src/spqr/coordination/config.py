@@ -1,0 +1,61 @@
+"""Coordination parameters, from a team config's `[params.role_assignment]` table (with an
+optional `[params.role_assignment.utility]` sub-table) or from `configs/coordination.toml`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from spqr.coordination.errors import CoordinationConfigError
+from spqr.coordination.roles import DEFAULT_ORDER, parse_order
+from spqr.coordination.utility import UtilityParams
+from spqr.core import bind, load_toml
+from spqr.representations.coordination import Role
+
+
+@dataclass(slots=True)
+class CoordinationParams:
+    """Times in s, rates in messages/s, hysteresis in utility quanta (1e-4)."""
+
+    team_key: str = "spqr-2005"        # the HMAC key every robot of the team shares
+    team_number: int = -1              # on the wire; -1: 0 for the red team, 1 for blue
+    send_rate: float = 10.0            # SPL-like budget; a third of the 30 Hz frames
+    burst: float = 2.0
+    timeout: float = 0.8               # silent this long: dropped from the assignment
+    hysteresis: int = 1000             # 0.1 of utility for the role a robot already plays
+    keeper_fixed: bool = True          # player 1 is the goalkeeper, the others share the rest
+    max_skew: float = 1.0
+    restart_after: float = 2.0
+    order: list[str] = field(default_factory=lambda: [r.value for r in DEFAULT_ORDER])
+    utility: UtilityParams = field(default_factory=UtilityParams)
+
+    @property
+    def roles(self) -> tuple[Role, ...]:
+        return parse_order(self.order)
+
+    @property
+    def key(self) -> bytes:
+        return self.team_key.encode()
+
+
+def coordination_params(table: dict[str, Any], where: str = "[params.role_assignment]"
+                        ) -> CoordinationParams:
+    """Bind a TOML table; unknown keys and out-of-range values are errors naming the key."""
+    table = dict(table)
+    utility = bind(UtilityParams, table.pop("utility", {}), f"{where}.utility")
+    params = bind(CoordinationParams, table, where)
+    params.utility = utility
+    parse_order(params.order, f"{where}.order")
+    for name in ("send_rate", "timeout", "max_skew", "restart_after"):
+        if getattr(params, name) <= 0:
+            raise CoordinationConfigError(f"{where}.{name}: must be > 0, got {getattr(params, name)}")
+    if params.hysteresis < 0 or params.burst < 1:
+        raise CoordinationConfigError(f"{where}: hysteresis must be >= 0 and burst >= 1")
+    return params
+
+
+def load_params(path: str | Path) -> CoordinationParams:
+    """`configs/coordination*.toml`: a `[coordination]` table."""
+    data = load_toml(path)
+    return coordination_params(data.get("coordination", {}), f"{path} [coordination]")

@@ -1,0 +1,168 @@
+"""The team message: a compact versioned binary record, at most 128 bytes, signed with a
+truncated HMAC-SHA256 over a team key.
+
+Layout (little endian), 50 bytes plus plan tokens:
+
+    magic "SQ" | version u8 | flags u8 | team u8 | player u8 | seq u32 | time u32 (ms)
+    pose x, y i16 (mm) | theta i16 (1e-4 rad) | deviation u16 (mm)
+    ball x, y, vx, vy i16 (mm, mm/s) | ball age u16 (10 ms)
+    utilities 4 x u16 (1e-4, `ROLES` order) | role u8 | token count u8 | tokens | tag 8 bytes
+
+A plan token carries one message of the PNP multi-robot protocol (`spqr.deliberation.pnp`):
+kind u8 | peer u8 (receiver number, 0 = everyone) | seq u16 | [length u8 | transition id].
+"""
+
+from __future__ import annotations
+
+import hashlib
+import hmac
+import struct
+from dataclasses import dataclass
+from enum import IntEnum, IntFlag
+
+from spqr.coordination.errors import CoordinationError
+from spqr.coordination.roles import ROLES
+from spqr.representations.coordination import Role
+
+MAGIC = b"SQ"
+VERSION = 1
+MAX_BYTES = 128
+TAG_BYTES = 8
+BODY = struct.Struct("<2sBBBBII hhhH hhhhH 4HBB")
+MIN_BYTES = BODY.size + TAG_BYTES
+TOKEN = struct.Struct("<BBH")
+ROLE_CODE = {Role.NONE: 0} | {r: i + 1 for i, r in enumerate(ROLES)}
+CODE_ROLE = {c: r for r, c in ROLE_CODE.items()}
+MAX_TRANSITION_ID = 32
+
+
+class Flags(IntFlag):
+    PENALIZED = 1
+    FALLEN = 2
+    BALL_SEEN = 4
+
+
+class TokenKind(IntEnum):
+    FIRE = 1
+    ACK = 2
+    BEAT = 3
+
+
+@dataclass(frozen=True, slots=True)
+class PlanToken:
+    """One PNP synchronisation message: FIRE (with the transition id), ACK, or BEAT."""
+
+    kind: TokenKind
+    peer: int = 0
+    seq: int = 0
+    transition: str = ""
+
+    @property
+    def size(self) -> int:
+        return TOKEN.size + (1 + len(self.transition.encode()) if self.kind is TokenKind.FIRE else 0)
+
+
+@dataclass(frozen=True, slots=True)
+class TeamMessage:
+    """What one robot tells its team (team frame, mm, rad, s)."""
+
+    team: int
+    player: int
+    seq: int
+    time: float
+    x: float = 0.0
+    y: float = 0.0
+    theta: float = 0.0
+    deviation: float = 0.0
+    ball_x: float = 0.0
+    ball_y: float = 0.0
+    ball_vx: float = 0.0
+    ball_vy: float = 0.0
+    ball_age: float = 655.35
+    utilities: tuple[int, ...] = (0,) * len(ROLES)
+    role: Role = Role.NONE
+    flags: Flags = Flags(0)
+    tokens: tuple[PlanToken, ...] = ()
+
+    @property
+    def penalized(self) -> bool:
+        return bool(self.flags & Flags.PENALIZED)
+
+
+def sign(key: bytes, body: bytes) -> bytes:
+    return hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]
+
+
+def _i16(v: float) -> int:
+    return max(-32768, min(32767, round(v)))
+
+
+def _u16(v: float) -> int:
+    return max(0, min(65535, round(v)))
+
+
+def encode(m: TeamMessage, key: bytes) -> bytes:
+    """The signed packet; CoordinationError if it would exceed `MAX_BYTES` or a field is out
+    of its range (values such as positions are clamped, identities are not)."""
+    if not (0 <= m.team < 256 and 0 < m.player < 256 and 0 <= m.seq < 2**32):
+        raise CoordinationError(f"team message: team {m.team}, player {m.player}, seq {m.seq} "
+                                "out of range")
+    if len(m.utilities) != len(ROLES) or len(m.tokens) > 255:
+        raise CoordinationError(f"team message: {len(m.utilities)} utilities (expected "
+                                f"{len(ROLES)}), {len(m.tokens)} tokens")
+    body = BODY.pack(MAGIC, VERSION, int(m.flags), m.team, m.player, m.seq,
+                     round(m.time * 1000.0) % 2**32,
+                     _i16(m.x), _i16(m.y), _i16(m.theta * 1e4), _u16(m.deviation),
+                     _i16(m.ball_x), _i16(m.ball_y), _i16(m.ball_vx), _i16(m.ball_vy),
+                     _u16(m.ball_age * 100.0), *(_u16(u) for u in m.utilities),
+                     ROLE_CODE[m.role], len(m.tokens))
+    body += b"".join(_token_bytes(t) for t in m.tokens)
+    if len(body) + TAG_BYTES > MAX_BYTES:
+        raise CoordinationError(f"team message: {len(body) + TAG_BYTES} bytes, limit {MAX_BYTES}")
+    return body + sign(key, body)
+
+
+def _token_bytes(t: PlanToken) -> bytes:
+    head = TOKEN.pack(int(t.kind), t.peer, t.seq % 65536)
+    if t.kind is not TokenKind.FIRE:
+        return head
+    tid = t.transition.encode()
+    if len(tid) > MAX_TRANSITION_ID:
+        raise CoordinationError(f"plan token: transition id {t.transition!r} longer than "
+                                f"{MAX_TRANSITION_ID} bytes")
+    return head + bytes([len(tid)]) + tid
+
+
+def parse(body: bytes) -> TeamMessage:
+    """The message in an authenticated body (tag removed); ValueError names what is wrong."""
+    (magic, version, flags, team, player, seq, ms, x, y, th, dev, bx, by, bvx, bvy, age,
+     *rest) = BODY.unpack_from(body)
+    *utils, role, count = rest
+    if role not in CODE_ROLE:
+        raise ValueError(f"role code {role}")
+    if any(u > 10_000 for u in utils):
+        raise ValueError(f"utility above 1: {utils}")
+    if player == 0:
+        raise ValueError("player number 0")
+    tokens, end = _parse_tokens(body, BODY.size, count)
+    if end != len(body):
+        raise ValueError(f"{len(body) - end} trailing bytes after {count} tokens")
+    return TeamMessage(team, player, seq, ms / 1000.0, x, y, th / 1e4, dev, bx, by, bvx, bvy,
+                       age / 100.0, tuple(utils), CODE_ROLE[role], Flags(flags & 7), tokens)
+
+
+def _parse_tokens(body: bytes, at: int, count: int) -> tuple[tuple[PlanToken, ...], int]:
+    tokens = []
+    for _ in range(count):
+        kind, peer, seq = TOKEN.unpack_from(body, at)
+        at += TOKEN.size
+        kind = TokenKind(kind)
+        transition = ""
+        if kind is TokenKind.FIRE:
+            n = body[at]
+            transition = body[at + 1:at + 1 + n].decode()
+            if len(transition.encode()) != n:
+                raise ValueError("truncated transition id")
+            at += 1 + n
+        tokens.append(PlanToken(kind, peer, seq, transition))
+    return tuple(tokens), at

@@ -1,0 +1,85 @@
+"""The coordination modules of the robot stack.
+
+`role_assignment` turns this frame's pose, ball, game state and received team packets into
+the `RoleAssignment` and the packet to broadcast; `coordinated_behavior` plays the baseline
+behaviour in the role it was given (the baseline reads the role from the player number).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from spqr.coordination.config import coordination_params
+from spqr.coordination.coordinator import Coordinator, Observation
+from spqr.coordination.roles import BASELINE_NUMBER
+from spqr.core import Blackboard, Module, register
+from spqr.field import Pose2D
+from spqr.representations.coordination import OutgoingTeamMessage, Role, RoleAssignment, TeamMessages
+from spqr.representations.game import GameState, Penalty, TeamColor
+from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
+from spqr.representations.motion import MotionInfo, MotionRequest, MotionType, Posture
+from spqr.robot.baseline.behavior import BaselineParams, decide
+
+TEAM_NUMBER = {TeamColor.RED: 0, TeamColor.BLUE: 1}
+
+
+def penalized(game: GameState, me: PlayerIdentity) -> bool:
+    team = next((t for t in game.teams if t.color == me.team), None)
+    return bool(team and len(team.players) >= me.number
+                and team.player(me.number).penalty is not Penalty.NONE)
+
+
+@register("role_assignment")
+class RoleAssignmentProvider(Module):
+    """Distributed dynamic role assignment (Iocchi, Nardi, Piaggio, Sgorbissa 2003).
+    Parameters: `spqr.coordination.config.CoordinationParams`."""
+
+    requires = (RobotPose, BallModel, PlayerIdentity, GameState, FrameInfo, MotionInfo, TeamMessages)
+    provides = (RoleAssignment, OutgoingTeamMessage)
+
+    def __init__(self, **params: Any) -> None:
+        super().__init__(**params)
+        self.config = coordination_params(params)
+        self.coordinator: Coordinator | None = None
+
+    def update(self, bb: Blackboard) -> None:
+        me, pose, ball = bb[PlayerIdentity], bb[RobotPose], bb[BallModel]
+        if self.coordinator is None:
+            team = self.config.team_number if self.config.team_number >= 0 else TEAM_NUMBER[me.team]
+            self.coordinator = Coordinator(team, me.number, self.config)
+        seen = Observation(pose.x, pose.y, pose.theta, pose.deviation, ball.x, ball.y, ball.vx,
+                           ball.vy, ball.age, pose.valid, penalized(bb[GameState], me),
+                           bb[MotionInfo].posture is Posture.FALLEN)
+        assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb))
+        bb[RoleAssignment] = assignment
+        bb[OutgoingTeamMessage] = OutgoingTeamMessage(packet)
+
+    @staticmethod
+    def packets(bb: Blackboard) -> list[bytes]:
+        """This frame's packets; none when the match runs without a team network."""
+        messages = bb.get(TeamMessages)
+        return messages.packets if messages is not None else []
+
+
+@register("coordinated_behavior")
+class CoordinatedBehavior(Module):
+    """The baseline's decisions for the role assigned to this robot, not for its number; a
+    robot without a role (none yet, or more robots than roles) plays its number's role."""
+
+    requires = (GameState, PlayerIdentity, RobotPose, BallModel, FrameInfo, RoleAssignment)
+    provides = (MotionRequest,)
+
+    def __init__(self, **params: float) -> None:
+        super().__init__(**params)
+        self.tuning = BaselineParams(**params)
+
+    def update(self, bb: Blackboard) -> None:
+        game, me, pose = bb[GameState], bb[PlayerIdentity], bb[RobotPose]
+        if penalized(game, me):
+            bb[MotionRequest] = MotionRequest(MotionType.STAND)
+            return
+        role = bb[RoleAssignment].role
+        number = me.number if role is Role.NONE else BASELINE_NUMBER[role]
+        bb[MotionRequest] = decide(number, game.phase, game.kickoff_team == me.team,
+                                   Pose2D(pose.x, pose.y, pose.theta), bb[BallModel],
+                                   bb[FrameInfo].time, self.tuning)

@@ -1,0 +1,53 @@
+"""The team network a match loop calls once per cognition frame: outgoing packets in,
+each robot's incoming packets out.
+
+    network = TeamNetwork(Channel(ChannelParams(loss=0.3, delay=0.1), seed=7))
+    incoming = network.deliver(now, {robot: packet_or_None, ...})
+
+`deliver` sends every packet of this frame first, then collects what is due for every robot,
+so the result does not depend on the order of the robots; the match feeds `incoming[robot]`
+to that robot's next frame as `TeamMessages`. Both teams share one medium, as they share the
+radio: each robot's receiver rejects the other team's packets (counted as foreign).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Mapping
+
+from spqr.coordination.channel import Channel
+from spqr.coordination.udp import UdpEndpoint
+
+
+class TeamNetwork:
+    """The in-process channel behind a per-frame `deliver`."""
+
+    def __init__(self, channel: Channel | None = None) -> None:
+        self.channel = channel or Channel()
+
+    def deliver(self, now: float, outgoing: Mapping[Hashable, bytes | None]
+                ) -> dict[Hashable, list[bytes]]:
+        for robot, data in outgoing.items():
+            self.channel.join(robot)
+            if data is not None:
+                self.channel.send(robot, data, now)
+        return {robot: self.channel.receive(robot, now) for robot in outgoing}
+
+
+class UdpTeamNetwork:
+    """The same `deliver` over one real UDP socket per robot, all in this process."""
+
+    def __init__(self, endpoints: Mapping[Hashable, UdpEndpoint]) -> None:
+        self.endpoints = dict(endpoints)
+        self.down: set[Hashable] = set()
+
+    def deliver(self, now: float, outgoing: Mapping[Hashable, bytes | None]
+                ) -> dict[Hashable, list[bytes]]:
+        for robot, data in outgoing.items():
+            if data is not None and robot not in self.down:
+                self.endpoints[robot].send(data)
+        incoming = {robot: self.endpoints[robot].receive() for robot in outgoing}
+        return {robot: ([] if robot in self.down else packets) for robot, packets in incoming.items()}
+
+    def close(self) -> None:
+        for endpoint in self.endpoints.values():
+            endpoint.close()

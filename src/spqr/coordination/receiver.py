@@ -1,0 +1,112 @@
+"""The receiving end of team messages: every packet is checked before anything reads it.
+
+Checks in order, each rejection counted under its reason: size, magic, version, team (a
+foreign team's packet is named as such before its tag is checked), HMAC tag (tampered or
+signed with another key), layout, freshness of the timestamp (a recorded packet replayed
+later is stale), and the sender's sequence number (a packet at or below the last accepted one
+is a replay, a duplicate or overtaken by a newer one: only the newest state counts). A sender
+silent for longer than `restart_after` may start its sequence again (a rebooted robot);
+replaying its old packets then still fails the freshness check. `accept` never raises.
+"""
+
+from __future__ import annotations
+
+import hmac
+import struct
+from collections import Counter
+from dataclasses import dataclass, field
+from enum import Enum
+
+from spqr.coordination.message import (
+    MAGIC,
+    MAX_BYTES,
+    MIN_BYTES,
+    TAG_BYTES,
+    VERSION,
+    TeamMessage,
+    parse,
+    sign,
+)
+
+
+class Rejection(str, Enum):
+    TOO_SHORT = "shorter than the smallest message (truncated)"
+    TOO_LONG = "longer than 128 bytes"
+    BAD_MAGIC = "not a team message (bad magic)"
+    BAD_VERSION = "unknown format version"
+    FOREIGN_TEAM = "from another team"
+    BAD_TAG = "authentication tag does not match (tampered or wrong key)"
+    MALFORMED = "inconsistent layout"
+    OWN = "our own message"
+    STALE = "timestamp too far from our clock"
+    REPLAYED = "sequence number not newer than the last accepted (replayed or overtaken)"
+
+
+@dataclass(slots=True)
+class SenderState:
+    seq: int
+    heard: float
+
+
+@dataclass(slots=True)
+class TeamReceiver:
+    """Accepts the authentic, fresh, newest messages of one team for robot `player`."""
+
+    team: int
+    key: bytes
+    player: int = 0
+    max_skew: float = 1.0          # s between a message's timestamp and our clock
+    restart_after: float = 2.0     # s of silence after which a sender's sequence may restart
+    accepted: int = 0
+    rejected: Counter[Rejection] = field(default_factory=Counter)
+    last_reason: str = ""
+    senders: dict[int, SenderState] = field(default_factory=dict)
+
+    def accept(self, data: bytes, now: float) -> TeamMessage | None:
+        """The message if it passes every check, else None (reason counted, `last_reason` set)."""
+        reason, message, detail = self._check(bytes(data), now)
+        if reason is not None:
+            self.rejected[reason] += 1
+            self.last_reason = f"{reason.value}{': ' + detail if detail else ''}"
+            return None
+        self.accepted += 1
+        self.senders[message.player] = SenderState(message.seq, now)
+        return message
+
+    def _check(self, data: bytes, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
+        if len(data) < MIN_BYTES:
+            return Rejection.TOO_SHORT, None, f"{len(data)} bytes"
+        if len(data) > MAX_BYTES:
+            return Rejection.TOO_LONG, None, f"{len(data)} bytes"
+        if data[:2] != MAGIC:
+            return Rejection.BAD_MAGIC, None, repr(data[:2])
+        if data[2] != VERSION:
+            return Rejection.BAD_VERSION, None, f"version {data[2]}"
+        if data[4] != self.team:
+            return Rejection.FOREIGN_TEAM, None, f"team {data[4]}"
+        body, tag = data[:-TAG_BYTES], data[-TAG_BYTES:]
+        if not hmac.compare_digest(sign(self.key, body), tag):
+            return Rejection.BAD_TAG, None, ""
+        try:
+            message = parse(body)
+        except (ValueError, IndexError, struct.error) as err:
+            return Rejection.MALFORMED, None, str(err)
+        return self._judge(message, now)
+
+    def _judge(self, m: TeamMessage, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
+        if m.player == self.player:
+            return Rejection.OWN, None, ""
+        skew = clock_difference(m.time, now)
+        if abs(skew) > self.max_skew:
+            return Rejection.STALE, None, f"{skew:+.3f} s"
+        last = self.senders.get(m.player)
+        restarted = last is not None and now - last.heard > self.restart_after
+        if last is not None and not restarted and m.seq <= last.seq:
+            return Rejection.REPLAYED, None, f"player {m.player} seq {m.seq} <= {last.seq}"
+        return None, m, ""
+
+
+def clock_difference(stamp: float, now: float) -> float:
+    """stamp - now in s, with the wire's millisecond clock wrapping at 2**32 ms."""
+    period = 2**32 / 1000.0
+    return (stamp - now + period / 2) % period - period / 2

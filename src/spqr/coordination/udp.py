@@ -1,0 +1,70 @@
+"""Team messages over real UDP on 127.0.0.1: one socket per robot endpoint.
+
+Ports: robot `n` of a team listens on `team_port + n` and sends each message to every
+teammate's port. One port per robot rather than one shared port with SO_REUSEPORT: on Linux
+a unicast datagram to a port shared by several sockets reaches only one of them (the kernel
+balances, it does not copy), and loopback has no broadcast, so per-robot ports are the way
+to have every teammate hear every message. `team_port = 0` takes ephemeral ports (tests),
+the peers then being told each other's addresses.
+"""
+
+from __future__ import annotations
+
+import socket
+from collections.abc import Mapping
+
+HOST = "127.0.0.1"
+
+
+def team_ports(team_port: int, players: list[int]) -> dict[int, int]:
+    """The configured port of each robot; 0 (ephemeral) when `team_port` is 0."""
+    return {p: team_port + p if team_port else 0 for p in players}
+
+
+class UdpEndpoint:
+    """One robot's socket: non-blocking, bound to 127.0.0.1."""
+
+    def __init__(self, player: int, port: int = 0, host: str = HOST) -> None:
+        self.player = player
+        self.socket = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        self.socket.bind((host, port))
+        self.socket.setblocking(False)
+        self.peers: dict[int, tuple[str, int]] = {}
+        self.sent = self.send_errors = 0
+
+    @property
+    def address(self) -> tuple[str, int]:
+        return self.socket.getsockname()
+
+    def connect(self, peers: Mapping[int, tuple[str, int]]) -> None:
+        """Teammates to send to (our own entry is ignored)."""
+        self.peers = {p: a for p, a in peers.items() if p != self.player}
+
+    def send(self, data: bytes) -> None:
+        """To every teammate; a failed send is a lost packet, as on the radio."""
+        for address in self.peers.values():
+            try:
+                self.socket.sendto(data, address)
+                self.sent += 1
+            except OSError:
+                self.send_errors += 1
+
+    def receive(self) -> list[bytes]:
+        """Every datagram waiting now, without blocking."""
+        out = []
+        while True:
+            try:
+                data, _ = self.socket.recvfrom(2048)
+            except OSError:  # BlockingIOError: nothing more waiting
+                return out
+            out.append(data)
+
+    def close(self) -> None:
+        self.socket.close()
+
+    def __enter__(self) -> UdpEndpoint:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
