@@ -64,3 +64,20 @@ def test_modules_graph_prints_dot():
     run = spqr("modules", "--team", "baseline", "--graph")
     assert run.returncode == 0 and run.stdout.startswith("digraph")
     assert '"BallModel" -> "baseline_behavior"' in run.stdout
+
+
+def test_replay_plot_draws_the_field_and_paths(tmp_path):
+    out = tmp_path / "m.jsonl.gz"
+    assert spqr("match", "--seed", "2", "--duration", "6", "--halves", "1", "--out", str(out),
+                "--json").returncode == 0
+    png = tmp_path / "paths.png"
+    run = spqr("replay", str(out), "--plot", str(png), "--seconds", "30")
+    assert run.returncode == 0, run.stderr
+    import cv2
+
+    image = cv2.imread(str(png))
+    assert image is not None and image.shape[1] > 600
+    carpet_green = (image[:, :, 1] > 120) & (image[:, :, 0] < 90) & (image[:, :, 2] < 90)
+    assert carpet_green.mean() > 0.3  # the field fills most of the picture
+    late = spqr("replay", str(out), "--plot", str(png), "--start", "5000")
+    assert late.returncode == 2 and "no frames between 5000" in late.stderr

@@ -58,6 +58,8 @@ def match(
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
+    view: Annotated[bool, typer.Option("--view", help="Watch it live in the browser viewer.")] = False,
+    port: Annotated[int, typer.Option(help="Viewer port with --view (0: any free one).")] = 8765,
 ) -> None:
     """Play one match (4 v 4) and write its replay."""
     from spqr.experiments.match import Match, MatchConfig
@@ -67,7 +69,12 @@ def match(
                          sim_params=sim_params)
     game = Match(config)
     total = duration * halves
-    if as_json:
+    if view:
+        from spqr.viewer.app import hold, live_match
+
+        result, server = live_match(game, port, False, console.print,
+                                    lambda on_frame: game.run(on_frame=on_frame))
+    elif as_json:
         result = game.run()
     else:
         with Progress(TextColumn("[bold]match[/bold] {task.description}"), BarColumn(),
@@ -90,8 +97,10 @@ def match(
     }
     if as_json:
         print(json.dumps(summary))
-        return
-    print_summary(summary)
+    else:
+        print_summary(summary)
+    if view:
+        hold(server, console.print)
 
 
 def print_summary(summary: dict[str, Any]) -> None:
@@ -107,6 +116,7 @@ def print_summary(summary: dict[str, Any]) -> None:
     console.print(f"{summary['sim_seconds']:.0f} s simulated in {summary['wall_seconds']:.1f} s "
                   f"({summary['real_time_factor']:.0f}x real time)")
     console.print(f"replay: [bold]{summary['replay']}[/bold]")
+    console.print(f"watch it: spqr view {summary['replay']} --open")
     console.print(f"read it back: python -c \"from spqr.replay import read_replay; "
                   f"r = read_replay('{summary['replay']}'); print(len(r.frames), 'frames')\"")
 
@@ -126,9 +136,15 @@ def modules(
 
 @app.command()
 @user_errors
-def replay(path: Annotated[Path, typer.Argument(help="A replay file (.jsonl.gz).")]) -> None:
-    """Summarise a replay: frames, score, truncation."""
-    from spqr.replay import read_replay
+def replay(
+    path: Annotated[Path, typer.Argument(help="A replay file (.jsonl.gz).")],
+    plot: Annotated[Path | None, typer.Option(help="Write a PNG of the robots' and ball's paths.")]
+    = None,
+    start: Annotated[float, typer.Option(help="Plot from this time (s).")] = 0.0,
+    seconds: Annotated[float, typer.Option(help="Plot this many seconds.")] = 60.0,
+) -> None:
+    """Summarise a replay: frames, score, truncation; optionally plot a stretch of it."""
+    from spqr.replay import ReplayError, read_replay
 
     r = read_replay(path)
     last = r.frames[-1] if r.frames else None
@@ -138,6 +154,13 @@ def replay(path: Annotated[Path, typer.Argument(help="A replay file (.jsonl.gz).
         console.print(f"last frame t={last['time']:.1f} s, score {score}")
     if r.truncated:
         console.print(f"[yellow]truncated:[/yellow] {r.problem}")
+    if plot:
+        from spqr.replay.plot import plot_replay
+
+        try:
+            console.print(f"wrote {plot_replay(r, plot, start, seconds)}")
+        except ValueError as err:
+            raise ReplayError(f"{path}: {err}") from None
 
 
 def _mount_packages() -> None:
