@@ -112,6 +112,7 @@ class Coverage:
     left: float
     right: float
     reach_time: float  # s until 90 % of the final width (blocks); 0 for stances
+    fell: bool = False
 
     @property
     def width(self) -> float:
@@ -125,25 +126,30 @@ class Coverage:
 
     def as_dict(self) -> dict[str, float]:
         return {"left": self.left, "right": self.right, "width": self.width,
-                "goal_fraction": self.goal_fraction, "reach_time": self.reach_time}
+                "goal_fraction": self.goal_fraction, "reach_time": self.reach_time,
+                "fell": float(self.fell)}
 
 
 def block_coverage(action: Action, gait: GaitParameters) -> Coverage:
-    """Play a block from the gait's stance; extent at the end, and how fast it got there."""
+    """Play a block from the gait's stance; the extent at its end, measured from where the
+    keeper stood (a block that shifts the body sideways covers that side), how fast it got
+    there, and whether the robot fell."""
     sim = Sim(ball=False)
     pose = stance(gait)
     sim.reset(pose, gait.body_pitch)
     sim.hold(pose, 0.3)
+    y0 = sim.pose[1]
     widths, extents = [], []
+    fell = False
     for frame in action.motion.trajectory(pose):
         sim.frame(frame)
         lo, hi = sim.geom_extent_y(BLOCK_HEIGHT)
-        y0 = sim.pose[1]
         extents.append((hi - y0, lo - y0))
         widths.append(hi - lo)
+        fell = fell or sim.fallen
     left, right = extents[-1]
     reached = next(i for i, w in enumerate(widths) if w >= 0.9 * widths[-1])
-    return Coverage(left, right, reached * FRAME)
+    return Coverage(left, right, reached * FRAME, fell)
 
 
 def stance_coverage(gait: GaitParameters, seconds: float = 3.0) -> Coverage:
