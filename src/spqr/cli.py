@@ -57,6 +57,9 @@ def match(
     out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
+    gamecontroller: Annotated[int | None, typer.Option(
+        help="Also send RoboCupGameControlData packets to this UDP port on 127.0.0.1 "
+             "(the GameController's is 3838).")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
     view: Annotated[bool, typer.Option("--view", help="Watch it live in the browser viewer.")] = False,
     port: Annotated[int, typer.Option(help="Viewer port with --view (0: any free one).")] = 8765,
@@ -66,7 +69,7 @@ def match(
 
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
                          perception=perception, out=out or default_replay_path(seed),
-                         sim_params=sim_params)
+                         sim_params=sim_params, gamecontroller_port=gamecontroller)
     game = Match(config)
     total = duration * halves
     if view:

@@ -21,6 +21,7 @@ from spqr.core import ConfigError
 from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
 from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, normalize_angle
+from spqr.gamecontroller import GameControlSender
 from spqr.replay import ReplayWriter
 from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import (
@@ -41,6 +42,7 @@ from spqr.sim.world import TICK, World
 
 PERCEPTION_SOURCES = ("oracle", "camera")
 NOTHING_SEEN = Percepts()
+GAMECONTROLLER_FRAMES = FRAMES_PER_SECOND // 2  # the GameController sends every 500 ms
 
 
 @dataclass(slots=True)
@@ -57,6 +59,7 @@ class MatchConfig:
     players_per_team: int = 4
     numbers: tuple[tuple[int, ...], tuple[int, ...]] | None = None  # red, blue; else 1..players
     rules: Path | None = None  # TOML with a [rules] table (durations, penalties)
+    gamecontroller_port: int | None = None  # also send RoboCupGameControlData to 127.0.0.1
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -115,6 +118,8 @@ class Match:
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
         self.stats = MatchStats(self.world)
         self.frame = 0
+        self.gamecontroller = (GameControlSender(port=config.gamecontroller_port)
+                               if config.gamecontroller_port else None)
 
     def header(self) -> dict[str, Any]:
         return {
@@ -130,7 +135,7 @@ class Match:
 
     def run(self, progress: Callable[[float, GameState], None] | None = None,
             on_frame: Callable[[dict[str, Any]], None] | None = None) -> MatchResult:
-        """Play to the end; `progress` is called once per simulated second, `on_frame` with
+        """Play to the end; `progress` is called twice per simulated second, `on_frame` with
         every frame's replay record (live viewers)."""
         start = time.perf_counter()
         writer = ReplayWriter(self.config.out, self.header()) if self.config.out else None
@@ -142,8 +147,11 @@ class Match:
                     writer.frame(record)
                 if on_frame:
                     on_frame(record)
-                if progress and self.frame % FRAMES_PER_SECOND == 0:
-                    progress(self.world.tick * TICK, self.referee.state)
+                if self.frame % GAMECONTROLLER_FRAMES == 0:
+                    if progress:
+                        progress(self.world.tick * TICK, self.referee.state)
+                    if self.gamecontroller:
+                        self.gamecontroller.send(self.referee.state)
             result = self.result(time.perf_counter() - start)
             if writer:
                 writer.summary({"score": result.score, "stats": result.stats.rows(),
@@ -151,6 +159,8 @@ class Match:
         finally:
             if writer:
                 writer.close()
+            if self.gamecontroller:
+                self.gamecontroller.close()
         return result
 
     def step(self, record: bool = True) -> dict[str, Any] | None:
