@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import pytest
@@ -12,6 +13,11 @@ from spqr.coordination.roles import ROLES
 # Kick-off-like spots (team frame): keeper at its goal, 2 near the ball, 3 back, 4 wide.
 SPOTS = {1: (-2500.0, 0.0), 2: (-300.0, 100.0), 3: (-1500.0, -300.0), 4: (-800.0, 700.0)}
 FPS = 30
+
+
+def ball_path(t: float) -> tuple[float, float]:
+    """A ball rolling round the field at about 600 mm/s, as in play (mm, team frame)."""
+    return 2000.0 * math.sin(0.25 * t), 1200.0 * math.sin(0.4 * t)
 
 
 def seen(player: int, ball: tuple[float, float] = (0.0, 0.0), penalized: bool = False
@@ -48,10 +54,12 @@ class TeamRun:
         self.last = {}
         for p, c in self.coordinators.items():
             if p in self.dead:
-                out[p] = None
+                out[(self.team, p)] = None
                 continue
-            self.last[p], out[p] = c.step(self.now, seen(p, ball, p in self.penalized), self.inbox[p])
-        self.inbox = self.network.deliver(self.now, out)
+            self.last[p], out[(self.team, p)] = c.step(self.now, seen(p, ball, p in self.penalized),
+                                                       self.inbox[p])
+        incoming = self.network.deliver(self.now, out)
+        self.inbox = {p: incoming[(self.team, p)] for p in self.coordinators}
         self.frame += 1
         return self.last
 
@@ -72,9 +80,12 @@ class TeamRun:
         return [p for p in self.coordinators if p not in self.dead | self.penalized]
 
     def consistent(self) -> bool:
-        """Every active robot plays a distinct role, the expected roles are all filled, and
-        every active robot's view of the team is the same."""
+        """No role duplicated or missing among the active robots."""
         return consistent(self.last, self.active(), self.params.keeper_fixed)
+
+    def agree(self) -> bool:
+        """Consistent, and every active robot's view of the whole team is the same."""
+        return self.consistent() and len({tuple(self.last[p].team_roles) for p in self.active()}) == 1
 
 
 def expected_roles(active: list[int], keeper_fixed: bool) -> set[Role]:
@@ -88,9 +99,7 @@ def expected_roles(active: list[int], keeper_fixed: bool) -> set[Role]:
 def consistent(assignments: dict[int, RoleAssignment], active: list[int], keeper_fixed: bool
                ) -> bool:
     roles = [assignments[p].role for p in active]
-    views = {tuple(assignments[p].team_roles) for p in active}
-    return (len(set(roles)) == len(roles) and set(roles) == expected_roles(active, keeper_fixed)
-            and len(views) == 1)
+    return len(set(roles)) == len(roles) and set(roles) == expected_roles(active, keeper_fixed)
 
 
 @pytest.fixture

@@ -23,7 +23,8 @@ class CoordinationParams:
     send_rate: float = 10.0            # SPL-like budget; a third of the 30 Hz frames
     burst: float = 2.0
     timeout: float = 0.8               # silent this long: dropped from the assignment
-    hysteresis: int = 1000             # 0.1 of utility for the role a robot already plays
+    consensus_delay: float = 0.3      # assign from the bids announced this long ago
+    hysteresis: int = 2000             # 0.2 of utility for the role a robot already plays
     keeper_fixed: bool = True          # player 1 is the goalkeeper, the others share the rest
     max_skew: float = 1.0
     restart_after: float = 2.0

@@ -1,8 +1,8 @@
 """One robot's coordination step: hear teammates, compute utilities, maybe broadcast, assign.
 
-Every robot assigns roles from the bids it *broadcast last* (its own included), not from
-values it has not told anyone yet, so that all robots run the greedy algorithm on the same
-numbers whenever no packet is lost.
+Every robot assigns roles from the bids *announced* at `now - consensus_delay` (its own
+included), not from values it has not told anyone yet, so that all robots run the greedy
+algorithm on the same numbers whenever the packets of that instant reached everybody.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from spqr.coordination.plan_tokens import PlanTokens
 from spqr.coordination.ratelimit import RateLimit
 from spqr.coordination.receiver import TeamReceiver
 from spqr.coordination.roles import ROLES
-from spqr.coordination.teammates import Teammates
+from spqr.coordination.teammates import BidHistory, Teammates
 from spqr.coordination.utility import UTILITY_SCALE, Situation, utilities
 from spqr.representations.coordination import Role, RoleAssignment
 
@@ -47,7 +47,8 @@ class Coordinator:
         self.order = self.params.roles
         self.receiver = TeamReceiver(team, self.params.key, player, self.params.max_skew,
                                      self.params.restart_after)
-        self.teammates = Teammates(self.params.timeout)
+        self.teammates = Teammates(self.params.timeout, self.params.consensus_delay)
+        self.announced_history = BidHistory()
         self.rate = RateLimit(self.params.send_rate, self.params.burst)
         self.role = Role.NONE
         self.seq = 0
@@ -65,10 +66,13 @@ class Coordinator:
         situation = self.situation(seen, live, now)
         mine = utilities(situation, self.params.utility)
         packet = self.broadcast(now, seen, mine, situation.able)
-        own = self.announced if situation.able and self.announced else Bid(self.player, mine, self.role)
         if not situation.able:
             own = Bid(self.player, (0,) * len(ROLES), self.role)
-        bids = [own] + [Bid(m.player, m.utilities, m.role) for m in live]
+        elif self.announced_history.bids:
+            own = self.announced_history.at(now - self.params.consensus_delay)
+        else:
+            own = Bid(self.player, mine, self.role)
+        bids = [own] + self.teammates.bids(now)
         assignment = greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
         self.role = assignment[self.player]
         return RoleAssignment(self.role, sorted(assignment.items()),
@@ -101,4 +105,5 @@ class Coordinator:
                               seen.deviation, seen.ball_x, seen.ball_y, seen.ball_vx, seen.ball_vy,
                               min(seen.ball_age, 655.0), mine, self.role, flags, tokens)
         self.announced = Bid(self.player, mine, self.role)
+        self.announced_history.add(now, self.announced)
         return encode(message, self.params.key)

@@ -1,35 +1,73 @@
-"""Who is on the team right now: the newest message of every teammate heard recently.
+"""Who is on the team right now, and what each teammate bid at a common reference time.
 
 A teammate silent for longer than `timeout` is dropped, so its roles go to the others; its
 next accepted message brings it back. A penalized teammate announces it (flag and zero
-utilities) and leaves the assignment at once, without waiting for the timeout.
+utilities) and so leaves the assignment without waiting for the timeout.
+
+Bids are read as of `now - delay`: the newest message stamped at or before that time. Every
+robot then looks at the same instant of every teammate (its own announced bids included),
+and robots that heard the same messages assign roles identically even while packets are in
+flight; `delay` should cover the usual network latency.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 
 from spqr.coordination.assignment import Bid
 from spqr.coordination.message import TeamMessage
 
+HISTORY = 2.0  # s of messages kept per teammate
+
+
+@dataclass(slots=True)
+class BidHistory:
+    """Bids stamped with the time they were announced, oldest first."""
+
+    bids: deque[tuple[float, Bid]] = field(default_factory=deque)
+
+    def add(self, time: float, bid: Bid) -> None:
+        self.bids.append((time, bid))
+        while len(self.bids) > 1 and self.bids[1][0] <= time - HISTORY:
+            self.bids.popleft()
+
+    def at(self, time: float) -> Bid:
+        """The newest bid announced at or before `time`, else the oldest one known."""
+        chosen = self.bids[0][1]
+        for stamp, bid in self.bids:
+            if stamp > time + 1e-6:
+                break
+            chosen = bid
+        return chosen
+
 
 @dataclass(slots=True)
 class Teammates:
     timeout: float = 0.8  # s; at 10 messages/s and 30 % loss, 8 lost in a row has p = 7e-5
+    delay: float = 0.3
     latest: dict[int, TeamMessage] = field(default_factory=dict)
     heard: dict[int, float] = field(default_factory=dict)
+    history: dict[int, BidHistory] = field(default_factory=dict)
     dropped: int = 0
 
     def hear(self, message: TeamMessage, now: float) -> None:
         self.latest[message.player] = message
         self.heard[message.player] = now
+        self.history.setdefault(message.player, BidHistory()).add(
+            message.time, Bid(message.player, message.utilities, message.role))
 
     def live(self, now: float) -> list[TeamMessage]:
-        """Messages of teammates heard within the timeout, by player number."""
+        """Newest messages of the teammates heard within the timeout, by player number."""
         for player in [p for p, t in self.heard.items() if now - t > self.timeout]:
-            del self.latest[player], self.heard[player]
+            del self.latest[player], self.heard[player], self.history[player]
             self.dropped += 1
         return [self.latest[p] for p in sorted(self.latest)]
 
     def bids(self, now: float) -> list[Bid]:
-        return [Bid(m.player, m.utilities, m.role) for m in self.live(now)]
+        """The live teammates' bids as of `now - delay`; an announced penalty counts at once."""
+        out = []
+        for m in self.live(now):
+            bid = self.history[m.player].at(now - self.delay)
+            out.append(Bid(m.player, m.utilities, m.role) if not any(m.utilities) else bid)
+        return out
