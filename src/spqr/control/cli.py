@@ -17,6 +17,7 @@ from rich.markup import escape  # noqa: E402
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn  # noqa: E402
 from rich.table import Table  # noqa: E402
 
+from spqr.control.actions import Action  # noqa: E402
 from spqr.control.errors import ControlError  # noqa: E402
 from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gait, load_gaits  # noqa: E402
 
@@ -140,21 +141,16 @@ def optimize_kick(
     plot: Annotated[Path | None, typer.Option(help="Learning-curve PNG.")] = None,
 ) -> None:
     """CMA-ES over a kick's keyframes in MuJoCo, for ball speed and aim, safely."""
-    from spqr.control import kick_search
-    from spqr.control.actions import load_actions
+    from spqr.control import action_search
 
-    actions = load_actions()
-    if ("kick", kick) not in actions:
-        raise ControlError(f"no kick {kick!r} (known: "
-                           f"{', '.join(n for k, n in sorted(actions) if k == 'kick')})")
-    objective = kick_search.KickObjective(tilt_limit=tilt_limit, aim_weight=aim_weight,
+    action = _action("kick", kick)
+    objective = action_search.KickObjective(tilt_limit=tilt_limit, aim_weight=aim_weight,
                                           target_speed=target_speed)
     result = _search(f"optimising kick {kick}", generations, workers, ray, False,
-                     lambda mapper, progress: kick_search.optimize_kick(
-                         actions["kick", kick], load_gait(gait), generations, population,
+                     lambda mapper, progress: action_search.optimize_kick(
+                         action, load_gait(gait), generations, population,
                          seed=seed, objective=objective, mapper=mapper, progress=progress))
-    out.write_text("# Kicks found by `spqr gait optimize-kick` (CMA-ES in MuJoCo).\n\n"
-                   + kick_search.action_to_toml(result.best))
+    _write_action(out, result.best, "optimize-kick")
     figure = plot or IMG_DIR / f"gait_learning_kick_{kick}.png"
     start_score = objective.score(result.start)
     _learning_curve(result.curve, start_score, figure, f"kick {kick}")
@@ -169,6 +165,61 @@ def optimize_kick(
     console.print(f"best kick written to {out}; learning curve {figure}")
 
 
+@app.command("optimize-block")
+@_errors
+def optimize_block(
+    block: Annotated[str, typer.Option(help="Block in configs/motion_actions.toml.")] = "left",
+    gait: Annotated[str, typer.Option(help="Gait whose stance the block starts from.")
+                    ] = "goalkeeper",
+    generations: Annotated[int, typer.Option(min=1)] = 20,
+    population: Annotated[int, typer.Option(min=2)] = 10,
+    workers: Annotated[int, typer.Option(min=1)] = 1,
+    ray: Annotated[str | None, typer.Option("--ray", help="Ray cluster address.")] = None,
+    seed: int = 1,
+    out: Annotated[Path, typer.Option(help="TOML the best block is written to.")
+                   ] = CONFIG_DIR / "motion_actions_optimized.toml",
+    plot: Annotated[Path | None, typer.Option(help="Learning-curve PNG.")] = None,
+) -> None:
+    """CMA-ES over a block's leg posture in MuJoCo, for goal coverage without a fall."""
+    from spqr.control import action_search
+
+    action = _action("block", block)
+    result = _search(f"optimising block {block}", generations, workers, ray, False,
+                     lambda mapper, progress: action_search.optimize_block(
+                         action, load_gait(gait), generations, population, seed=seed,
+                         mapper=mapper, progress=progress))
+    _write_action(out, result.best, "optimize-block")
+    figure = plot or IMG_DIR / f"gait_learning_block_{block}.png"
+    start_score = action_search.BlockObjective(block).score(result.start)
+    _learning_curve(result.curve, start_score, figure, f"block {block}")
+    table = Table(title=f"block {block} (mm from where the keeper stood)")
+    for col in ("", "left", "right", "goal fraction", "fell"):
+        table.add_column(col)
+    for label, c in (("start", result.start), ("best", result.coverage)):
+        table.add_row(label, f"{c.left:.0f}", f"{c.right:.0f}", f"{c.goal_fraction:.2f}",
+                      str(c.fell))
+    console.print(table)
+    console.print(f"best block written to {out}; learning curve {figure}")
+
+
+def _action(kind: str, name: str) -> Action:
+    from spqr.control.actions import load_actions
+
+    actions = load_actions()
+    if (kind, name) not in actions:
+        known = ", ".join(n for k, n in sorted(actions) if k == kind)
+        raise ControlError(f"no {kind} {name!r} (known: {known})")
+    return actions[kind, name]
+
+
+def _write_action(path: Path, action: Action, command: str) -> None:
+    from spqr.control.action_search import action_to_toml
+
+    path.write_text(f"# Found by `spqr gait {command}` (CMA-ES in MuJoCo); copy the table\n"
+                    f"# into configs/motion_actions.toml to adopt it.\n\n"
+                    + action_to_toml(action))
+
+
 def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, name: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -180,7 +231,7 @@ def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, nam
     ax.plot(gens, [c["median"] for c in curve], label="generation median", alpha=0.7)
     ax.axhline(start, color="grey", ls="--", label=f"start ({name})")
     ax.set_xlabel("generation")
-    ax.set_ylabel("score (mm/s - penalties)")
+    ax.set_ylabel("score (penalised)")
     ax.set_title(f"CMA-ES optimisation from {name}")
     ax.legend(loc="lower right")
     fig.tight_layout()
@@ -245,14 +296,9 @@ def calibrate(
 
 def _show_action(name: str, gait: GaitParameters, frames: int, out: Path | None) -> None:
     from spqr.control import show as render
-    from spqr.control.actions import load_actions
 
     kind, _, action_name = name.partition(".")
-    actions = load_actions()
-    if (kind, action_name) not in actions:
-        known = ", ".join(f"{k}.{n}" for k, n in sorted(actions))
-        raise ControlError(f"no action {name!r} (known: {known})")
-    act = actions[kind, action_name]
+    act = _action(kind, action_name)
     path = out or IMG_DIR / f"gait_{kind}_{action_name}.png"
     render.render_action(act, gait, frames, path, act.window.centre if act.window else None)
     console.print(f"render strip written to {path}")

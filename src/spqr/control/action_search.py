@@ -1,10 +1,11 @@
-"""Kick optimisation in MuJoCo: CMA-ES over a kick's keyframes, for ball speed and aim.
+"""Kick and block optimisation in MuJoCo: CMA-ES over keyframes, for ball speed and aim
+(kicks) or goal coverage (blocks).
 
 The middle keyframes of a kick (all but the first, which settles into the kick stance, and
 the last, which returns) are the search space: each named angle within ±40° of its start
 (and its joint range), each duration in 0.08..0.5 s, and the ball window's x shifted by up
 to ±20 mm. A shot that tips the trunk past `tilt_limit` is penalised: the seed wants kicks
-that keep the robot safe.
+that keep the robot safe. Blocks search the twelve leg angles of their posture.
 """
 
 from __future__ import annotations
@@ -19,9 +20,15 @@ import numpy as np
 
 from spqr.control.actions import Action, BallWindow
 from spqr.control.gait import GaitParameters
-from spqr.control.joint import HIGH, LOW, index
+from spqr.control.joint import HIGH, JOINT_NAMES, LOW, index
 from spqr.control.keyframe import Keyframe, KeyframeMotion
-from spqr.control.mujoco.trials import KickEffect, kick_effect
+from spqr.control.mujoco.trials import (
+    GOAL_WIDTH,
+    Coverage,
+    KickEffect,
+    block_coverage,
+    kick_effect,
+)
 from spqr.control.optimize import Mapper, cma_search
 
 SPAN = math.radians(40.0)
@@ -147,3 +154,77 @@ def action_to_toml(action: Action) -> str:
                 values = ", ".join(f"{math.degrees(frame.joints[n]):.1f}" for n in names)
                 lines.append(f"{part} = [{values}]")
     return "\n".join(lines) + "\n"
+
+
+@dataclass(frozen=True, slots=True)
+class BlockObjective:
+    """Score = reach on the block's side + half the reach on the other (mm, from where the
+    keeper stood, each capped at the goal's half width); a fall costs FALL_PENALTY / 2."""
+
+    side: str = "left"  # "left", "right" or "center" (then both sides count fully)
+
+    def score(self, c: Coverage) -> float:
+        left, right = min(c.left, GOAL_WIDTH / 2), min(-c.right, GOAL_WIDTH / 2)
+        near, far = (left, right) if self.side != "right" else (right, left)
+        weight = 1.0 if self.side == "center" else 0.5
+        return near + weight * far - FALL_PENALTY / 2 * c.fell
+
+
+@dataclass(slots=True)
+class BlockSpace:
+    """Unit cube ↔ the twelve leg angles of a block's posture (its first keyframe)."""
+
+    base: Action
+    names: tuple[str, ...] = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.names = JOINT_NAMES[:12]
+
+    def encode(self) -> np.ndarray:
+        pose = self.base.motion.frames[0].joints
+        return np.clip(np.array([(pose.get(n, 0.0) - LOW[index(n)]) / (HIGH[index(n)] -
+                                                                      LOW[index(n)])
+                                 for n in self.names]), 0.0, 1.0)
+
+    def decode(self, x: np.ndarray) -> Action:
+        first, *rest = self.base.motion.frames
+        joints = dict(first.joints)
+        for n, u in zip(self.names, np.clip(x, 0.0, 1.0), strict=True):
+            joints[n] = float(LOW[index(n)] + u * (HIGH[index(n)] - LOW[index(n)]))
+        held = tuple(Keyframe(f.duration, {k: joints.get(k, v) for k, v in f.joints.items()})
+                     for f in rest)
+        motion = KeyframeMotion(self.base.name, (Keyframe(first.duration, joints), *held))
+        return dataclasses.replace(self.base, motion=motion)
+
+
+@dataclass(slots=True)
+class BlockSearch:
+    """Best block found, its coverage, the start block's coverage, the learning curve."""
+
+    best: Action
+    coverage: Coverage
+    start: Coverage
+    curve: list[dict[str, float]]
+
+
+def evaluate_block(action: Action, gait: GaitParameters, objective: BlockObjective
+                   ) -> tuple[float, Coverage]:
+    coverage = block_coverage(action, gait)
+    return objective.score(coverage), coverage
+
+
+def optimize_block(action: Action, gait: GaitParameters, generations: int = 20,
+                   population: int = 10, sigma: float = 0.25, seed: int = 1,
+                   mapper: Mapper | None = None,
+                   progress: Callable[[int, float], None] | None = None) -> BlockSearch:
+    """CMA-ES over a block's leg posture for goal coverage on its side, without falling."""
+    space = BlockSpace(action)
+    objective = BlockObjective(action.name)
+    start_score, start = evaluate_block(action, gait, objective)
+    found = cma_search(space.encode(), space.decode,
+                       functools.partial(evaluate_block, gait=gait, objective=objective),
+                       (start_score, action, start), generations, population, sigma, seed,
+                       mapper, progress)
+    return BlockSearch(found.candidate, found.info, start, found.curve)
+
+

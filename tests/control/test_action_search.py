@@ -3,10 +3,10 @@
 import numpy as np
 from typer.testing import CliRunner
 
+from spqr.control.action_search import KickObjective, KickSpace, action_to_toml
 from spqr.control.actions import load_actions
 from spqr.control.cli import app
 from spqr.control.joint import within_limits
-from spqr.control.kick_search import KickObjective, KickSpace, action_to_toml
 from spqr.control.mujoco.trials import KickEffect
 
 FORWARD = load_actions()["kick", "forward"]
@@ -46,3 +46,30 @@ def test_tilting_past_the_limit_costs_score():
 def test_unknown_kick_is_one_line_error_with_exit_2():
     result = CliRunner().invoke(app, ["optimize-kick", "--kick", "scissor"])
     assert result.exit_code == 2 and "scissor" in result.output
+
+
+def test_block_search_space_round_trips_the_block_posture():
+    from spqr.control.action_search import BlockSpace
+
+    block = load_actions()["block", "left"]
+    back = BlockSpace(block).decode(BlockSpace(block).encode())
+    first, again = block.motion.frames[0].joints, back.motion.frames[0].joints
+    assert all(abs(first[n] - again[n]) < 1e-9 for n in first)
+
+
+def test_block_score_rewards_its_own_side_and_punishes_falls():
+    from spqr.control.action_search import BlockObjective
+    from spqr.control.mujoco.trials import Coverage
+
+    left, right = Coverage(300, -100, 0.2), Coverage(100, -300, 0.2)
+    assert BlockObjective("left").score(left) > BlockObjective("left").score(right)
+    assert BlockObjective("left").score(Coverage(300, -100, 0.2, fell=True)) < 0
+
+
+def test_optimize_block_command_writes_a_block(tmp_path):
+    out = tmp_path / "b.toml"
+    result = CliRunner().invoke(app, ["optimize-block", "--generations", "1", "--population",
+                                      "2", "--out", str(out), "--plot",
+                                      str(tmp_path / "c.png")])
+    assert result.exit_code == 0, result.output
+    assert "[block.left]" in out.read_text()
