@@ -166,6 +166,23 @@ def replay(
             raise ReplayError(f"{path}: {err}") from None
 
 
+@app.command("view")
+@user_errors
+def view_command(
+    path: Annotated[Path, typer.Argument(help="A replay (.jsonl.gz), or a plan log with --plan.")],
+    plan: Annotated[list[Path] | None, typer.Option(
+        help="PNML of the logged plan (repeatable, one per sub-plan): opens the plan debugger.")
+    ] = None,
+    port: Annotated[int, typer.Option(help="Port on 127.0.0.1 (0: any free one).")] = 8765,
+    open_browser: Annotated[bool, typer.Option("--open", help="Open it in the web browser.")] = False,
+) -> None:
+    """Watch a replay, or debug a plan log on its net, in the browser."""
+    from spqr.viewer.app import open_viewer, serve
+
+    server = open_viewer(path, plan or [], port, err_console.print)
+    serve(server, open_browser, console.print)
+
+
 def _mount_packages() -> None:
     """Each package's own commands: `spqr plan ...` (Petri Net Plans), `spqr gait ...` (walk)."""
     from spqr.control.cli import app as gait_app

@@ -1,0 +1,78 @@
+"""What `spqr view` and `spqr match --view` do, kept out of the CLI module: open the input,
+start the server, print its URL, serve until Ctrl-C."""
+
+from __future__ import annotations
+
+import webbrowser
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from spqr.viewer.errors import ViewerError
+from spqr.viewer.frames import ReplayFrames
+from spqr.viewer.live import LiveFrames
+from spqr.viewer.plan import plan_debug
+from spqr.viewer.server import ViewerServer
+
+Say = Callable[[str], None]
+_PLAN_LOG = b'{"type":"header","format":"spqr-pnp-log"'
+
+
+def open_viewer(path: Path, plans: list[Path], port: int, say: Say) -> ViewerServer:
+    """A server for a replay, or for a plan log when its PNML files are given."""
+    if plans:
+        return ViewerServer(plan=plan_debug(path, plans), port=port)
+    try:
+        frames = ReplayFrames(path)
+    except ViewerError:
+        if path.is_file() and path.open("rb").read(len(_PLAN_LOG)) == _PLAN_LOG:
+            raise ViewerError(f"{path} is a plan log: give its net with --plan FILE.pnml") from None
+        raise
+    if frames.truncated:
+        say(f"warning: {path} is truncated ({frames.problem}); showing its "
+            f"{frames.count()} complete frames")
+    return ViewerServer(match=frames, port=port)
+
+
+def serve(server: ViewerServer, open_browser: bool, say: Say) -> None:
+    """Print the URL and serve until interrupted."""
+    say(f"viewer at {server.url}  (Ctrl-C to stop)")
+    if open_browser:
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.server_close()
+
+
+def live_match(game: Any, port: int, open_browser: bool, say: Say,
+               run: Callable[[Callable[[dict[str, Any]], None]], Any]) -> Any:
+    """Play a match while serving it live; keep serving after the end until Ctrl-C.
+    `run(on_frame)` plays the match and returns its result (the CLI keeps its progress bar)."""
+    feed = LiveFrames(game.header(), name=f"live: seed {game.config.seed}")
+    server = ViewerServer(match=feed, port=port)
+    server.start()
+    say(f"live viewer at {server.url}")
+    if open_browser:
+        webbrowser.open(server.url)
+    try:
+        result = run(feed.push)
+    except BaseException:
+        server.stop()
+        raise
+    feed.finish({"type": "summary", "score": result.score, "stats": result.stats.rows(),
+                 "frames": result.frames})
+    return result, server
+
+
+def hold(server: ViewerServer, say: Say) -> None:
+    """After a live match: keep the page up (seek, replay) until Ctrl-C."""
+    say(f"match over; the viewer stays at {server.url} (Ctrl-C to stop)")
+    try:
+        server.closing.wait()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        server.stop()

@@ -1,0 +1,115 @@
+"""Fixtures of the viewer tests: a real replay and plan log made once per worker, servers on
+ephemeral ports, and Debian's Chromium driven by Playwright (one browser per test module).
+
+Outside CI a missing browser or Playwright skips the browser tests; with `CI` set they fail,
+so CI can never pass without having looked at the pages."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from spqr.deliberation.pnp import ExecutionLog, Executor, load
+from spqr.deliberation.pnp.script import ConditionScript
+from spqr.experiments.match import Match, MatchConfig
+from spqr.viewer import ReplayFrames, ViewerServer
+
+CHROMIUM = Path("/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+PNP_DATA = Path(__file__).parents[1] / "data" / "pnp"
+WAIT_MS = 15_000     # bound of every wait for a DOM condition
+
+
+@pytest.fixture(scope="session")
+def replay_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real 20-second match (one half), with its pre-game phases: about 1000 frames."""
+    out = tmp_path_factory.mktemp("replay") / "match.jsonl.gz"
+    Match(MatchConfig(seed=1, half_duration=20, halves=1, out=out)).run()
+    return out
+
+
+def run_plan(plan: Path, script: dict, log: Path) -> Path:
+    """Execute a PNML plan against a condition script, writing its execution log."""
+    conditions = ConditionScript.from_dict(script)
+    writer = ExecutionLog.open(log)
+    ex = Executor(load(plan), conditions.registry(), conditions.value, clock=conditions.clock(),
+                  log=writer)
+    while ex.tick().value == "running" and ex.ticks < 60:
+        conditions.now = ex.ticks + 1
+    writer.close()
+    return log
+
+
+@pytest.fixture(scope="session")
+def pnp_data() -> Path:
+    return PNP_DATA
+
+
+@pytest.fixture(scope="session")
+def plan_runner():
+    """`run_plan` for tests that write a log of their own."""
+    return run_plan
+
+
+@pytest.fixture(scope="session")
+def interrupt_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """interrupt.pnml: gotopose interrupted by an obstacle on tick 4, avoid, then gotopose
+    again (a loop back to an earlier marking) to the goal."""
+    log = tmp_path_factory.mktemp("plan") / "interrupt.jsonl"
+    return run_plan(PNP_DATA / "interrupt.pnml",
+                    {"period": 0.1, "conditions": {"obstacle": [False, False, False, True, False]},
+                     "actions": {"gotopose_6_2_0": {"ticks": 8}}}, log)
+
+
+@pytest.fixture(scope="module")
+def replay_server(replay_path: Path) -> Iterator[ViewerServer]:
+    server = ViewerServer(match=ReplayFrames(replay_path))
+    server.start()
+    yield server
+    server.stop()
+
+
+def _missing(what: str) -> None:
+    message = f"{what} is missing (scripts/system-deps installs Chromium; pip install -e '.[dev]')"
+    if os.environ.get("CI"):
+        pytest.fail(f"CI: {message}; the viewer's browser tests must run in CI", pytrace=False)
+    pytest.skip(message)
+
+
+@pytest.fixture(scope="module")
+def browser() -> Iterator[object]:
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError:
+        _missing("the playwright Python package")
+    if not CHROMIUM.exists():
+        _missing(f"Chromium ({CHROMIUM})")
+    with sync_playwright() as p:
+        chromium = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        yield chromium
+        chromium.close()
+
+
+@pytest.fixture
+def open_page(browser):
+    """Open a URL in a fresh page; page errors fail the test."""
+    pages = []
+
+    def opener(url: str):
+        page = browser.new_page(viewport={"width": 1320, "height": 820})
+        errors: list[str] = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.errors = errors
+        page.set_default_timeout(WAIT_MS)
+        page.goto(url)
+        pages.append(page)
+        return page
+
+    yield opener
+    for page in pages:
+        assert not page.errors, page.errors
+        page.close()
