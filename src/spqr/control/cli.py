@@ -262,15 +262,15 @@ def validate(
         print(json.dumps(rows))
         return
     table = Table(title=f"MuJoCo walk validation, {seconds:.0f} s per trial")
-    cols = ("gait", "direction", "forward", "side", "turn", "roll_std", "pitch_std",
-            "camera_height_std", "falls", "slip")
-    for c in cols:
-        table.add_column(c)
+    cols = {"gait": "gait", "direction": "asked", "forward": "fwd mm/s", "side": "side mm/s",
+            "turn": "turn rad/s", "roll_std": "roll std°", "pitch_std": "pitch std°",
+            "camera_height_std": "camera std mm", "falls": "falls", "slip": "slip mm/s"}
+    for header in cols.values():
+        table.add_column(header, no_wrap=True)
     for r in rows:
-        table.add_row(*(str(r[c]) if isinstance(r[c], str | int) else f"{r[c]:.2f}"
-                        for c in cols))
+        table.add_row(*(str(r[c]) if isinstance(r[c], str | int) else
+                        f"{r[c]:.2f}" if c == "turn" else f"{r[c]:.1f}" for c in cols))
     console.print(table)
-    console.print("units: mm/s, rad/s, deg, mm")
 
 
 @app.command()
