@@ -11,7 +11,7 @@ import zlib
 from pathlib import Path
 from typing import Any, Protocol
 
-from spqr.replay.format import FORMAT_VERSION, HEADER, SUMMARY
+from spqr.replay.format import FORMAT_VERSION, HEADER
 from spqr.viewer.errors import ViewerError
 
 MAX_BATCH = 1000            # frames per request: bounds the size of one response

@@ -25,7 +25,7 @@ async function main() {
   bindControls();
   window.debug = { state, data: () => data, seek, choose, frame: () => state.plan.frames[state.index] };
   choose(data.plans[0].plan);
-  setInterval(() => { if (state.playing) advance(); }, 400);
+  setInterval(() => { if (state.playing) advance(); }, 250);   // 4 ticks a second
 }
 
 function choose(path) {

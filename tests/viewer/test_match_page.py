@@ -1,0 +1,156 @@
+"""The match view in Chromium on a real replay: what is drawn where the geometry says, and
+play, pause, seek, step, speed and robot selection driven by clicks and keys."""
+
+import math
+
+import pytest
+
+from spqr.viewer import ReplayFrames
+
+ORANGE, RED, BLUE = (255, 140, 0), (214, 40, 40), (29, 78, 216)
+YELLOW, SKYBLUE, CARPET = (242, 210, 27), (94, 200, 240), (47, 143, 63)
+SHOWN = {"goal", "penalty", "return", "half_time", "phase", "ball_out"}
+
+
+@pytest.fixture(scope="module")
+def frames(replay_path):
+    return ReplayFrames(replay_path)
+
+
+@pytest.fixture
+def page(open_page, replay_server):
+    page = open_page(replay_server.url)
+    wait_frame(page, 0)
+    return page
+
+
+def wait_frame(page, index: int) -> None:
+    page.wait_for_function(f"document.body.dataset.frame === '{index}'")
+
+
+def frame_now(page) -> int:
+    return int(page.evaluate("document.body.dataset.frame"))
+
+
+def pixel(page, x: float, y: float) -> tuple[int, int, int]:
+    """The field canvas's colour at a point of the field (mm)."""
+    return tuple(page.evaluate("""([x, y]) => {
+        const [u, v] = viewer.toPixel(x, y);
+        const d = document.getElementById('field').getContext('2d')
+            .getImageData(Math.floor(u), Math.floor(v), 1, 1).data;
+        return [d[0], d[1], d[2]]; }""", [x, y]))
+
+
+def close(color, expected, tolerance=12) -> bool:
+    return all(abs(a - b) <= tolerance for a, b in zip(color, expected, strict=True))
+
+
+def behind(robot: list, mm: float = 80.0) -> tuple[float, float]:
+    """A point on the robot's body behind its centre (off the number written on it)."""
+    x, y, theta = robot[:3]
+    return x - mm * math.cos(theta), y - mm * math.sin(theta)
+
+
+def test_the_field_goals_ball_and_robots_are_drawn_where_the_geometry_says(page, frames):
+    field = frames.header["field"]
+    goal_x = field["length"] / 2 + field["goal_depth"] / 2
+    assert close(pixel(page, -goal_x, 0), YELLOW) and close(pixel(page, goal_x, 0), SKYBLUE)
+    assert close(pixel(page, -2000, -1000), CARPET)
+    first = frames.frame(0)
+    assert close(pixel(page, *first["truth"]["ball"][:2]), ORANGE)
+    for robot, who in zip(first["truth"]["robots"], frames.header["robots"], strict=True):
+        assert close(pixel(page, *behind(robot)), RED if who["team"] == "red" else BLUE), who
+
+
+def test_clicking_the_timeline_seeks_there_and_draws_that_frame(page, frames):
+    box = page.locator("#timeline").bounding_box()
+    page.locator("#timeline").click(position={"x": box["width"] * 0.6, "y": box["height"] / 2})
+    expected = round(0.6 * (frames.count() - 1))
+    page.wait_for_function(f"Math.abs(Number(document.body.dataset.frame) - {expected}) <= 1")
+    index = frame_now(page)
+    truth = frames.frame(index)
+    assert close(pixel(page, *truth["truth"]["ball"][:2]), ORANGE)
+    assert page.locator("#phase").text_content() == truth["game"]["phase"]
+    assert page.locator("#frame").text_content().startswith(f"frame {index + 1} / {frames.count()}")
+
+
+def test_play_advances_frames_and_pause_stops_them(page):
+    page.locator("#play").click()
+    page.wait_for_function("Number(document.body.dataset.frame) > 20")
+    page.locator("#play").click()
+    assert page.locator("#play").text_content() == "play"
+    stopped = frame_now(page)
+    page.wait_for_timeout(300)
+    assert frame_now(page) == stopped
+
+
+def test_speed_changes_by_keys_and_playing_follows_it(page):
+    page.keyboard.press("+")
+    page.keyboard.press("+")
+    assert page.locator("#speed").input_value() == "4"
+    page.keyboard.press("-")
+    assert page.locator("#speed").input_value() == "2"
+    page.keyboard.press(" ")
+    page.wait_for_function("Number(document.body.dataset.frame) > 30")
+    page.keyboard.press(" ")
+    assert page.evaluate("document.body.dataset.playing") == "false"
+
+
+def test_frame_steps_by_buttons_and_keys(page, frames):
+    page.locator("#step").click()
+    wait_frame(page, 1)
+    page.keyboard.press("Shift+ArrowRight")
+    wait_frame(page, 31)
+    page.keyboard.press("ArrowLeft")
+    wait_frame(page, 30)
+    page.locator("#back").click()
+    wait_frame(page, 29)
+    page.keyboard.press("End")
+    wait_frame(page, frames.count() - 1)
+    page.keyboard.press("Home")
+    wait_frame(page, 0)
+
+
+def test_clicking_a_robot_selects_it_and_shows_its_belief_and_field_of_view(page, frames):
+    first = frames.frame(0)
+    robot = first["truth"]["robots"][1]
+    heading = robot[2] + robot[4][1]           # body heading plus head pan
+    ahead = robot[0] + 900 * math.cos(heading), robot[1] + 900 * math.sin(heading)
+    before = pixel(page, *ahead)
+    u, v = page.evaluate("([x, y]) => viewer.toPixel(x, y)", robot[:2])
+    page.locator("#field").click(position={"x": u, "y": v})
+    page.wait_for_function("document.body.dataset.selected === '1'")
+    assert "selected" in page.locator(".robot[data-index='1']").get_attribute("class")
+    after = pixel(page, *ahead)
+    assert sum(after) > sum(before) + 30          # the field of view lightens the carpet
+    believed = first["robots"][1]["pose"]
+    row = page.locator("#robot-info tr[data-key='believed pose'] td").nth(1).text_content()
+    assert row.startswith(f"({believed[0]}, {believed[1]})")
+    page.keyboard.press("5")
+    page.wait_for_function("document.body.dataset.selected === '4'")
+    assert page.locator("#robot-info tr[data-key='robot'] td").nth(1).text_content() == "blue 1"
+    page.keyboard.press("Escape")
+    page.wait_for_function("document.body.dataset.selected === ''")
+
+
+def test_events_are_listed_marked_and_clicking_one_seeks_to_it(page, frames):
+    shown = [e for e in frames.events if e["kind"] in SHOWN]
+    assert page.locator("#events li").count() == len(shown)
+    playing = next(e for e in shown if e["kind"] == "phase" and e["detail"] == "playing")
+    page.locator(f"#events li[data-frame='{playing['frame']}']").first.click()
+    wait_frame(page, playing["frame"])
+    assert page.locator("#phase").text_content() == "playing"
+    page.keyboard.press("Home")
+    wait_frame(page, 0)
+    page.keyboard.press("n")                     # the next event is the first one shown
+    wait_frame(page, next(e["frame"] for e in shown if e["kind"] != "ball_out"))
+
+
+def test_the_header_shows_score_and_clock_of_the_frame(page, frames):
+    last = frames.count() - 1
+    page.keyboard.press("End")
+    wait_frame(page, last)
+    game = frames.frame(last)["game"]
+    score = " : ".join(f"{t['color']} {t['score']}" for t in game["teams"])
+    assert page.locator("#score").text_content() == score
+    assert page.locator("#clock").text_content().startswith("1st half")
