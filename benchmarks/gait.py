@@ -71,7 +71,6 @@ def main() -> None:
     width = {n: stance_coverage(g) for n, g in (("normal", normal), ("goalkeeper", keeper))}
     actions = load_actions()
     blocks = {b: block_coverage(actions["block", b], keeper) for b in ("center", "left")}
-    normal_block = block_coverage(actions["block", "center"], normal)
     kicks = {k: kick_effect(actions["kick", k], normal) for k in ("forward", "short", "side_left")}
     gaze = {n: gaze_while_walking(g, WalkRequest(slow, 0, 0)) for n, g in (
         ("normal", normal), ("goalkeeper", keeper), ("handset", handset))}
@@ -131,10 +130,9 @@ def main() -> None:
     f.append(Figure("centre block goal coverage", blocks["center"].goal_fraction * 800, "mm",
                     "goalkeeper walking coverage", width["goalkeeper"].goal_fraction * 800,
                     {"goal": 800.0, "fraction": blocks["center"].goal_fraction}, "of 800 mm"))
-    f.append(Figure("centre block from goalkeeper pose", blocks["center"].width, "mm",
-                    "centre block from normal pose", normal_block.width, {}))
-    f.append(Figure("left block reach (left of centre)", blocks["left"].left, "mm",
-                    "centre block half width", blocks["center"].left, {}))
+    f.append(Figure("left block reach (left of where the keeper stood)", blocks["left"].left,
+                    "mm", "centre block half width", blocks["center"].left,
+                    {"right_reach": -blocks["left"].right, "fell": float(blocks["left"].fell)}))
     for k, e in kicks.items():
         f.append(Figure(f"kick {k} ball speed", e.speed_mean, "mm/s",
                         "sim hand-set forward kick (pre-calibration)", SIM_DEFAULT_KICK,
