@@ -125,6 +125,11 @@ class ReplayFrames:
     def count(self) -> int:
         return len(self._starts)
 
+    @property
+    def text_bytes(self) -> int:
+        """Memory held: the decompressed replay (about 1.8 kB a frame)."""
+        return len(self._text)
+
     def frame(self, index: int) -> dict[str, Any]:
         """One frame, parsed (for Python callers and tests; the server sends raw slices)."""
         return json.loads(self._line(index))
