@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 from benchmarks.common import Figure, measure, report  # noqa: E402
 from spqr.control.actions import load_actions  # noqa: E402
 from spqr.control.gait import GaitParameters, load_gaits  # noqa: E402
-from spqr.control.mujoco.harness import WalkMetrics, walk_trial  # noqa: E402
+from spqr.control.mujoco.harness import WalkMetrics, request_tour, walk_trial  # noqa: E402
 from spqr.control.mujoco.model import Carpet  # noqa: E402
 from spqr.control.mujoco.trials import (  # noqa: E402
     block_coverage,
@@ -74,6 +74,8 @@ def main() -> None:
     kicks = {k: kick_effect(actions["kick", k], normal) for k in ("forward", "short", "side_left")}
     gaze = {n: gaze_while_walking(g, WalkRequest(slow, 0, 0)) for n, g in (
         ("normal", normal), ("goalkeeper", keeper), ("handset", handset))}
+    tours = {n: [request_tour(g, np.random.default_rng(seed)) for seed in range(3)]
+             for n, g in (("normal", normal), ("goalkeeper", keeper))}
     realtime = measure(lambda: walk_trial(normal, WalkRequest(300, 0, 0), 10.0), repeats=3)
 
     f = []
@@ -119,6 +121,11 @@ def main() -> None:
     f.append(Figure("normal (optimised) gaze error @150", gaze["normal"].mean, "deg",
                     "normal_handset gaze error @150", gaze["handset"].mean,
                     {"p95": gaze["normal"].p95, "baseline_p95": gaze["handset"].p95}))
+    def tour_falls(n: str) -> float:
+        return sum(f for f, _ in tours[n]) / (sum(t for _, t in tours[n]) / 60.0)
+
+    f.append(Figure("goalkeeper falls, random request tour (3 x 60 s)", tour_falls("goalkeeper"),
+                    "/min", "normal falls, same tour", tour_falls("normal"), {}, "0"))
     f.append(Figure("goalkeeper turn rate", mean(turn["goalkeeper"], "turn"), "rad/s",
                     "normal turn rate", mean(turn["normal"], "turn"),
                     spread(turn["goalkeeper"], "turn")))

@@ -116,3 +116,11 @@ def test_head_keeps_a_tracked_point_near_the_image_centre_while_walking():
 
     error = gaze_while_walking(load_gait("goalkeeper"), WalkRequest(150, 0, 0), seconds=3.0)
     assert error.mean < 10.0  # degrees; half the camera's vertical field of view is 22.6
+
+
+@pytest.mark.slow
+def test_normal_gait_survives_a_random_omnidirectional_tour():
+    from spqr.control.mujoco.harness import request_tour
+
+    falls, walked = request_tour(load_gait("normal"), np.random.default_rng(7), seconds=20.0)
+    assert falls == 0 and walked == pytest.approx(20.0)

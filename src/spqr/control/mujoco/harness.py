@@ -141,3 +141,25 @@ def metrics(trace: WalkTrace, start: int) -> WalkMetrics:
         odometry_ratio=moved / believed if believed > 1e-6 else 1.0,
         heading_error=turn - oturn,
     )
+
+
+def request_tour(gait: GaitParameters, rng: np.random.Generator, seconds: float = 60.0,
+                 hold: float = 2.0) -> tuple[int, float]:
+    """Walk random omnidirectional requests (a new one every `hold` s) over the gait's whole
+    envelope; (falls, seconds walked before the first fall or the end)."""
+    sim = Sim(ball=False)
+    pose = stance(gait)
+    sim.reset(pose, gait.body_pitch)
+    sim.hold(pose, SETTLE)
+    engine, limiter = WalkEngine(gait), RateLimiter(pose)
+    walked = 0.0
+    for _ in range(round(seconds / hold)):
+        request = WalkRequest(rng.uniform(-gait.max_backward, gait.max_forward),
+                              rng.uniform(-gait.max_side, gait.max_side),
+                              rng.uniform(-gait.max_turn, gait.max_turn))
+        for _ in range(round(hold / FRAME)):
+            sim.frame(limiter(engine.step(request)))
+            walked += FRAME
+            if sim.fallen:
+                return 1, walked
+    return 0, walked
