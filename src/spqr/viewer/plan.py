@@ -12,6 +12,7 @@ from spqr.deliberation.pnp import load, read_log
 from spqr.deliberation.pnp.compiled import compile_plan
 from spqr.deliberation.pnp.debugger import Frame, Replay
 from spqr.deliberation.pnp.errors import PNPError
+from spqr.deliberation.pnp.language import compile_text
 from spqr.deliberation.pnp.layout import layout
 from spqr.deliberation.pnp.net import Node, PetriNet
 from spqr.viewer.errors import ViewerError
@@ -88,12 +89,19 @@ def _check(log: Path, plan: Path, header: dict[str, Any], net: PetriNet) -> None
                               f"{problem}")
 
 
+def _read_net(path: Path) -> PetriNet:
+    """A PNML file, or a plan in the textual language (compiled as `spqr plan run` does)."""
+    if path.suffix == ".plan":
+        return compile_text(path.read_text(encoding="utf-8"), path.stem, str(path))
+    return load(path)
+
+
 def _nets(plans: list[Path]) -> dict[str, tuple[Path, PetriNet]]:
     nets: dict[str, tuple[Path, PetriNet]] = {}
     for path in plans:
         try:
-            net = load(path)
-        except (PNPError, OSError) as err:
+            net = _read_net(path)
+        except (PNPError, OSError, UnicodeDecodeError) as err:
             raise ViewerError(f"{path}: cannot read plan: {err}") from None
         nets[net.name] = (path, net)
     return nets

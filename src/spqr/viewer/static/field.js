@@ -9,6 +9,7 @@ export const COLORS = {
 const BODY = { length: 240, width: 134 };
 const FOV = 56.9 * Math.PI / 180;
 const FOV_RANGE = 2000;
+const BENCH = 500;  // room beyond the side lines: penalized robots wait at y = +-2400
 const BEACONS = [   // [x sign, y sign, top band, bottom band] from FIELD.md
   [1, 1, "skyblue", "pink"], [1, -1, "pink", "skyblue"],
   [-1, 1, "yellow", "pink"], [-1, -1, "pink", "yellow"],
@@ -21,7 +22,7 @@ export class View {
     this.ctx = canvas.getContext("2d");
     this.field = field;
     this.halfW = field.carpet_length / 2 + 100;
-    this.halfH = field.carpet_width / 2 + 100;
+    this.halfH = field.carpet_width / 2 + BENCH;
     this.scale = canvas.width / (2 * this.halfW);
     canvas.height = Math.round(2 * this.halfH * this.scale);
   }

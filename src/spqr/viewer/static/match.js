@@ -148,7 +148,7 @@ function draw(frame) {
   drawTrail(view, trailPoints());
   const robots = frame.truth.robots;
   const sel = state.selected;
-  if (sel !== null && robots[sel]) drawFieldOfView(view, robots[sel]);
+  if (sel !== null && robots[sel] && robots[sel][3] !== "penalized") drawFieldOfView(view, robots[sel]);
   robots.forEach((r, i) => {
     const who = meta.header.robots[i];
     const mine = frame.robots[i] || {};

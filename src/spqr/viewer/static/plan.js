@@ -8,6 +8,7 @@ const R = 16;                   // place radius, px
 const T = { w: 10, h: 30 };     // transition box, px
 const MARGIN = 50;
 const MAX_SCALE = 1.25;
+const MIN_SCALE = 0.9;
 const FUNCTION = /[^\s[\]]+\.(start|end|fail|interrupt|interr|resume|res)\b/g;
 const ATOM = /[a-zA-Z][-@a-zA-Z0-9._#{,}<>"+^/]*/g;
 const $ = (id) => document.getElementById(id);
@@ -55,12 +56,13 @@ function drawNet(net) {
   const xs = nodes.map((n) => n.at[0]), ys = nodes.map((n) => n.at[1]);
   const x0 = Math.min(...xs) - MARGIN, y0 = Math.min(...ys) - MARGIN;
   const w = Math.max(...xs) - x0 + MARGIN, h = Math.max(...ys) - y0 + MARGIN;
-  const scale = Math.min(MAX_SCALE, 930 / w, 560 / h);   // never blow small nets up
+  // small nets are not blown up; wide ones scroll rather than shrink to illegible
+  const scale = Math.max(MIN_SCALE, Math.min(MAX_SCALE, 930 / w, 560 / h));
   svg.setAttribute("viewBox", `${x0} ${y0} ${w} ${h}`);
   svg.setAttribute("width", Math.round(w * scale));
   svg.setAttribute("height", Math.round(h * scale));
   const defs = el("defs", {}, svg);
-  const marker = el("marker", { id: "head", viewBox: "0 0 10 10", refX: 10, refY: 5, markerWidth: 7, markerHeight: 7, orient: "auto-start-reverse" }, defs);
+  const marker = el("marker", { id: "head", viewBox: "0 0 10 10", refX: 10, refY: 5, markerWidth: 9, markerHeight: 9, markerUnits: "userSpaceOnUse", orient: "auto-start-reverse" }, defs);
   el("path", { d: "M 0 0 L 10 5 L 0 10 z", fill: "#57606a" }, marker);
   const at = Object.fromEntries(nodes.map((n) => [n.id, n.at]));
   const isPlace = new Set(net.places.map((p) => p.id));
@@ -161,6 +163,8 @@ function show(frame, before) {
   showEnabled(enabled, frame);
   showGuards(frame.guards);
   timeline.draw(state.index);
+  const first = document.querySelector("#net .place.marked");
+  if (first) first.scrollIntoView({ block: "nearest", inline: "center" });
   document.body.dataset.index = String(state.index);
   document.body.dataset.tick = String(frame.tick);
 }
