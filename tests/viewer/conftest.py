@@ -26,9 +26,10 @@ WAIT_MS = 15_000     # bound of every wait for a DOM condition
 
 @pytest.fixture(scope="session")
 def replay_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A real 20-second match (one half), with its pre-game phases: about 1000 frames."""
+    """A real match of one 30-second half with its pre-game phases (1826 frames): seed 9 has
+    a penalty (blue 4, frame 810), a goal (red, frame 1325) and the return of blue 4."""
     out = tmp_path_factory.mktemp("replay") / "match.jsonl.gz"
-    Match(MatchConfig(seed=1, half_duration=20, halves=1, out=out)).run()
+    Match(MatchConfig(seed=9, half_duration=30, halves=1, out=out)).run()
     return out
 
 

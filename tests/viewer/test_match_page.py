@@ -154,3 +154,48 @@ def test_the_header_shows_score_and_clock_of_the_frame(page, frames):
     score = " : ".join(f"{t['color']} {t['score']}" for t in game["teams"])
     assert page.locator("#score").text_content() == score
     assert page.locator("#clock").text_content().startswith("1st half")
+
+
+def test_a_goal_is_marked_on_the_timeline_and_changes_the_score(page, frames):
+    goal = next(e for e in frames.events if e["kind"] == "goal")
+    u = page.evaluate(f"viewer.timelineX({goal['frame']})")
+    color = page.evaluate("""(u) => Array.from(document.getElementById('timeline').getContext('2d')
+        .getImageData(Math.floor(u), 4, 1, 1).data.slice(0, 3))""", u)
+    assert close(color, (255, 209, 102))            # the goal mark's colour, above the track
+    assert page.locator("#events li.goal").count() == sum(e["kind"] == "goal" for e in frames.events)
+    page.locator("#events li.goal").first.click()
+    wait_frame(page, goal["frame"])
+    assert page.locator("#score").text_content() == "red 1 : blue 0"
+
+
+def test_a_penalized_robot_is_drawn_grey_off_the_field(page, frames):
+    penalty = next(e for e in frames.events if e["kind"] == "penalty")
+    index = penalty["frame"] + 5
+    page.evaluate(f"viewer.seek({index})")
+    wait_frame(page, index)
+    slot = next(i for i, r in enumerate(frames.header["robots"])
+                if (r["team"], r["number"]) == (penalty["team"], penalty["player"]))
+    robot = frames.frame(index)["truth"]["robots"][slot]
+    assert robot[3] == "penalized" and abs(robot[1]) > frames.header["field"]["carpet_width"] / 2
+    assert close(pixel(page, *behind(robot)), (138, 138, 138))
+
+
+def test_the_ball_leaves_a_trail_of_its_last_two_seconds(page, frames):
+    index, past = trail_point(frames)
+    page.evaluate(f"viewer.seek({index})")
+    wait_frame(page, index)
+    page.wait_for_function(f"viewer.trailLength() === {min(index, 60) + 1}")
+    page.evaluate("viewer.redraw()")
+    r, g, b = pixel(page, *past)
+    assert r > 120 and b < 60 and not close((r, g, b), CARPET)   # orange over the carpet
+
+
+def trail_point(frames) -> tuple[int, tuple[float, float]]:
+    """A frame whose ball was elsewhere 20 frames before, at a spot no robot covers now."""
+    for index in range(600, frames.count(), 10):
+        now = frames.frame(index)["truth"]
+        past = frames.frame(index - 20)["truth"]["ball"][:2]
+        clear = all(math.dist(past, r[:2]) > 300 for r in now["robots"])
+        if clear and math.dist(past, now["ball"][:2]) > 250:
+            return index, tuple(past)
+    raise AssertionError("no moving ball in the replay")

@@ -93,3 +93,28 @@ def test_a_plan_log_without_its_pnml_or_with_another_is_one_line(interrupt_log, 
     assert "--plan" in one_line_error(["view", str(interrupt_log)])
     assert "does not match" in one_line_error(["view", str(interrupt_log), "--plan",
                                                str(pnp_data / "sequence.pnml")])
+
+
+def test_spqr_view_prints_its_url_serves_the_page_and_stops_on_ctrl_c(replay_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import urllib.request
+    from pathlib import Path
+
+    spqr = Path(sys.executable).parent / "spqr"
+    proc = subprocess.Popen([str(spqr), "view", str(replay_path), "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            env={**os.environ, "COLUMNS": "200"})
+    try:
+        line = proc.stdout.readline()
+        assert line.startswith("viewer at http://127.0.0.1:"), line
+        url = line.split()[2]
+        assert b"<canvas" in urllib.request.urlopen(url, timeout=10).read()
+        meta = json.load(urllib.request.urlopen(url.replace("index.html", "api/match"), timeout=10))
+        assert meta["name"] == replay_path.name
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=30)
+    assert proc.returncode == 0, out

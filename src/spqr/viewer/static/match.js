@@ -24,7 +24,12 @@ async function main() {
   setEvents(meta.events);
   bindControls();
   if (meta.live) startLive();
-  window.viewer = { state, meta: () => meta, toPixel: (x, y) => view.px(x, y), seek, select, frame: currentFrame };
+  // for tests and the console: geometry, state, and the actions the controls perform
+  window.viewer = {
+    state, meta: () => meta, toPixel: (x, y) => view.px(x, y), timelineX: (i) => timeline.x(i),
+    seek, select, frame: currentFrame, trailLength: () => trailPoints().length,
+    redraw: () => { const f = currentFrame(); if (f) draw(f); },
+  };
   await seek(0);
   requestAnimationFrame(tick);
 }
