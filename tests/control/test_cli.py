@@ -49,3 +49,4 @@ def test_validate_prints_json_rows_for_each_gait_and_direction():
     assert result.exit_code == 0, result.output
     rows = json.loads(result.output)
     assert {r["direction"] for r in rows} == {"forward", "backward", "side", "turn"}
+

@@ -20,6 +20,7 @@ from rich.table import Table  # noqa: E402
 from spqr.control.actions import Action  # noqa: E402
 from spqr.control.errors import ControlError  # noqa: E402
 from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gait, load_gaits  # noqa: E402
+from spqr.core.errors import SpqrError  # noqa: E402
 
 app = typer.Typer(help="ERS-7 gaits in MuJoCo: optimise, validate, calibrate, show.",
                   no_args_is_help=True, pretty_exceptions_enable=False)
@@ -36,7 +37,7 @@ def _errors(fn: F) -> F:
     def wrapper(*args: Any, **kwargs: Any) -> Any:
         try:
             return fn(*args, **kwargs)
-        except (ControlError, OSError) as err:
+        except (SpqrError, OSError) as err:
             Console(stderr=True).print(f"[red]error:[/red] {escape(str(err))}", highlight=False,
                                        soft_wrap=True)
             raise typer.Exit(2) from None
