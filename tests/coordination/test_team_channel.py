@@ -90,4 +90,4 @@ def test_roles_stay_consistent_most_of_the_time_under_loss_delay_and_reordering(
         good += run.consistent()
         agreed += run.agree()
     print(f"loss {loss}: consistent {good / frames:.3f}, same view {agreed / frames:.3f}")
-    assert good / frames > {0.0: 0.97, 0.3: 0.95, 0.5: 0.9}[loss]
+    assert good / frames > {0.0: 0.99, 0.3: 0.98, 0.5: 0.95}[loss]

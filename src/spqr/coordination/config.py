@@ -20,10 +20,11 @@ class CoordinationParams:
 
     team_key: str = "spqr-2005"        # the HMAC key every robot of the team shares
     team_number: int = -1              # on the wire; -1: 0 for the red team, 1 for blue
-    send_rate: float = 10.0            # SPL-like budget; a third of the 30 Hz frames
+    send_rate: float = 15.0            # every other 30 Hz frame: ~750 B/s per robot
     burst: float = 2.0
-    timeout: float = 0.8               # silent this long: dropped from the assignment
+    timeout: float = 0.85              # newest message this old: dropped from the assignment
     consensus_delay: float = 0.3      # assign from the bids announced this long ago
+    utility_smoothing: float = 0.3    # s, time constant of the utilities' low-pass filter
     hysteresis: int = 2000             # 0.2 of utility for the role a robot already plays
     keeper_fixed: bool = True          # player 1 is the goalkeeper, the others share the rest
     max_skew: float = 1.0

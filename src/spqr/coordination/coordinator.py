@@ -1,12 +1,20 @@
 """One robot's coordination step: hear teammates, compute utilities, maybe broadcast, assign.
 
-Every robot assigns roles from the bids *announced* at `now - consensus_delay` (its own
+Every robot assigns roles from the utilities *announced* at `now - consensus_delay` (its own
 included), not from values it has not told anyone yet, so that all robots run the greedy
 algorithm on the same numbers whenever the packets of that instant reached everybody.
+
+Hysteresis favours each robot's incumbent role: the role this robot's previous assignment
+gave it, if that robot's own newest announcement says the same and no other live robot
+announces that role. Incumbency must not be read from the delayed bids themselves: a
+decision would then be favoured again one delay later, and a single noisy switch would repeat
+at that period forever. The two checks against the announcements make robots that disagree
+drop the disputed incumbency and fall back to the utilities, on which they agree.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from spqr.coordination.assignment import Bid, greedy
@@ -17,7 +25,7 @@ from spqr.coordination.ratelimit import RateLimit
 from spqr.coordination.receiver import TeamReceiver
 from spqr.coordination.roles import ROLES
 from spqr.coordination.teammates import BidHistory, Teammates
-from spqr.coordination.utility import UTILITY_SCALE, Situation, utilities
+from spqr.coordination.utility import UTILITY_SCALE, Situation, quantize, utilities
 from spqr.representations.coordination import Role, RoleAssignment
 
 
@@ -48,36 +56,66 @@ class Coordinator:
         self.receiver = TeamReceiver(team, self.params.key, player, self.params.max_skew,
                                      self.params.restart_after)
         self.teammates = Teammates(self.params.timeout, self.params.consensus_delay)
-        self.announced_history = BidHistory()
         self.rate = RateLimit(self.params.send_rate, self.params.burst)
+        self.announced = BidHistory()
+        self.previous: dict[int, Role] = {}
+        self.smoothed: tuple[float, ...] | None = None
+        self.last_time: float | None = None
         self.role = Role.NONE
         self.seq = 0
-        self.announced: Bid | None = None
 
     def step(self, now: float, seen: Observation, packets: list[bytes]
              ) -> tuple[RoleAssignment, bytes | None]:
+        self.hear(packets, now)
+        live = self.teammates.live(now)
+        situation = self.situation(seen, live, now)
+        mine = quantize(self.smooth(utilities(situation, self.params.utility), now), situation.able)
+        packet = self.broadcast(now, seen, mine)
+        own = Bid(self.player, mine, self.role)
+        if situation.able and self.announced.bids:
+            own = Bid(self.player, self.announced.at(now - self.params.consensus_delay).utilities,
+                      self.role)
+        bids = self.with_incumbents([own] + self.teammates.bids(now))
+        assignment = greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
+        self.previous, self.role = assignment, assignment[self.player]
+        return RoleAssignment(self.role, sorted(assignment.items()),
+                              [u / UTILITY_SCALE for u in mine], sorted(assignment)), packet
+
+    def hear(self, packets: list[bytes], now: float) -> None:
         for data in packets:
             message = self.receiver.accept(data, now)
             if message is not None:
-                self.teammates.hear(message, now)
+                self.teammates.hear(message)
                 if self.plan is not None:
                     self.plan.hear(message)
-        live = self.teammates.live(now)
-        situation = self.situation(seen, live, now)
-        mine = utilities(situation, self.params.utility)
-        packet = self.broadcast(now, seen, mine, situation.able)
-        if not situation.able:
-            own = Bid(self.player, (0,) * len(ROLES), self.role)
-        elif self.announced_history.bids:
-            own = self.announced_history.at(now - self.params.consensus_delay)
+
+    def with_incumbents(self, bids: list[Bid]) -> list[Bid]:
+        """Each bid's role replaced by its incumbent role, or NONE (see the module docstring).
+        `bids[0]` is this robot, whose announcement is its own latest sent bid."""
+        announced = {b.player: b.role for b in bids[1:]}
+        if self.announced.bids:
+            announced[self.player] = self.announced.bids[-1][1].role
+        claims: dict[Role, int] = {}
+        for role in announced.values():
+            claims[role] = claims.get(role, 0) + 1
+        out = []
+        for b in bids:
+            held = self.previous.get(b.player, Role.NONE)
+            keep = held is not Role.NONE and announced.get(b.player) is held and claims[held] == 1
+            out.append(Bid(b.player, b.utilities, held if keep else Role.NONE))
+        return out
+
+    def smooth(self, values: tuple[float, ...], now: float) -> tuple[float, ...]:
+        """Exponential smoothing over `utility_smoothing` s: percept noise must not flip roles.
+        Becoming unable (all zero) is not smoothed: a penalty is announced at once."""
+        tau = self.params.utility_smoothing
+        if self.smoothed is None or self.last_time is None or not any(values) or tau <= 0:
+            self.smoothed = values
         else:
-            own = Bid(self.player, mine, self.role)
-        bids = [own] + self.teammates.bids(now)
-        assignment = greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
-        self.role = assignment[self.player]
-        return RoleAssignment(self.role, sorted(assignment.items()),
-                              [u / UTILITY_SCALE for u in mine],
-                              sorted(assignment)), packet
+            alpha = 1.0 - math.exp(-max(now - self.last_time, 0.0) / tau)
+            self.smoothed = tuple(s + alpha * (v - s) for s, v in zip(self.smoothed, values, strict=True))
+        self.last_time = now
+        return self.smoothed
 
     def situation(self, seen: Observation, live: list[TeamMessage], now: float) -> Situation:
         """Own pose with the freshest ball of the team (own, or a teammate's if fresher)."""
@@ -89,11 +127,11 @@ class Coordinator:
         able = seen.pose_valid and not seen.penalized and not seen.fallen
         return Situation(seen.x, seen.y, seen.theta, seen.deviation, ball[1], ball[2], ball[0], able)
 
-    def broadcast(self, now: float, seen: Observation, mine: tuple[int, ...], able: bool
-                  ) -> bytes | None:
+    def broadcast(self, now: float, seen: Observation, mine: tuple[int, ...]) -> bytes | None:
         """The packet of this frame if the rate limit allows it; a change between able and
         unable (a penalty, a fall, getting up) is announced at once."""
-        changed = self.announced is not None and any(self.announced.utilities) != able
+        last = self.announced.bids[-1][1] if self.announced.bids else None
+        changed = last is not None and any(last.utilities) != any(mine)
         if not (self.rate.allow(now) or changed):
             return None
         flags = (Flags.PENALIZED if seen.penalized else Flags(0)) | \
@@ -104,6 +142,5 @@ class Coordinator:
         message = TeamMessage(self.team, self.player, self.seq, now, seen.x, seen.y, seen.theta,
                               seen.deviation, seen.ball_x, seen.ball_y, seen.ball_vx, seen.ball_vy,
                               min(seen.ball_age, 655.0), mine, self.role, flags, tokens)
-        self.announced = Bid(self.player, mine, self.role)
-        self.announced_history.add(now, self.announced)
+        self.announced.add(now, Bid(self.player, mine, self.role))
         return encode(message, self.params.key)

@@ -1,6 +1,7 @@
 """Who is on the team right now, and what each teammate bid at a common reference time.
 
-A teammate silent for longer than `timeout` is dropped, so its roles go to the others; its
+A teammate whose newest message is older than `timeout` (by its timestamp, so that network
+latency does not lengthen the wait) is dropped, so its roles go to the others; its
 next accepted message brings it back. A penalized teammate announces it (flag and zero
 utilities) and so leaves the assignment without waiting for the timeout.
 
@@ -44,16 +45,16 @@ class BidHistory:
 
 @dataclass(slots=True)
 class Teammates:
-    timeout: float = 0.8  # s; at 10 messages/s and 30 % loss, 8 lost in a row has p = 7e-5
+    timeout: float = 0.85  # s; at 15 messages/s, 30 % loss and 300 ms latency, p(8 lost) = 7e-5
     delay: float = 0.3
     latest: dict[int, TeamMessage] = field(default_factory=dict)
     heard: dict[int, float] = field(default_factory=dict)
     history: dict[int, BidHistory] = field(default_factory=dict)
     dropped: int = 0
 
-    def hear(self, message: TeamMessage, now: float) -> None:
+    def hear(self, message: TeamMessage) -> None:
         self.latest[message.player] = message
-        self.heard[message.player] = now
+        self.heard[message.player] = message.time
         self.history.setdefault(message.player, BidHistory()).add(
             message.time, Bid(message.player, message.utilities, message.role))
 
@@ -65,9 +66,11 @@ class Teammates:
         return [self.latest[p] for p in sorted(self.latest)]
 
     def bids(self, now: float) -> list[Bid]:
-        """The live teammates' bids as of `now - delay`; an announced penalty counts at once."""
+        """The live teammates' utilities as of `now - delay` (an announced penalty counts at
+        once) with the role each announced last."""
         out = []
         for m in self.live(now):
-            bid = self.history[m.player].at(now - self.delay)
-            out.append(Bid(m.player, m.utilities, m.role) if not any(m.utilities) else bid)
+            utilities = self.history[m.player].at(now - self.delay).utilities if any(m.utilities) \
+                else m.utilities
+            out.append(Bid(m.player, utilities, m.role))
         return out

@@ -1,6 +1,6 @@
 """Utility functions: how well this robot can play each role now, in [0, 1].
 
-Every utility is a closeness 1 / (1 + cost / scale) with a cost in mm, so utilities of two
+Every utility is a continuous closeness 1 / (1 + cost / scale) with a cost in mm, so utilities of two
 robots compare like the times they need to take up the role; it is multiplied by the
 localization confidence (a robot that does not know where it is should not take a role that
 depends on position). A robot that cannot play (penalized, fallen, pose invalid) has utility 0
@@ -29,6 +29,7 @@ class UtilityParams:
 
     turn_cost: float = 250.0          # the ERS-7 turns ~2 rad/s and walks ~400 mm/s: 1 rad ~ 200 mm
     wrong_side_cost: float = 600.0    # a striker in front of the ball must walk around it
+    side_ramp: float = 300.0          # mm over which that cost grows, so that noise cannot flip it
     striker_scale: float = 1000.0
     defender_scale: float = 1000.0
     supporter_scale: float = 1000.0
@@ -72,8 +73,13 @@ def striker(s: Situation, p: UtilityParams) -> float:
     turn = abs(normalize_angle(math.atan2(dy, dx) - s.theta))
     goal_dir = math.atan2(OPPONENT_GOAL[1] - s.ball_y, OPPONENT_GOAL[0] - s.ball_x)
     ahead = -(dx * math.cos(goal_dir) + dy * math.sin(goal_dir))  # > 0: robot past the ball
-    cost = math.hypot(dx, dy) + p.turn_cost * turn + (p.wrong_side_cost if ahead > 0 else 0.0)
+    cost = math.hypot(dx, dy) + p.turn_cost * turn + p.wrong_side_cost * ramp(ahead, p.side_ramp)
     return closeness(cost, p.striker_scale)
+
+
+def ramp(v: float, width: float) -> float:
+    """0 below -width/2, 1 above +width/2, linear between: a step made continuous."""
+    return min(1.0, max(0.0, v / width + 0.5))
 
 
 def defender_home(s: Situation, p: UtilityParams) -> tuple[float, float]:
@@ -90,7 +96,7 @@ def defender(s: Situation, p: UtilityParams) -> float:
     """Distance to the defending spot; a robot already goal-side of the ball is preferred
     because it need not run back past the ball."""
     hx, hy = defender_home(s, p)
-    behind = 0.0 if s.x < s.ball_x else p.wrong_side_cost
+    behind = p.wrong_side_cost * ramp(s.x - s.ball_x, p.side_ramp)
     return closeness(math.hypot(hx - s.x, hy - s.y) + behind, p.defender_scale)
 
 
@@ -108,10 +114,16 @@ UTILITY = {Role.GOALKEEPER: goalkeeper, Role.STRIKER: striker, Role.DEFENDER: de
            Role.SUPPORTER: supporter}
 
 
-def utilities(s: Situation, p: UtilityParams) -> tuple[int, ...]:
-    """Quantized utilities in wire order (`ROLES`); an able robot has at least 1 for each."""
+def utilities(s: Situation, p: UtilityParams) -> tuple[float, ...]:
+    """Utilities in [0, 1] in wire order (`ROLES`); all 0 for a robot that cannot play."""
     if not s.able:
-        return (0,) * len(ROLES)
+        return (0.0,) * len(ROLES)
     conf = confidence(s, p)
-    return tuple(max(1, min(UTILITY_SCALE, round(UTILITY[r](s, p) * conf * UTILITY_SCALE)))
-                 for r in ROLES)
+    return tuple(UTILITY[r](s, p) * conf for r in ROLES)
+
+
+def quantize(values: tuple[float, ...], able: bool) -> tuple[int, ...]:
+    """Wire integers; an able robot bids at least 1 for every role, an unable one 0."""
+    if not able:
+        return (0,) * len(values)
+    return tuple(max(1, min(UTILITY_SCALE, round(v * UTILITY_SCALE))) for v in values)
