@@ -124,3 +124,20 @@ def test_normal_gait_survives_a_random_omnidirectional_tour():
 
     falls, walked = request_tour(load_gait("normal"), np.random.default_rng(7), seconds=20.0)
     assert falls == 0 and walked == pytest.approx(20.0)
+
+
+@pytest.mark.slow
+def test_switching_gaits_and_stopping_while_walking_does_not_fall():
+    from spqr.control.motion import MotionEngine
+
+    motion = MotionEngine()
+    gait = motion.gaits["normal"]
+    sim = Sim(ball=False)
+    sim.reset(stance(gait), gait.body_pitch)
+    plan = [("normal", WalkRequest(400, 0, 0)), ("goalkeeper", WalkRequest(200, 0, 0)),
+            ("normal", WalkRequest(0, 150, 0)), ("goalkeeper", WalkRequest(0, 0, 1.5)),
+            ("normal", None)]
+    for name, request in plan:
+        for _ in range(250):
+            sim.frame(motion.step(request, name))
+            assert not sim.fallen, f"fell walking {request} with {name}"
