@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import pytest
 
-from spqr.coordination import Coordinator, CoordinationParams, Observation, Role, RoleAssignment
+from spqr.coordination import CoordinationParams, Coordinator, Observation, Role, RoleAssignment
 from spqr.coordination.roles import ROLES
 
 # Kick-off-like spots (team frame): keeper at its goal, 2 near the ball, 3 back, 4 wide.

@@ -8,7 +8,15 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from spqr.coordination import CoordinationError, PlanToken, Rejection, Role, TeamMessage, TeamReceiver, TokenKind
+from spqr.coordination import (
+    CoordinationError,
+    PlanToken,
+    Rejection,
+    Role,
+    TeamMessage,
+    TeamReceiver,
+    TokenKind,
+)
 from spqr.coordination.message import MAX_BYTES, MIN_BYTES, TAG_BYTES, encode, parse
 
 KEY = b"spqr-2005"

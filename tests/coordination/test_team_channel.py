@@ -2,14 +2,17 @@
 and consistency under loss, delay and reordering."""
 
 import pytest
-from conftest import TeamRun, ball_path
 
+from conftest import TeamRun, ball_path
 from spqr.coordination import Channel, ChannelParams, Rejection, Role, TeamNetwork
 
 LOSSY = ChannelParams(loss=0.3, delay=0.1, jitter=0.1, reorder=0.1, duplicate=0.05)
 
 
-def team(params=ChannelParams(), seed=3) -> TeamRun:
+IDEAL = ChannelParams()
+
+
+def team(params: ChannelParams = IDEAL, seed: int = 3) -> TeamRun:
     return TeamRun(TeamNetwork(Channel(params, seed=seed)))
 
 
@@ -85,7 +88,7 @@ def test_roles_stay_consistent_most_of_the_time_under_loss_delay_and_reordering(
     run.run(2.0)
     frames = 30 * 20
     good = agreed = 0
-    for k in range(frames):
+    for _ in range(frames):
         run.step(ball=ball_path(run.now))
         good += run.consistent()
         agreed += run.agree()

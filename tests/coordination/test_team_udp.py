@@ -7,8 +7,8 @@ for a bounded number of frames instead of asserting a timing.
 import socket
 
 import pytest
-from conftest import TeamRun
 
+from conftest import TeamRun
 from spqr.coordination import Rejection, Role, UdpEndpoint, UdpTeamNetwork, encode, team_ports
 from spqr.coordination.message import TeamMessage
 

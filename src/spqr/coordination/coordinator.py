@@ -23,7 +23,6 @@ from spqr.coordination.message import Flags, TeamMessage, encode
 from spqr.coordination.plan_tokens import PlanTokens
 from spqr.coordination.ratelimit import RateLimit
 from spqr.coordination.receiver import TeamReceiver
-from spqr.coordination.roles import ROLES
 from spqr.coordination.teammates import BidHistory, Teammates
 from spqr.coordination.utility import UTILITY_SCALE, Situation, quantize, utilities
 from spqr.representations.coordination import Role, RoleAssignment

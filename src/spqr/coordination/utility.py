@@ -28,6 +28,7 @@ class UtilityParams:
     """Costs in mm (turning in mm per rad), times in s. Defaults reason as the docstrings say."""
 
     turn_cost: float = 250.0          # the ERS-7 turns ~2 rad/s and walks ~400 mm/s: 1 rad ~ 200 mm
+    turn_near: float = 200.0          # mm: closer than this to the ball, turning counts less
     wrong_side_cost: float = 600.0    # a striker in front of the ball must walk around it
     side_ramp: float = 300.0          # mm over which that cost grows, so that noise cannot flip it
     striker_scale: float = 1000.0
@@ -73,7 +74,9 @@ def striker(s: Situation, p: UtilityParams) -> float:
     turn = abs(normalize_angle(math.atan2(dy, dx) - s.theta))
     goal_dir = math.atan2(OPPONENT_GOAL[1] - s.ball_y, OPPONENT_GOAL[0] - s.ball_x)
     ahead = -(dx * math.cos(goal_dir) + dy * math.sin(goal_dir))  # > 0: robot past the ball
-    cost = math.hypot(dx, dy) + p.turn_cost * turn + p.wrong_side_cost * ramp(ahead, p.side_ramp)
+    distance = math.hypot(dx, dy)
+    turning = p.turn_cost * turn * distance / (distance + p.turn_near)  # at the ball, no bearing
+    cost = distance + turning + p.wrong_side_cost * ramp(ahead, p.side_ramp)
     return closeness(cost, p.striker_scale)
 
 

@@ -1,0 +1,53 @@
+"""The coordination modules in the robot stack: a team config with dynamic roles, played in
+real (short, seeded) matches with the team network wired in."""
+
+from collections import Counter
+
+from spqr.coordination import Channel, ChannelParams, Rejection, Role, TeamNetwork
+from spqr.coordination.match_wiring import NetworkedTeams
+from spqr.experiments.match import Match, MatchConfig
+from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
+from spqr.robot.agent import build_manager
+
+
+def test_the_coordinated_team_config_builds_its_module_graph():
+    text = build_manager("coordinated").to_text()
+    assert "role_assignment: requires" in text and "TeamMessages" in text
+    assert "coordinated_behavior: requires" in text and "RoleAssignment" in text
+
+
+def test_team_packets_serialise_for_replays():
+    packets = TeamMessages([b"SQ\x01", b"\x00\xff"])
+    assert TeamMessages.from_dict(packets.to_dict()) == packets
+    assert OutgoingTeamMessage.from_dict(OutgoingTeamMessage(b"ab").to_dict()).data == b"ab"
+    assignment = RoleAssignment(Role.STRIKER, [(2, Role.STRIKER)], [0.5] * 4, [2])
+    assert RoleAssignment.from_dict(assignment.to_dict()) == assignment
+
+
+def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
+    match = Match(MatchConfig(seed=4, half_duration=20.0, halves=1,
+                              teams=("coordinated", "coordinated")))
+    match.agents = NetworkedTeams(TeamNetwork(Channel(ChannelParams(loss=0.1, delay=0.05), seed=4))
+                                  ).wrap(match.agents)
+    good, playing = Counter(), Counter()
+
+    def on_frame(record):
+        if record["game"]["phase"] != "playing":
+            return
+        for team, agents in (("red", match.agents[:4]), ("blue", match.agents[4:])):
+            active = [a for i, a in enumerate(agents)
+                      if not record["robots"][i + (4 if team == "blue" else 0)]["penalized"]]
+            roles = [a.blackboard[RoleAssignment].role for a in active]
+            playing[team] += 1
+            good[team] += len(set(roles)) == len(roles) and Role.NONE not in roles
+
+    match.run(on_frame=on_frame)
+    assert all(good[t] / playing[t] > 0.95 for t in ("red", "blue"))
+    role_module = next(m for m in match.agents[1].manager.modules if m.name == "role_assignment")
+    assert role_module.coordinator.receiver.rejected[Rejection.FOREIGN_TEAM] > 100
+
+
+def test_without_a_network_every_robot_plays_alone_without_failing():
+    match = Match(MatchConfig(seed=2, half_duration=5.0, halves=1, teams=("coordinated", "baseline")))
+    match.run()
+    assert match.agents[2].blackboard[RoleAssignment].live == [3]
