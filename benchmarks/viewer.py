@@ -17,13 +17,11 @@ from benchmarks.common import Figure, measure, report
 from spqr.experiments.match import Match, MatchConfig
 from spqr.replay import read_replay
 from spqr.viewer import ReplayFrames, ViewerServer
+from spqr.viewer.browser import CHROMIUM, launch
 
 SEED = 1
 SEEKS = 40
 CHUNK = 256          # frames the page asks for when it lands on an uncached part
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 
 def replay_file(folder: Path) -> Path:
@@ -46,8 +44,9 @@ def http_seek(server: ViewerServer, targets: list[int]) -> float:
     return sorted(samples)[len(samples) // 2]
 
 
-def browser_seek(server: ViewerServer, targets: list[int]) -> float | None:
-    """Median seconds from `viewer.seek(k)` to frame k drawn, in Chromium (None without it)."""
+def in_browser(server: ViewerServer, targets: list[int]) -> tuple[float, float] | None:
+    """In Chromium: seconds from navigation to the first frame drawn (the page's share of
+    opening), and the median from `viewer.seek(k)` to frame k drawn. None without Chromium."""
     try:
         from playwright.sync_api import sync_playwright
     except ImportError:
@@ -55,14 +54,16 @@ def browser_seek(server: ViewerServer, targets: list[int]) -> float | None:
     if not CHROMIUM.exists():
         return None
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        browser = launch(p)
         page = browser.new_page()
+        start = time.perf_counter()
         page.goto(server.url)
         page.wait_for_function("document.body.dataset.frame === '0'", timeout=30_000)
+        loaded = time.perf_counter() - start
         samples = [page.evaluate("""async (k) => { const t = performance.now();
             await viewer.seek(k); return (performance.now() - t) / 1000; }""", k) for k in targets]
         browser.close()
-    return sorted(samples)[len(samples) // 2]
+    return loaded, sorted(samples)[len(samples) // 2]
 
 
 def main() -> None:
@@ -77,7 +78,7 @@ def main() -> None:
         server.start()
         try:
             http = http_seek(server, targets)
-            drawn = browser_seek(server, targets)
+            browser = in_browser(server, targets)
         finally:
             server.stop()
         figures = [
@@ -87,12 +88,17 @@ def main() -> None:
             Figure("seek: one 256-frame chunk over HTTP", http, "s",
                    "read_replay, whole file", whole.median, target="instant (< 0.1 s)"),
         ]
-        if drawn is not None:
-            figures.append(Figure("seek in Chromium: seek call to frame drawn", drawn, "s",
-                                  "read_replay, whole file", whole.median, target="instant (< 0.1 s)"))
+        if browser is not None:
+            loaded, drawn = browser
+            figures += [
+                Figure("open, page in Chromium: navigation to first frame drawn", loaded, "s",
+                       "read_replay, whole file", whole.median, target="with the index < 2 s"),
+                Figure("seek in Chromium: seek call to frame drawn", drawn, "s",
+                       "read_replay, whole file", whole.median, target="instant (< 0.1 s)"),
+            ]
         extra = {"frames": frames.count(), "replay_bytes": path.stat().st_size,
                  "decompressed_bytes": frames.text_bytes,
-                 "browser": drawn is not None}
+                 "browser": browser is not None}
         report("viewer", figures, seed=SEED, extra=extra)
 
 

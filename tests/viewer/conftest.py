@@ -16,10 +16,8 @@ from spqr.deliberation.pnp import ExecutionLog, Executor, load
 from spqr.deliberation.pnp.script import ConditionScript
 from spqr.experiments.match import Match, MatchConfig
 from spqr.viewer import ReplayFrames, ViewerServer
+from spqr.viewer.browser import CHROMIUM, launch
 
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 PNP_DATA = Path(__file__).parents[1] / "data" / "pnp"
 WAIT_MS = 15_000     # bound of every wait for a DOM condition
 
@@ -90,7 +88,7 @@ def browser() -> Iterator[object]:
     if not CHROMIUM.exists():
         _missing(f"Chromium ({CHROMIUM})")
     with sync_playwright() as p:
-        chromium = p.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        chromium = launch(p)
         yield chromium
         chromium.close()
 

@@ -167,10 +167,25 @@ function draw(frame) {
   }
   showHud(frame);
   showRobot(frame);
+  markCurrentEvent();
   timeline.count = Math.max(1, store.count);
   timeline.draw(state.index);
   state.drawn = state.index;
   document.body.dataset.frame = String(state.index);
+}
+
+// The last event at or before the frame is highlighted and kept in view in the list.
+function markCurrentEvent() {
+  const list = $("events");
+  let current = null;
+  for (const li of list.children) {
+    li.classList.remove("current");
+    if (Number(li.dataset.frame) <= state.index) current = li;
+  }
+  if (!current) return;
+  current.classList.add("current");
+  const top = current.offsetTop, bottom = top + current.offsetHeight;
+  if (top < list.scrollTop || bottom > list.scrollTop + list.clientHeight) list.scrollTop = top - list.clientHeight / 2;
 }
 
 function trailPoints() {
