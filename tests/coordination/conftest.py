@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 import pytest
 
-from spqr.coordination import CoordinationParams, Coordinator, Observation, Role, RoleAssignment
+from spqr.coordination import CoordinationParams, Coordinator, Role, RoleAssignment, Situation
 from spqr.coordination.roles import ROLES
 
 # Kick-off-like spots (team frame): keeper at its goal, 2 near the ball, 3 back, 4 wide.
@@ -21,9 +21,9 @@ def ball_path(t: float) -> tuple[float, float]:
 
 
 def seen(player: int, ball: tuple[float, float] = (0.0, 0.0), penalized: bool = False
-         ) -> Observation:
+         ) -> Situation:
     x, y = SPOTS[player]
-    return Observation(x, y, 0.0, 50.0, ball[0], ball[1], 0.0, 0.0, 0.0, penalized=penalized)
+    return Situation(x, y, 0.0, 50.0, ball[0], ball[1], 0.0, 0.0, 0.0, penalized=penalized)
 
 
 class TeamRun:

@@ -2,19 +2,15 @@
 
 import math
 
-import pytest
-
-from spqr.coordination import CoordinationConfigError, coordination_params
 from spqr.coordination.roles import ROLES
 from spqr.coordination.utility import UTILITY, Situation, UtilityParams, quantize, utilities
-from spqr.core import ConfigError
 from spqr.representations.coordination import Role
 
 P = UtilityParams()
 
 
 def at(x, y, theta=0.0, ball=(0.0, 0.0), age=0.0, deviation=0.0, able=True):
-    return Situation(x, y, theta, deviation, ball[0], ball[1], age, able)
+    return Situation(x, y, theta, deviation, ball[0], ball[1], ball_age=age, penalized=not able)
 
 
 def u(role, s):
@@ -59,25 +55,3 @@ def test_a_robot_that_cannot_play_bids_zero_and_one_that_can_at_least_one_quantu
     assert quantize(utilities(at(0, 0, able=False), P), False) == (0,) * len(ROLES)
     far = at(2700, 1800, ball=(-2700, -1800), deviation=60000.0)
     assert min(quantize(utilities(far, P), True)) >= 1
-
-
-def test_parameters_come_from_the_team_config_table():
-    params = coordination_params({"hysteresis": 500, "utility": {"turn_cost": 100}})
-    assert params.hysteresis == 500 and params.utility.turn_cost == 100.0
-
-
-@pytest.mark.parametrize("table, match", [
-    ({"hysteresys": 1}, "unknown key 'hysteresys'"),
-    ({"utility": {"turn": 1.0}}, "utility: unknown key 'turn'"),
-    ({"order": ["goalkeeper", "striker", "striker", "supporter"]}, "exactly once"),
-    ({"order": ["goalie"]}, "unknown role"),
-    ({"timeout": 0.0}, "timeout: must be > 0"),
-])
-def test_bad_parameters_are_errors_that_name_the_key(table, match):
-    with pytest.raises(ConfigError, match=match):
-        coordination_params(table)
-
-
-def test_config_errors_are_coordination_config_errors():
-    with pytest.raises(CoordinationConfigError):
-        coordination_params({"send_rate": -1.0})

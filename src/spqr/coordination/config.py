@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from spqr.coordination.channel import ChannelParams
 from spqr.coordination.errors import CoordinationConfigError
 from spqr.coordination.roles import DEFAULT_ORDER, parse_order
 from spqr.coordination.utility import UtilityParams
@@ -20,6 +21,7 @@ class CoordinationParams:
 
     team_key: str = "spqr-2005"        # the HMAC key every robot of the team shares
     team_number: int = -1              # on the wire; -1: 0 for the red team, 1 for blue
+    team_port: int = 10100             # UDP: robot n listens on team_port + n (0: ephemeral)
     send_rate: float = 15.0            # every other 30 Hz frame: ~750 B/s per robot
     burst: float = 2.0
     timeout: float = 0.85              # newest message this old: dropped from the assignment
@@ -61,3 +63,13 @@ def load_params(path: str | Path) -> CoordinationParams:
     """`configs/coordination*.toml`: a `[coordination]` table."""
     data = load_toml(path)
     return coordination_params(data.get("coordination", {}), f"{path} [coordination]")
+
+
+def load_channel(path: str | Path) -> ChannelParams:
+    """The simulated radio of `configs/coordination*.toml`: a `[channel]` table."""
+    params = bind(ChannelParams, load_toml(path).get("channel", {}), f"{path} [channel]")
+    for name in ("loss", "reorder", "duplicate"):
+        if not 0.0 <= getattr(params, name) <= 1.0:
+            raise CoordinationConfigError(f"{path} [channel].{name}: a probability in [0, 1], "
+                                          f"got {getattr(params, name)}")
+    return params

@@ -15,7 +15,7 @@ drop the disputed incumbency and fall back to the utilities, on which they agree
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import replace
 
 from spqr.coordination.assignment import Bid, greedy
 from spqr.coordination.config import CoordinationParams
@@ -26,24 +26,6 @@ from spqr.coordination.receiver import TeamReceiver
 from spqr.coordination.teammates import BidHistory, Teammates
 from spqr.coordination.utility import UTILITY_SCALE, Situation, quantize, utilities
 from spqr.representations.coordination import Role, RoleAssignment
-
-
-@dataclass(frozen=True, slots=True)
-class Observation:
-    """This frame's inputs: own pose and ball in the team frame (mm, rad, s) and body state."""
-
-    x: float
-    y: float
-    theta: float
-    deviation: float
-    ball_x: float
-    ball_y: float
-    ball_vx: float
-    ball_vy: float
-    ball_age: float
-    pose_valid: bool = True
-    penalized: bool = False
-    fallen: bool = False
 
 
 class Coordinator:
@@ -63,7 +45,7 @@ class Coordinator:
         self.role = Role.NONE
         self.seq = 0
 
-    def step(self, now: float, seen: Observation, packets: list[bytes]
+    def step(self, now: float, seen: Situation, packets: list[bytes]
              ) -> tuple[RoleAssignment, bytes | None]:
         self.hear(packets, now)
         live = self.teammates.live(now)
@@ -116,17 +98,16 @@ class Coordinator:
         self.last_time = now
         return self.smoothed
 
-    def situation(self, seen: Observation, live: list[TeamMessage], now: float) -> Situation:
+    def situation(self, seen: Situation, live: list[TeamMessage], now: float) -> Situation:
         """Own pose with the freshest ball of the team (own, or a teammate's if fresher)."""
         ball = (seen.ball_age, seen.ball_x, seen.ball_y)
         for m in live:
             age = m.ball_age + max(0.0, now - m.time)
             if age < ball[0]:
                 ball = (age, m.ball_x, m.ball_y)
-        able = seen.pose_valid and not seen.penalized and not seen.fallen
-        return Situation(seen.x, seen.y, seen.theta, seen.deviation, ball[1], ball[2], ball[0], able)
+        return replace(seen, ball_x=ball[1], ball_y=ball[2], ball_age=ball[0])
 
-    def broadcast(self, now: float, seen: Observation, mine: tuple[int, ...]) -> bytes | None:
+    def broadcast(self, now: float, seen: Situation, mine: tuple[int, ...]) -> bytes | None:
         """The packet of this frame if the rate limit allows it; a change between able and
         unable (a penalty, a fall, getting up) is announced at once."""
         last = self.announced.bids[-1][1] if self.announced.bids else None

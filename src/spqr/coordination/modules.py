@@ -10,8 +10,9 @@ from __future__ import annotations
 from typing import Any
 
 from spqr.coordination.config import coordination_params
-from spqr.coordination.coordinator import Coordinator, Observation
+from spqr.coordination.coordinator import Coordinator
 from spqr.coordination.roles import BASELINE_NUMBER
+from spqr.coordination.utility import Situation
 from spqr.core import Blackboard, Module, register
 from spqr.field import Pose2D
 from spqr.representations.coordination import OutgoingTeamMessage, Role, RoleAssignment, TeamMessages
@@ -47,7 +48,7 @@ class RoleAssignmentProvider(Module):
         if self.coordinator is None:
             team = self.config.team_number if self.config.team_number >= 0 else TEAM_NUMBER[me.team]
             self.coordinator = Coordinator(team, me.number, self.config)
-        seen = Observation(pose.x, pose.y, pose.theta, pose.deviation, ball.x, ball.y, ball.vx,
+        seen = Situation(pose.x, pose.y, pose.theta, pose.deviation, ball.x, ball.y, ball.vx,
                            ball.vy, ball.age, pose.valid, penalized(bb[GameState], me),
                            bb[MotionInfo].posture is Posture.FALLEN)
         assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb))

@@ -44,7 +44,8 @@ class UtilityParams:
 
 @dataclass(frozen=True, slots=True)
 class Situation:
-    """What a robot knows of itself and the ball, team frame (mm, rad, s)."""
+    """What a robot knows of itself and the ball, team frame (mm, rad, s), and its body state.
+    The coordinator replaces the ball by the team's freshest before computing utilities."""
 
     x: float
     y: float
@@ -52,8 +53,17 @@ class Situation:
     deviation: float
     ball_x: float
     ball_y: float
-    ball_age: float
-    able: bool = True  # False when penalized, fallen or without a valid pose
+    ball_vx: float = 0.0
+    ball_vy: float = 0.0
+    ball_age: float = 0.0
+    pose_valid: bool = True
+    penalized: bool = False
+    fallen: bool = False
+
+    @property
+    def able(self) -> bool:
+        """Whether the robot can play a role at all."""
+        return self.pose_valid and not self.penalized and not self.fallen
 
 
 def confidence(s: Situation, p: UtilityParams) -> float:
