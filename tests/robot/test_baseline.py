@@ -93,3 +93,12 @@ def test_baseline_needs_no_manual_placement_at_kickoff():
     result = match.run()
     placements = [e for e in result.events if e["kind"] == "placement"]
     assert placements == []
+
+
+def test_kicking_line_can_be_moved_to_a_paw():
+    """For a kick that meets the ball with the left paw (the MuJoCo kicks do), line up there."""
+    params = BaselineParams(kick_y=70.0, kick_lateral=12.0)
+    left = BallModel(150.0, 70.0, age=0.0)
+    assert decide(2, GamePhase.PLAYING, True, Pose2D(), left, 1.0, params).motion is MotionType.KICK
+    centred = BallModel(150.0, 0.0, age=0.0)
+    assert decide(2, GamePhase.PLAYING, True, Pose2D(), centred, 1.0, params).motion is not MotionType.KICK

@@ -35,8 +35,8 @@ class KickModel:
 
     duration: float = 0.6
     contact_time: float = 0.25
-    x_min: float = 140.0  # the ball touches the chest at ~162 mm (body capsule + ball radius)
-    x_max: float = 230.0
+    x_min: float = 110.0  # the ball fits between the front legs up to ~110 mm from the centre
+    x_max: float = 200.0
     y_min: float = -60.0
     y_max: float = 60.0
     speed: float = 2200.0

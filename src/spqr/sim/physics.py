@@ -55,6 +55,17 @@ def capsule_axis(robots: np.ndarray, i: int, p: np.ndarray) -> tuple:
 
 
 @njit(cache=True)
+def ball_axis(robots: np.ndarray, i: int, p: np.ndarray) -> tuple:
+    """The capsule axis the ball meets: the body behind its centre only, because in front the
+    ball fits between the front legs under the chest (as far in as the legs, ~110 mm from the
+    body centre, where the MuJoCo kicks meet it)."""
+    ax, ay, bx, by = capsule_axis(robots, i, p)
+    if robots[i, POSTURE] == POSTURE_BLOCKING:
+        return ax, ay, bx, by
+    return ax, ay, robots[i, X], robots[i, Y]
+
+
+@njit(cache=True)
 def _closest_on_segment(ax: float, ay: float, bx: float, by: float, px: float, py: float):
     dx, dy = bx - ax, by - ay
     n = dx * dx + dy * dy
@@ -337,7 +348,7 @@ def step_world(robots: np.ndarray, ball: np.ndarray, p: np.ndarray, n_ticks: int
                 continue
             if abs(robots[i, X] - ball[BX]) > 300.0 or abs(robots[i, Y] - ball[BY]) > 300.0:
                 continue
-            ax, ay, bx, by = capsule_axis(robots, i, p)
+            ax, ay, bx, by = ball_axis(robots, i, p)
             th = robots[i, TH]
             c, s = math.cos(th), math.sin(th)
             gvx = c * robots[i, VX] - s * robots[i, VY]

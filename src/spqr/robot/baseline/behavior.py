@@ -22,11 +22,12 @@ class BaselineParams:
     """Distances in mm, angles in rad."""
 
     approach_distance: float = 260.0  # ball centre to robot centre where the final approach starts
-    kick_x_min: float = 150.0  # kick when the ball centre is this far ahead (mm, robot frame)
-    kick_x_max: float = 215.0
+    kick_x_min: float = 115.0  # kick when the ball centre is this far ahead (mm, robot frame)
+    kick_x_max: float = 190.0
     kick_memory: float = 1.5  # s: kick only at a ball seen this recently
     kick_alignment: float = 0.25  # heading error to the goal accepted for a kick
-    kick_lateral: float = 35.0  # ball offset from the robot's axis accepted for a kick
+    kick_lateral: float = 35.0  # ball offset from the kicking line accepted for a kick
+    kick_y: float = 0.0  # the kicking line: ball offset to the left of the robot's axis (mm)
     keeper_radius: float = 350.0  # goalkeeper's arc around its goal centre
     keeper_clear_distance: float = 400.0  # ball this close to the keeper: clear it
     block_distance: float = 700.0  # a fast ball this close: block
@@ -75,6 +76,7 @@ def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselinePar
         # remembered at the feet, where the camera cannot see it: step back until it can
         return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0)
     heading_error = normalize_angle(aim - pose.theta)
+    ly -= params.kick_y  # line the ball up with the kicking paw
     lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
     fresh = ball.age < params.kick_memory
     if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
