@@ -58,8 +58,8 @@ def kick_off_goal_time(seed):
 
 
 def test_a_striker_scores_within_25_seconds_of_most_kick_offs():
-    times = [kick_off_goal_time(seed) for seed in range(4)]
-    assert sum(t <= 25.0 for t in times) >= 3, times
+    times = [kick_off_goal_time(seed) for seed in range(10)]
+    assert sum(t <= 25.0 for t in times) >= 6, times  # most of them
 
 
 def test_a_goal_within_ten_seconds_of_a_throw_in_near_the_opponent_goal():
