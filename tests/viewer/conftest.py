@@ -20,15 +20,22 @@ from spqr.viewer.browser import CHROMIUM, launch
 
 PNP_DATA = Path(__file__).parents[1] / "data" / "pnp"
 WAIT_MS = 15_000     # bound of every wait for a DOM condition
+SEEDS = 12           # matches tried for a replay with a goal and a penalty
 
 
 @pytest.fixture(scope="session")
 def replay_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A real match of one 30-second half with its pre-game phases (1826 frames): seed 9 has
-    a penalty (blue 4, frame 810), a goal (red, frame 1325) and the return of blue 4."""
-    out = tmp_path_factory.mktemp("replay") / "match.jsonl.gz"
-    Match(MatchConfig(seed=9, half_duration=30, halves=1, out=out)).run()
-    return out
+    """A real match of one 45-second half with its pre-game phases (about 2500 frames): the
+    first seed whose match has a goal and a penalty, so that both are drawn and marked. (The
+    seed is searched, not fixed: the simulator and the baseline team keep being tuned.)"""
+    folder = tmp_path_factory.mktemp("replay")
+    for seed in range(1, SEEDS + 1):
+        out = folder / f"match-{seed}.jsonl.gz"
+        Match(MatchConfig(seed=seed, half_duration=45, halves=1, out=out)).run()
+        kinds = {e["kind"] for e in ReplayFrames(out).events}
+        if {"goal", "penalty"} <= kinds:
+            return out
+    raise AssertionError(f"no match of seeds 1-{SEEDS} (45 s) had both a goal and a penalty")
 
 
 def run_plan(plan: Path, script: dict, log: Path) -> Path:

@@ -84,6 +84,15 @@ def test_play_advances_frames_and_pause_stops_them(page):
     assert frame_now(page) == stopped
 
 
+def test_space_after_clicking_play_pauses_once(page):
+    page.locator("#play").click()                # the button now has the focus
+    page.wait_for_function("document.body.dataset.playing === 'true'")
+    page.keyboard.press(" ")
+    page.wait_for_function("document.body.dataset.playing === 'false'")
+    page.wait_for_timeout(200)                   # a second toggle by the button would show now
+    assert page.evaluate("document.body.dataset.playing") == "false"
+
+
 def test_speed_changes_by_keys_and_playing_follows_it(page):
     page.keyboard.press("+")
     page.keyboard.press("+")
@@ -165,7 +174,9 @@ def test_a_goal_is_marked_on_the_timeline_and_changes_the_score(page, frames):
     assert page.locator("#events li.goal").count() == sum(e["kind"] == "goal" for e in frames.events)
     page.locator("#events li.goal").first.click()
     wait_frame(page, goal["frame"])
-    assert page.locator("#score").text_content() == "red 1 : blue 0"
+    teams = frames.frame(goal["frame"])["game"]["teams"]
+    assert sum(t["score"] for t in teams) == 1
+    assert page.locator("#score").text_content() == " : ".join(f"{t['color']} {t['score']}" for t in teams)
 
 
 def test_a_penalized_robot_is_drawn_grey_off_the_field(page, frames):
@@ -187,7 +198,7 @@ def test_the_ball_leaves_a_trail_of_its_last_two_seconds(page, frames):
     page.wait_for_function(f"viewer.trailLength() === {min(index, 60) + 1}")
     page.evaluate("viewer.redraw()")
     r, g, b = pixel(page, *past)
-    assert r > 120 and b < 60 and not close((r, g, b), CARPET)   # orange over the carpet
+    assert r > g and r - b > 100      # orange over the carpet (green) or a line (white)
 
 
 def trail_point(frames) -> tuple[int, tuple[float, float]]:

@@ -263,6 +263,8 @@ function robotAt(u, v) {
 
 function onKey(e) {
   if (e.target.tagName === "SELECT") return;
+  // a focused button would also "click" on the key's release: keys act once, here
+  if (e.target.tagName === "BUTTON") e.target.blur();
   const big = e.shiftKey ? FPS : 1;
   const actions = {
     " ": () => { stopFollowing(); setPlaying(!state.playing); },

@@ -249,6 +249,8 @@ function bindControls() {
   $("plan").addEventListener("change", (e) => choose(e.target.value));
   document.addEventListener("keydown", (e) => {
     if (e.target.tagName === "SELECT") return;
+    // a focused button would also "click" on the key's release: keys act once, here
+    if (e.target.tagName === "BUTTON") e.target.blur();
     const keys = {
       " ": click.play, ArrowLeft: click.back, ArrowRight: click.step, f: click["next-firing"],
       Home: () => seek(0), End: () => seek(state.plan.frames.length - 1),
