@@ -3,10 +3,12 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Any
 
-CHROMIUM = Path("/usr/bin/chromium")
+# SPQR_CHROMIUM names another build (e.g. /usr/bin/chromium-browser on Ubuntu)
+CHROMIUM = Path(os.environ.get("SPQR_CHROMIUM", "/usr/bin/chromium"))
 # headless, no sandbox (containers), and nothing that would reach the network
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
