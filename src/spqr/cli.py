@@ -75,7 +75,8 @@ def match(
     if view:
         from spqr.viewer.app import hold, live_match
 
-        result, server = live_match(game, port, False, console.print,
+        # the viewer's lines go to stderr: stdout stays the summary (or the JSON)
+        result, server = live_match(game, port, False, err_console.print,
                                     lambda on_frame: game.run(on_frame=on_frame))
     elif as_json:
         result = game.run()
@@ -103,7 +104,7 @@ def match(
     else:
         print_summary(summary)
     if view:
-        hold(server, console.print)
+        hold(server, err_console.print)
 
 
 def print_summary(summary: dict[str, Any]) -> None:

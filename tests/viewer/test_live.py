@@ -70,9 +70,9 @@ def test_spqr_match_view_serves_the_match_live_and_stays_up_after_it(tmp_path):
     env = {**os.environ, "COLUMNS": "200"}
     proc = subprocess.Popen([str(spqr), "match", "--seed", "2", "--duration", "2", "--halves", "1",
                              "--view", "--port", "0", "--json", "--out", str(tmp_path / "m.jsonl.gz")],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     try:
-        line = proc.stdout.readline()
+        line = proc.stderr.readline()              # stdout is kept for the JSON summary
         assert "live viewer at http://127.0.0.1:" in line, line
         base = line.split("at ", 1)[1].split()[0].rsplit("/", 1)[0]
         deadline = time.monotonic() + 120
@@ -86,5 +86,7 @@ def test_spqr_match_view_serves_the_match_live_and_stays_up_after_it(tmp_path):
         assert [f["frame"] for f in frames] == [0, 1]
     finally:
         proc.send_signal(signal.SIGINT)
-        out, _ = proc.communicate(timeout=30)
-    assert proc.returncode == 0, out
+        out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 0, err
+    assert json.loads(out)["frames"] == meta["frames"]
+    assert "the viewer stays at" in err
