@@ -9,7 +9,15 @@ import socket
 import pytest
 
 from conftest import TeamRun
-from spqr.coordination import Rejection, Role, UdpEndpoint, UdpTeamNetwork, encode, team_ports
+from spqr.coordination import (
+    CoordinationError,
+    Rejection,
+    Role,
+    UdpEndpoint,
+    UdpTeamNetwork,
+    encode,
+    team_ports,
+)
 from spqr.coordination.message import TeamMessage
 
 PLAYERS = (1, 2, 3, 4)
@@ -31,6 +39,13 @@ def test_endpoints_bind_to_loopback_on_their_own_ports(udp_team):
     addresses = [e.address for e in network.endpoints.values()]
     assert all(host == "127.0.0.1" for host, _ in addresses)
     assert len({port for _, port in addresses}) == len(PLAYERS)
+
+
+def test_a_port_already_taken_is_a_clear_error(udp_team):
+    _, network = udp_team
+    taken = network.endpoints[(0, 1)].address[1]
+    with pytest.raises(CoordinationError, match=f"cannot bind UDP 127.0.0.1:{taken}"):
+        UdpEndpoint(1, taken)
 
 
 def test_configured_ports_are_the_team_port_plus_the_number():

@@ -5,13 +5,16 @@ teammate's port. One port per robot rather than one shared port with SO_REUSEPOR
 a unicast datagram to a port shared by several sockets reaches only one of them (the kernel
 balances, it does not copy), and loopback has no broadcast, so per-robot ports are the way
 to have every teammate hear every message. `team_port = 0` takes ephemeral ports (tests),
-the peers then being told each other's addresses.
+the peers then being told each other's addresses. No SO_REUSEADDR: on Linux it would let a
+second socket bind a robot's port and silently take its packets; a clash is an error instead.
 """
 
 from __future__ import annotations
 
 import socket
 from collections.abc import Mapping
+
+from spqr.coordination.errors import CoordinationError
 
 HOST = "127.0.0.1"
 
@@ -27,8 +30,12 @@ class UdpEndpoint:
     def __init__(self, player: int, port: int = 0, host: str = HOST) -> None:
         self.player = player
         self.socket = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.socket.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-        self.socket.bind((host, port))
+        try:
+            self.socket.bind((host, port))
+        except OSError as err:
+            self.socket.close()
+            raise CoordinationError(f"robot {player}: cannot bind UDP {host}:{port}: {err.strerror} "
+                                    "(another robot on this port? choose another team_port)") from None
         self.socket.setblocking(False)
         self.peers: dict[int, tuple[str, int]] = {}
         self.sent = self.send_errors = 0
