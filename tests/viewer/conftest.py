@@ -71,6 +71,28 @@ def interrupt_log(tmp_path_factory: pytest.TempPathFactory) -> Path:
                      "actions": {"gotopose_6_2_0": {"ticks": 8}}}, log)
 
 
+@pytest.fixture(scope="session")
+def subplan_log(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[Path]]:
+    """striker.plan (look; fetch; kick) calling the sub-plan fetch.plan (gotoball; grab):
+    the log has the plan paths `striker` and `striker/fetch`; returns it with both plans."""
+    from spqr.deliberation.pnp.language import compile_text
+    from spqr.deliberation.pnp.library import PlanLibrary
+
+    folder = tmp_path_factory.mktemp("subplan")
+    texts = {"striker": "look; fetch; kick\n", "fetch": "gotoball; grab\n"}
+    for name, text in texts.items():
+        (folder / f"{name}.plan").write_text(text)
+    script = ConditionScript.from_dict({})
+    writer = ExecutionLog.open(folder / "run.jsonl")
+    ex = Executor(compile_text(texts["striker"], "striker"), script.registry(), script.value,
+                  library=PlanLibrary([compile_text(texts["fetch"], "fetch")]),
+                  clock=script.clock(), log=writer)
+    while ex.tick().value == "running" and ex.ticks < 40:
+        script.now = ex.ticks + 1
+    writer.close()
+    return folder / "run.jsonl", [folder / "striker.plan", folder / "fetch.plan"]
+
+
 @pytest.fixture(scope="module")
 def replay_server(replay_path: Path) -> Iterator[ViewerServer]:
     server = ViewerServer(match=ReplayFrames(replay_path))

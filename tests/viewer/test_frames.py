@@ -121,27 +121,12 @@ def test_a_plan_log_needs_its_pnml_and_must_be_a_log(interrupt_log, replay_path,
         plan_debug(replay_path, [pnp_data / "interrupt.pnml"])
 
 
-def test_a_plan_with_a_sub_plan_gives_one_page_per_plan_path(tmp_path):
-    from spqr.deliberation.pnp import ExecutionLog, Executor
-    from spqr.deliberation.pnp.language import compile_text
-    from spqr.deliberation.pnp.library import PlanLibrary
-    from spqr.deliberation.pnp.script import ConditionScript
-
-    (tmp_path / "striker.plan").write_text("look; fetch; kick\n")
-    (tmp_path / "fetch.plan").write_text("gotoball; grab\n")
-    main = compile_text("look; fetch; kick\n", "striker")
-    library = PlanLibrary([compile_text("gotoball; grab\n", "fetch")])
-    script = ConditionScript.from_dict({})
-    log = ExecutionLog.open(tmp_path / "run.jsonl")
-    ex = Executor(main, script.registry(), script.value, library=library, clock=script.clock(),
-                  log=log)
-    while ex.tick().value == "running" and ex.ticks < 40:
-        script.now = ex.ticks + 1
-    log.close()
-    data = plan_debug(tmp_path / "run.jsonl", [tmp_path / "striker.plan", tmp_path / "fetch.plan"])
+def test_a_plan_with_a_sub_plan_gives_one_page_per_plan_path(subplan_log):
+    log, plans = subplan_log
+    data = plan_debug(log, plans)
     assert [p["plan"] for p in data["plans"]] == ["striker", "striker/fetch"]
     assert data["plans"][1]["frames"][-1]["status"] == "goal"
-    only_main = plan_debug(tmp_path / "run.jsonl", [tmp_path / "striker.plan"])
+    only_main = plan_debug(log, plans[:1])
     assert only_main["without_pnml"] == ["striker/fetch"]
 
 

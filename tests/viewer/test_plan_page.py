@@ -97,3 +97,22 @@ def test_play_runs_to_the_goal(page, data):
     page.locator("#play").click()
     wait_index(page, len(data["plans"][0]["frames"]) - 1)
     page.wait_for_function("document.getElementById('play').textContent === 'play'")
+
+
+def test_a_sub_plan_is_chosen_from_the_plan_paths_of_the_log(open_page, subplan_log):
+    log, plans = subplan_log
+    server = ViewerServer(plan=plan_debug(log, plans))
+    server.start()
+    try:
+        page = open_page(server.url)
+        wait_index(page, 0)
+        assert page.locator("#plan option").all_text_contents() == [
+            "striker (striker.plan)", "striker/fetch (fetch.plan)"]
+        page.locator("#plan").select_option("striker/fetch")
+        page.wait_for_function("debug.state.plan.plan === 'striker/fetch'")
+        labels = page.locator("#net .place text").all_text_contents()
+        assert "gotoball" in labels and "grab" in labels and "kick" not in labels
+        page.keyboard.press("End")
+        page.wait_for_function("document.getElementById('status').textContent === 'goal'")
+    finally:
+        server.stop()

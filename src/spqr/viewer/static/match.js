@@ -23,6 +23,8 @@ async function main() {
   buildRobotButtons();
   setEvents(meta.events);
   bindControls();
+  drawField(view);              // the empty field until the first frame is here (live)
+  timeline.draw(0);
   if (meta.live) startLive();
   // for tests and the console: geometry, state, and the actions the controls perform
   window.viewer = {
@@ -240,7 +242,7 @@ function bindControls() {
   $("play").addEventListener("click", () => { stopFollowing(); setPlaying(!state.playing); });
   $("back").addEventListener("click", () => step(-1));
   $("step").addEventListener("click", () => step(1));
-  $("speed").addEventListener("change", (e) => setSpeed(Number(e.target.value)));
+  $("speed").addEventListener("change", (e) => { setSpeed(Number(e.target.value)); e.target.blur(); });
   $("follow").addEventListener("click", () => startFollowing());
   $("field").addEventListener("click", (e) => {
     const box = e.target.getBoundingClientRect();

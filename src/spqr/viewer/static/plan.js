@@ -93,7 +93,7 @@ function drawArc(svg, arc, at, isPlace) {
 function drawPlace(svg, p) {
   const g = el("g", { class: `place${p.action ? " exec" : ""}${p.goal ? " goal" : ""}${p.fail ? " fail" : ""}`, id: `node-${p.id}` }, svg);
   g.dataset.id = p.id;
-  el("circle", { cx: p.at[0], cy: p.at[1], r: R }, g);
+  el("circle", { class: "outline", cx: p.at[0], cy: p.at[1], r: R }, g);
   el("g", { class: "tokens" }, g);
   const label = el("text", { x: p.at[0], y: p.at[1] - R - 6, "text-anchor": "middle" }, g);
   label.textContent = p.label.replace(/\.(exec|ex)\b/, "").trim() || p.id;   // dashed = exec
@@ -208,6 +208,7 @@ function showEnabled(enabled, frame) {
 function showGuards(guards) {
   const table = $("guards");
   table.replaceChildren();
+  if (!Object.keys(guards).length) table.insertRow().insertCell().textContent = "none";
   for (const [atom, value] of Object.entries(guards)) {
     const tr = table.insertRow();
     tr.insertCell().textContent = atom;
@@ -246,7 +247,7 @@ function bindControls() {
     "next-stall": () => jump(marks("stall"), 1), "next-loop": () => jump(marks("loop"), 1),
   };
   for (const [id, fn] of Object.entries(click)) $(id).addEventListener("click", fn);
-  $("plan").addEventListener("change", (e) => choose(e.target.value));
+  $("plan").addEventListener("change", (e) => { choose(e.target.value); e.target.blur(); });   // keys step again
   document.addEventListener("keydown", (e) => {
     if (e.target.tagName === "SELECT") return;
     // a focused button would also "click" on the key's release: keys act once, here
