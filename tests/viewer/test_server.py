@@ -54,6 +54,18 @@ def test_paths_outside_the_static_folder_are_refused(replay_server, path):
     assert status == 404 and body == b"not found\n"
 
 
+def test_requests_for_another_host_name_are_refused(replay_server):
+    port = replay_server.server_address[1]
+    for host, status in ((f"localhost:{port}", 200), (f"evil.example:{port}", 403), ("", 403)):
+        conn = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+        conn.putrequest("GET", "/api/match", skip_host=True)
+        if host:
+            conn.putheader("Host", host)
+        conn.endheaders()
+        assert conn.getresponse().status == status, host
+        conn.close()
+
+
 def test_a_port_in_use_is_named_with_what_to_do():
     with socket.socket() as taken:
         taken.bind(("127.0.0.1", 0))

@@ -22,6 +22,7 @@ STATIC = Path(__file__).parent / "static"
 TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
          ".css": "text/css; charset=utf-8", ".png": "image/png", ".svg": "image/svg+xml"}
 HOST = "127.0.0.1"
+LOCAL_NAMES = ("127.0.0.1", "localhost")
 LIVE_POLL = 0.5       # seconds an SSE stream waits for news before checking for shutdown
 LIVE_PERIOD = 0.05    # at most 20 news messages a second: the page draws the newest frame
 
@@ -81,6 +82,9 @@ class Handler(BaseHTTPRequestHandler):
         """Quiet: the terminal shows the URL, not every request."""
 
     def do_GET(self) -> None:  # noqa: N802 - the base's name
+        if not self._local_host():
+            self._send(HTTPStatus.FORBIDDEN, b"forbidden host\n", "text/plain; charset=utf-8")
+            return
         url = urlsplit(self.path)
         query = {k: v[-1] for k, v in parse_qs(url.query).items()}
         routes = {"/api/match": self._match, "/api/frames": self._frames,
@@ -94,6 +98,12 @@ class Handler(BaseHTTPRequestHandler):
             self._send(HTTPStatus.NOT_FOUND, b"not found\n", "text/plain; charset=utf-8")
             return
         self._send(HTTPStatus.OK, path.read_bytes(), TYPES.get(path.suffix, "application/octet-stream"))
+
+    def _local_host(self) -> bool:
+        """Only pages addressed to this machine: a web page whose name was made to point
+        at 127.0.0.1 (DNS rebinding) sends its own host name and gets nothing."""
+        port = self.server.server_address[1]
+        return self.headers.get("Host", "") in {f"{name}:{port}" for name in LOCAL_NAMES}
 
     def _send(self, status: HTTPStatus, body: bytes, kind: str) -> None:
         self.send_response(status)
