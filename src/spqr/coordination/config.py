@@ -25,7 +25,7 @@ class CoordinationParams:
     send_rate: float = 15.0            # every other 30 Hz frame: ~750 B/s per robot
     burst: float = 2.0
     timeout: float = 0.85              # newest message this old: dropped from the assignment
-    consensus_delay: float = 0.3      # assign from the bids announced this long ago
+    consensus_delay: float = 0.4      # assign from the bids announced this long ago (> latency)
     utility_smoothing: float = 0.3    # s, time constant of the utilities' low-pass filter
     hysteresis: int = 2000             # 0.2 of utility for the role a robot already plays
     keeper_fixed: bool = True          # player 1 is the goalkeeper, the others share the rest

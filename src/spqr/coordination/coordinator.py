@@ -5,11 +5,12 @@ included), not from values it has not told anyone yet, so that all robots run th
 algorithm on the same numbers whenever the packets of that instant reached everybody.
 
 Hysteresis favours each robot's incumbent role: the role this robot's previous assignment
-gave it, if that robot's own newest announcement says the same and no other live robot
-announces that role. Incumbency must not be read from the delayed bids themselves: a
+gave it, if that robot announced the same role at the consensus time and no other robot
+announced it then. Incumbency must not be taken from the delayed announcements alone: a
 decision would then be favoured again one delay later, and a single noisy switch would repeat
-at that period forever. The two checks against the announcements make robots that disagree
-drop the disputed incumbency and fall back to the utilities, on which they agree.
+at that period forever. The checks against the announcements, which all robots share, make
+robots that disagree drop the disputed incumbency and fall back to the utilities, on which
+they agree; after a switch nobody is incumbent until the announcements have caught up.
 """
 
 from __future__ import annotations
@@ -54,8 +55,7 @@ class Coordinator:
         packet = self.broadcast(now, seen, mine)
         own = Bid(self.player, mine, self.role)
         if situation.able and self.announced.bids:
-            own = Bid(self.player, self.announced.at(now - self.params.consensus_delay).utilities,
-                      self.role)
+            own = self.announced.at(now - self.params.consensus_delay)
         bids = self.with_incumbents([own] + self.teammates.bids(now))
         assignment = greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
         self.previous, self.role = assignment, assignment[self.player]
@@ -71,11 +71,9 @@ class Coordinator:
                     self.plan.hear(message)
 
     def with_incumbents(self, bids: list[Bid]) -> list[Bid]:
-        """Each bid's role replaced by its incumbent role, or NONE (see the module docstring).
-        `bids[0]` is this robot, whose announcement is its own latest sent bid."""
-        announced = {b.player: b.role for b in bids[1:]}
-        if self.announced.bids:
-            announced[self.player] = self.announced.bids[-1][1].role
+        """Each bid's announced role replaced by its incumbent role, or NONE (see the module
+        docstring)."""
+        announced = {b.player: b.role for b in bids}
         claims: dict[Role, int] = {}
         for role in announced.values():
             claims[role] = claims.get(role, 0) + 1

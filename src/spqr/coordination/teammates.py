@@ -46,7 +46,7 @@ class BidHistory:
 @dataclass(slots=True)
 class Teammates:
     timeout: float = 0.85  # s; at 15 messages/s, 30 % loss and 300 ms latency, p(8 lost) = 7e-5
-    delay: float = 0.3
+    delay: float = 0.4
     latest: dict[int, TeamMessage] = field(default_factory=dict)
     heard: dict[int, float] = field(default_factory=dict)
     history: dict[int, BidHistory] = field(default_factory=dict)
@@ -66,11 +66,9 @@ class Teammates:
         return [self.latest[p] for p in sorted(self.latest)]
 
     def bids(self, now: float) -> list[Bid]:
-        """The live teammates' utilities as of `now - delay` (an announced penalty counts at
-        once) with the role each announced last."""
+        """The live teammates' bids as of `now - delay`; an announced penalty counts at once."""
         out = []
         for m in self.live(now):
-            utilities = self.history[m.player].at(now - self.delay).utilities if any(m.utilities) \
-                else m.utilities
-            out.append(Bid(m.player, utilities, m.role))
+            bid = self.history[m.player].at(now - self.delay)
+            out.append(bid if any(m.utilities) else Bid(m.player, m.utilities, m.role))
         return out
