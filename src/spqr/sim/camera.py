@@ -1,0 +1,148 @@
+"""The head-camera renderer: each robot's 208 x 160 YUV image and its pixel ground truth.
+
+`CameraRenderer(lighting).render(bodies, teams, heads, ball, robot_index, time)` draws what
+robot `robot_index` sees from its true camera pose, under the lighting scenario at `time`,
+and returns the `CameraImage` with its `PixelTruth` (colour class and object of each pixel).
+A renderer reuses its buffers (one per thread) and copies the outputs it returns.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from spqr.field import ERS7, FIELD, ROBOT, Field, Pose2D
+from spqr.field.camera import CameraIntrinsics, camera_pose
+from spqr.representations.camera import CameraImage, PixelTruth
+from spqr.sim import render_kernel as K
+from spqr.sim import state as S
+from spqr.sim.lighting import L_BLUR_U, L_BLUR_V, Lighting, gamma_table, vignette_map
+from spqr.sim.render_scene import MATERIAL_LABEL, REFLECTANCE, robot_boxes, static_scene
+
+
+@dataclass(slots=True)
+class FrameBuffers:
+    """Per-pixel work arrays of one frame (H x W)."""
+
+    depth: np.ndarray
+    material: np.ndarray
+    objects: np.ndarray
+    shade: np.ndarray
+    hitx: np.ndarray
+    hity: np.ndarray
+    linear: np.ndarray
+    blurred: np.ndarray
+    yuv: np.ndarray
+    labels: np.ndarray
+
+    @classmethod
+    def of(cls, height: int, width: int) -> FrameBuffers:
+        def plane(dtype: type) -> np.ndarray:
+            return np.zeros((height, width), dtype=dtype)
+
+        return cls(plane(np.float64), plane(np.int64), plane(np.int16), plane(np.float64),
+                   plane(np.float64), plane(np.float64), np.zeros((height, width, 3)),
+                   np.zeros((height, width, 3)), np.zeros((height, width, 3), np.uint8),
+                   plane(np.uint8))
+
+
+def noise_frame(time: float, robot: int) -> int:
+    """The key of a frame's noise pattern: each robot and millisecond its own."""
+    return int(round(time * 1000.0)) * 64 + (robot % 64)
+
+
+class CameraRenderer:
+    """Renders ERS-7 camera images of the 2005 field under a `Lighting`."""
+
+    def __init__(self, lighting: Lighting | None = None, field: Field = FIELD,
+                 robot: ERS7 = ROBOT, body_height: float | None = None,
+                 body_pitch: float | None = None) -> None:
+        self.lighting = lighting or Lighting()
+        self.field, self.robot = field, robot
+        self.body_height, self.body_pitch = body_height, body_pitch
+        self.intrinsics = intr = CameraIntrinsics.of(robot)
+        w, h = intr.width, intr.height
+        self.au = -(np.arange(w) + 0.5 - intr.cu) / intr.fu  # ray y per unit depth, by column
+        self.bv = -(np.arange(h) + 0.5 - intr.cv) / intr.fv  # ray z per unit depth, by row
+        self.lens = np.array([intr.fu, intr.fv, intr.cu, intr.cv])
+        self.scene = static_scene(field)
+        self.vignette = vignette_map(w, h, self.lighting.camera)
+        self.table = gamma_table(self.lighting.camera.gamma)
+        self.buffers = FrameBuffers.of(h, w)
+
+    def camera(self, body: tuple[float, float, float], head: tuple[float, float, float]
+               ) -> np.ndarray:
+        """4x4 camera -> global frame of a body (x, y, theta) with head (tilt, pan, nod)."""
+        return camera_pose(Pose2D(*map(float, body)), tuple(map(float, head)), self.robot,
+                           self.body_height, self.body_pitch)
+
+    def blur(self, head_rates: tuple[float, float, float], turn_rate: float = 0.0
+             ) -> tuple[float, float]:
+        """Image motion (px) during the exposure from head (tilt, pan, nod) and body turn
+        rates (rad/s): small-angle approximation, pan/turn sweep u, tilt/nod sweep v."""
+        exposure = self.lighting.camera.exposure
+        tilt, pan, nod = head_rates
+        return (self.intrinsics.fu * (pan + turn_rate) * exposure,
+                self.intrinsics.fv * (tilt + nod) * exposure)
+
+    def render(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
+               ball: tuple[float, float], robot_index: int, time: float,
+               head_rates: tuple[float, float, float] | None = None,
+               indices: np.ndarray | None = None) -> tuple[CameraImage, PixelTruth]:
+        """Robot `robot_index`'s image at `time` s.
+
+        bodies: (n, 3) global x, y, theta of the robots on the field; teams: (n,) 0 red 1 blue;
+        heads: (n, 3) tilt, pan, nod (rad); ball: global (x, y); `indices` the robots' world
+        indices (object ids; `robot_index` is one of them), default 0..n-1.
+        """
+        idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
+        row = int(np.flatnonzero(idx == robot_index)[0])
+        cam = self.camera(bodies[row], heads[row])
+        blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
+        boxes = robot_boxes(np.asarray(bodies, float), np.asarray(teams), robot_index, idx)
+        return self.render_camera(cam, boxes, ball, time, noise_frame(time, robot_index),
+                                  blur, robot_index)
+
+    def render_world(self, world, robot_index: int, time: float
+                     ) -> tuple[CameraImage, PixelTruth]:
+        """Robot `robot_index`'s image in a `spqr.sim.world.World` (penalized robots are off
+        the field and not drawn)."""
+        on = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
+        bodies = world.robots[on][:, [S.X, S.Y, S.TH]]
+        heads = np.array([world.slots[i].head for i in on]).reshape(-1, 3)
+        if robot_index not in on:
+            heads = np.vstack([heads, world.slots[robot_index].head])
+            bodies = np.vstack([bodies, world.robots[robot_index, [S.X, S.Y, S.TH]]])
+            on = np.append(on, robot_index)
+        return self.render(bodies, world.robots[on, S.TEAM], heads, world.ball_position,
+                           robot_index, time, indices=on)
+
+    def render_camera(self, cam: np.ndarray, boxes: np.ndarray, ball: tuple[float, float],
+                      time: float, frame: int, blur: tuple[float, float] = (0.0, 0.0),
+                      robot_index: int = -1) -> tuple[CameraImage, PixelTruth]:
+        """The image from a camera pose (4x4 camera -> global), robot blocks as `boxes`."""
+        b = self.buffers
+        self.draw(np.ascontiguousarray(cam[:3, :4]), boxes, np.asarray(ball, float),
+                  *self.lighting.light_array(time, frame, blur))
+        return (CameraImage(b.yuv.copy(), time, robot_index),
+                PixelTruth(b.labels.copy(), b.objects.copy()))
+
+    def draw(self, cam: np.ndarray, boxes: np.ndarray, ball: np.ndarray, light: np.ndarray,
+             spots: np.ndarray) -> None:
+        """The kernels in order, into `self.buffers` (cam is 3x4 camera -> global)."""
+        b, sc = self.buffers, self.scene
+        trace = (b.depth, b.material, b.objects, b.shade, b.hitx, b.hity)
+        K.trace_ground(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, *trace)
+        K.trace_boxes(cam, self.au, self.bv, self.lens, sc.boxes, *trace)
+        if len(boxes):
+            K.trace_boxes(cam, self.au, self.bv, self.lens, boxes, *trace)
+        K.trace_cylinders(cam, self.au, self.bv, self.lens, sc.cylinders, *trace)
+        K.trace_ball(cam, self.au, self.bv, self.lens, ball, sc.ground, *trace)
+        K.expose(b.material, b.shade, b.hitx, b.hity, REFLECTANCE, light, spots,
+                 self.vignette, b.linear)
+        linear = b.linear
+        if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:
+            K.motion_blur(b.linear, light, b.blurred)
+            linear = b.blurred
+        K.encode(linear, b.material, light, self.table, MATERIAL_LABEL, b.yuv, b.labels)

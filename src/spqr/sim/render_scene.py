@@ -1,0 +1,169 @@
+"""The renderer's scene as flat arrays: materials, the static field, and per-frame bodies.
+
+Everything the numba kernel (`render_kernel`) and its numpy reference (`render_reference`)
+read is built here once, so both draw the very same scene. Lengths in mm, global frame.
+Reflectances are linear RGB (0..1, the fraction of light a surface returns), chosen so that
+under the nominal illuminant the rendered colours resemble ERS-7 images of a 2005 field.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from spqr.field.model import FIELD, Color, Field
+from spqr.representations.camera import COLOR_CODE
+
+# material ids (rows of MATERIALS)
+(M_BACKGROUND, M_FLOOR, M_CARPET, M_LINE, M_BALL, M_YELLOW, M_SKYBLUE, M_PINK, M_BEACON_WHITE,
+ M_ROBOT_BODY, M_ROBOT_DARK, M_RED, M_BLUE) = range(13)
+
+_MATERIALS: list[tuple[tuple[float, float, float], Color]] = [
+    ((0.20, 0.18, 0.16), Color.UNKNOWN),  # the hall: walls, people, tables
+    ((0.16, 0.16, 0.17), Color.UNKNOWN),  # grey floor beyond the carpet
+    ((0.05, 0.22, 0.07), Color.GREEN),
+    ((0.78, 0.78, 0.76), Color.WHITE),
+    ((0.90, 0.20, 0.02), Color.ORANGE),
+    ((0.78, 0.60, 0.03), Color.YELLOW),
+    ((0.08, 0.42, 0.80), Color.SKYBLUE),
+    ((0.85, 0.20, 0.42), Color.PINK),
+    ((0.78, 0.78, 0.76), Color.WHITE),
+    ((0.42, 0.42, 0.45), Color.UNKNOWN),  # the ERS-7's silver body
+    ((0.05, 0.05, 0.06), Color.UNKNOWN),  # legs, face plate
+    ((0.72, 0.04, 0.05), Color.RED),
+    ((0.04, 0.08, 0.55), Color.BLUE),
+]
+REFLECTANCE = np.array([m[0] for m in _MATERIALS])
+"""Linear RGB reflectance of each material."""
+MATERIAL_LABEL = np.array([COLOR_CODE[m[1]] for m in _MATERIALS], dtype=np.uint8)
+"""Colour-class code of each material."""
+COLOR_MATERIAL = {Color.YELLOW: M_YELLOW, Color.SKYBLUE: M_SKYBLUE, Color.PINK: M_PINK}
+
+# object ids of the PixelTruth.objects image
+OBJ_BACKGROUND, OBJ_FLOOR, OBJ_CARPET, OBJ_LINE, OBJ_BALL = range(5)
+OBJ_GOAL = {Color.YELLOW: 5, Color.SKYBLUE: 6}
+OBJ_BEACON = 7  # + index in Field.beacons (7..10)
+OBJ_ROBOT = 16  # + robot index in the world
+
+# columns of a box row (an oriented box: centre, heading, local extents, materials)
+(B_X, B_Y, B_COS, B_SIN, B_X0, B_X1, B_Y0, B_Y1, B_Z0, B_Z1, B_MAT, B_OBJ, B_MARK, B_MARK_MAT
+ ) = range(14)
+BOX_COLUMNS = 14
+# columns of a cylinder row: axis, radius, height, two band limits, materials, object id
+C_X, C_Y, C_R, C_Z1, C_BAND0, C_BAND1, C_MAT0, C_MAT1, C_MAT2, C_OBJ = range(10)
+CYL_COLUMNS = 10
+# entries of the ground array
+(G_CARPET_X, G_CARPET_Y, G_FLOOR_X, G_FLOOR_Y, G_CIRCLE_R, G_LINE_HALF, G_BALL_R, G_CELL,
+ G_MARGIN, G_LINES) = range(10)
+LINE_CELL = 50.0  # mm: cell of the grid that marks where lines may be
+LINE_MARGIN = 60.0  # mm: a cell is marked when a line, widened this much, reaches into it
+
+ROBOT_PARTS = (
+    # x0, x1, y0, y1, z0, z1 (robot frame, mm), material, marked part
+    (-120.0, 110.0, -67.2, 67.2, 95.0, 165.0, M_ROBOT_BODY, True),  # body with team jersey
+    (100.0, 185.0, -40.0, 40.0, 165.0, 245.0, M_ROBOT_BODY, False),  # head
+    (145.0, 187.0, -25.0, 25.0, 185.0, 225.0, M_ROBOT_DARK, False),  # face plate
+) + tuple(
+    (sx * 65.0 - 18.0, sx * 65.0 + 18.0, sy * 50.0 - 15.0, sy * 50.0 + 15.0, 0.0, 100.0,
+     M_ROBOT_BODY, False) for sx in (-1.0, 1.0) for sy in (-1.0, 1.0)  # legs at the joints
+)
+"""ERS-7 blocks (FIELD.md: body 240 long, 134.4 wide, legs at x +-65 and y +-62.5; head
+top near 250 mm standing)."""
+MARK_HALF = 70.0  # mm: the team jersey covers the body's middle 140 mm
+TEAM_MATERIAL = (M_RED, M_BLUE)
+WALL = 15.0  # mm: thickness of the goal walls
+
+
+@dataclass(frozen=True, slots=True)
+class StaticScene:
+    """The field's fixed parts: ground (carpet, lines, floor), goals and beacons."""
+
+    ground: np.ndarray  # G_* entries, then 4 per line rectangle (x0, x1, y0, y1)
+    line_cells: np.ndarray  # uint8 grid over the carpet (LINE_CELL mm): 1 where a line may be
+    boxes: np.ndarray  # goal walls, BOX_COLUMNS each
+    cylinders: np.ndarray  # goal posts and beacons, CYL_COLUMNS each
+
+
+def _box(x: float, y: float, theta: float, ext: tuple[float, ...], mat: int, obj: int,
+         mark: float = 0.0, mark_mat: int = 0) -> list[float]:
+    return [x, y, math.cos(theta), math.sin(theta), *ext, mat, obj, mark, mark_mat]
+
+
+def static_scene(field: Field = FIELD) -> StaticScene:
+    """The field of `field` as kernel arrays (lines are axis-aligned rectangles)."""
+    half = field.line_width / 2
+    rects = []
+    for line in field.lines:
+        s = line.segment
+        rects += [min(s.x1, s.x2) - half, max(s.x1, s.x2) + half,
+                  min(s.y1, s.y2) - half, max(s.y1, s.y2) + half]
+    ground = np.array([field.carpet_length / 2, field.carpet_width / 2,
+                       field.carpet_length / 2 + 1500.0, field.carpet_width / 2 + 1500.0,
+                       field.center_circle_radius, half, field.ball_radius, LINE_CELL,
+                       LINE_MARGIN, len(field.lines), *rects])
+    boxes, cylinders = [], []
+    for color, goal in field.goals.items():
+        mat, obj, sgn = COLOR_MATERIAL[color], OBJ_GOAL[color], goal.sign
+        hw, depth, height = goal.width / 2, goal.depth, goal.height
+        back = goal.line_x + sgn * (depth + WALL / 2)
+        boxes.append(_box(back, 0.0, 0.0, (-WALL / 2, WALL / 2, -hw - WALL, hw + WALL,
+                                           0.0, height), mat, obj))
+        mid = goal.line_x + sgn * depth / 2
+        for side in (-1.0, 1.0):
+            boxes.append(_box(mid, side * (hw + WALL / 2), 0.0,
+                              (-depth / 2, depth / 2, -WALL / 2, WALL / 2, 0.0, height), mat, obj))
+        for px, py in goal.posts:
+            cylinders.append([px, py, goal.post_radius, height, height, height, mat, mat, mat, obj])
+    for k, b in enumerate(field.beacons):
+        cylinders.append([b.x, b.y, b.radius, b.band_top, b.band_bottom,
+                          (b.band_bottom + b.band_top) / 2, M_BEACON_WHITE,
+                          COLOR_MATERIAL[b.bottom], COLOR_MATERIAL[b.top], OBJ_BEACON + k])
+    return StaticScene(ground, line_cells(field, np.array(rects).reshape(-1, 4)),
+                       np.array(boxes, dtype=float), np.array(cylinders, dtype=float))
+
+
+def line_cells(field: Field, rects: np.ndarray) -> np.ndarray:
+    """The grid of carpet cells a line (widened by LINE_MARGIN) reaches into: the ground
+    kernel tests the lines one by one only there."""
+    nx = int(math.ceil(field.carpet_length / LINE_CELL))
+    ny = int(math.ceil(field.carpet_width / LINE_CELL))
+    x0 = -field.carpet_length / 2 + LINE_CELL * np.arange(nx)
+    y0 = -field.carpet_width / 2 + LINE_CELL * np.arange(ny)
+    lo_x, lo_y = np.meshgrid(x0, y0, indexing="ij")
+    hi_x, hi_y = lo_x + LINE_CELL, lo_y + LINE_CELL
+    m = LINE_MARGIN
+    cells = np.zeros((nx, ny), dtype=bool)
+    for a, b, c, d in rects:
+        cells |= (hi_x >= a - m) & (lo_x <= b + m) & (hi_y >= c - m) & (lo_y <= d + m)
+    # the centre circle: the cell's nearest and farthest points from the centre
+    near_x = np.clip(0.0, lo_x, hi_x)
+    near_y = np.clip(0.0, lo_y, hi_y)
+    near = np.hypot(near_x, near_y)
+    far = np.hypot(np.maximum(abs(lo_x), abs(hi_x)), np.maximum(abs(lo_y), abs(hi_y)))
+    band = field.center_circle_radius, field.line_width / 2 + m
+    cells |= (near <= band[0] + band[1]) & (far >= band[0] - band[1])
+    return cells.astype(np.uint8)
+
+
+def robot_boxes(bodies: np.ndarray, teams: np.ndarray, observer: int,
+                indices: np.ndarray | None = None) -> np.ndarray:
+    """The blocks of every robot but the observer; bodies rows (x, y, theta), teams 0 red 1 blue.
+
+    `indices` gives each row's robot index in the world (object ids), default 0..n-1.
+    """
+    n = len(bodies)
+    idx = np.arange(n) if indices is None else np.asarray(indices)
+    keep = np.flatnonzero(idx != observer) if observer >= 0 else np.arange(n)
+    out = np.zeros((len(keep) * len(ROBOT_PARTS), BOX_COLUMNS))
+    for p, (x0, x1, y0, y1, z0, z1, mat, marked) in enumerate(ROBOT_PARTS):
+        rows = out[p::len(ROBOT_PARTS)]
+        rows[:, B_X], rows[:, B_Y] = bodies[keep, 0], bodies[keep, 1]
+        rows[:, B_COS], rows[:, B_SIN] = np.cos(bodies[keep, 2]), np.sin(bodies[keep, 2])
+        rows[:, B_X0:B_Z1 + 1] = (x0, x1, y0, y1, z0, z1)
+        rows[:, B_MAT], rows[:, B_OBJ] = mat, OBJ_ROBOT + idx[keep]
+        if marked:
+            rows[:, B_MARK] = MARK_HALF
+            rows[:, B_MARK_MAT] = np.where(np.asarray(teams)[keep] > 0.5, M_BLUE, M_RED)
+    return out
