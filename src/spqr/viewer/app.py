@@ -18,6 +18,14 @@ Say = Callable[[str], None]
 _PLAN_LOG = b'{"type":"header","format":"spqr-pnp-log"'
 
 
+def _starts_with(path: Path, prefix: bytes) -> bool:
+    try:
+        with path.open("rb") as f:
+            return f.read(len(prefix)) == prefix
+    except OSError:
+        return False
+
+
 def open_viewer(path: Path, plans: list[Path], port: int, say: Say) -> ViewerServer:
     """A server for a replay, or for a plan log when its PNML files are given."""
     if plans:
@@ -25,7 +33,7 @@ def open_viewer(path: Path, plans: list[Path], port: int, say: Say) -> ViewerSer
     try:
         frames = ReplayFrames(path)
     except ViewerError:
-        if path.is_file() and path.open("rb").read(len(_PLAN_LOG)) == _PLAN_LOG:
+        if _starts_with(path, _PLAN_LOG):
             raise ViewerError(f"{path} is a plan log: give its net with --plan FILE.pnml") from None
         raise
     if frames.truncated:
