@@ -209,8 +209,10 @@ def consistency_figures(runs: list[dict]) -> tuple[list[Figure], dict]:
             cell = [r for r in runs if r["loss"] == loss and r["latency"] == latency]
             bad = [r["bad_share"] for r in cell]
             reassign = [r["reassign_s"] for r in cell if r["reassign_s"] is not None]
+            steady = [r["bad_share_steady"] for r in cell]
             table[f"loss {loss:.0%} latency {latency * 1000:.0f} ms"] = {
                 "bad_share_mean": statistics.mean(bad), "bad_share_max": max(bad),
+                "bad_share_steady_mean": statistics.mean(steady), "bad_share_steady_max": max(steady),
                 "changes_per_minute": statistics.mean(r["changes_per_minute"] for r in cell),
                 "reassign_s_mean": statistics.mean(reassign) if reassign else None,
                 "reassign_s_max": max(reassign) if reassign else None,
@@ -225,6 +227,12 @@ def consistency_figures(runs: list[dict]) -> tuple[list[Figure], dict]:
                               "loss 0 %, latency 0", 100 * base["bad_share_mean"],
                               spread={"max": 100 * row["bad_share_max"]},
                               target="< 1 % at 30 % loss" if "30%" in name else ""))
+    for name in ("loss 30% latency 0 ms", "loss 30% latency 100 ms", "loss 30% latency 300 ms"):
+        row = table[name]
+        figures.append(Figure(f"duplicated/missing role outside crash transients, {name}",
+                              100 * row["bad_share_steady_mean"], "%", "loss 0 %, latency 0",
+                              100 * base["bad_share_steady_mean"],
+                              spread={"max": 100 * row["bad_share_steady_max"]}, target="< 1 %"))
     for name in ("loss 30% latency 100 ms", "loss 30% latency 300 ms"):
         row = table[name]
         figures.append(Figure(f"reassignment after a crash, {name}", row["reassign_s_mean"] or float("nan"),
@@ -245,6 +253,7 @@ def match_level(matches: int = LEVEL_MATCHES, seconds: float = LEVEL_SECONDS) ->
     out = {}
     for team in ("coordinated", "baseline"):
         goals_for = goals_against = 0
+        differences = []
         for seed in range(1, matches + 1):
             match = Match(MatchConfig(seed=seed, half_duration=seconds, halves=1, teams=(team, "baseline")))
             channel = Channel(ChannelParams(loss=0.1, delay=0.1, jitter=0.02), seed=seed)
@@ -252,11 +261,15 @@ def match_level(matches: int = LEVEL_MATCHES, seconds: float = LEVEL_SECONDS) ->
             score = match.run().score
             goals_for += score["red"]
             goals_against += score["blue"]
-        out[team] = {"for": goals_for, "against": goals_against}
+            differences.append(score["red"] - score["blue"])
+        out[team] = {"for": goals_for, "against": goals_against, "differences": differences,
+                     "stdev": statistics.stdev(differences)}
     d, f = out["coordinated"], out["baseline"]
     return [Figure(f"goal difference per match, dynamic roles ({matches} x {seconds:.0f} s)",
                    (d["for"] - d["against"]) / matches, "goals", "fixed roles (baseline v baseline)",
-                   (f["for"] - f["against"]) / matches)], out
+                   (f["for"] - f["against"]) / matches,
+                   spread={"stdev": d["stdev"], "baseline_stdev": f["stdev"],
+                           "standard_error": d["stdev"] / matches ** 0.5})], out
 
 
 def main() -> None:

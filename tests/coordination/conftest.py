@@ -20,9 +20,9 @@ def ball_path(t: float) -> tuple[float, float]:
     return 2000.0 * math.sin(0.25 * t), 1200.0 * math.sin(0.4 * t)
 
 
-def seen(player: int, ball: tuple[float, float] = (0.0, 0.0), penalized: bool = False
-         ) -> Situation:
-    x, y = SPOTS[player]
+def seen(player: int, ball: tuple[float, float] = (0.0, 0.0), penalized: bool = False,
+         spots: dict[int, tuple[float, float]] = SPOTS) -> Situation:
+    x, y = spots[player]
     return Situation(x, y, 0.0, 50.0, ball[0], ball[1], 0.0, 0.0, 0.0, penalized=penalized)
 
 
@@ -31,8 +31,9 @@ class TeamRun:
     `dead` neither thinks nor sends (its process is gone); one in `penalized` says so."""
 
     def __init__(self, network, players=(1, 2, 3, 4), params: CoordinationParams | None = None,
-                 team: int = 0) -> None:
+                 team: int = 0, spots: dict[int, tuple[float, float]] = SPOTS) -> None:
         self.network, self.params, self.team = network, params or CoordinationParams(), team
+        self.spots = spots
         self.coordinators = {p: Coordinator(team, p, self.params) for p in players}
         self.inbox: dict[int, list[bytes]] = {p: [] for p in players}
         self.dead: set[int] = set()
@@ -56,8 +57,8 @@ class TeamRun:
             if p in self.dead:
                 out[(self.team, p)] = None
                 continue
-            self.last[p], out[(self.team, p)] = c.step(self.now, seen(p, ball, p in self.penalized),
-                                                       self.inbox[p])
+            situation = seen(p, ball, p in self.penalized, self.spots)
+            self.last[p], out[(self.team, p)] = c.step(self.now, situation, self.inbox[p])
         incoming = self.network.deliver(self.now, out)
         self.inbox = {p: incoming[(self.team, p)] for p in self.coordinators}
         self.frame += 1

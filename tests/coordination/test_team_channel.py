@@ -1,10 +1,11 @@
 """A team of four coordinators over the simulator's channel: steady state, failures, returns,
 and consistency under loss, delay and reordering."""
 
+import numpy as np
 import pytest
 
-from conftest import TeamRun, ball_path
-from spqr.coordination import Channel, ChannelParams, Rejection, Role, TeamNetwork
+from conftest import SPOTS, TeamRun, ball_path
+from spqr.coordination import Channel, ChannelParams, CoordinationParams, Rejection, Role, TeamNetwork
 
 LOSSY = ChannelParams(loss=0.3, delay=0.1, jitter=0.1, reorder=0.1, duplicate=0.05)
 
@@ -94,3 +95,23 @@ def test_roles_stay_consistent_most_of_the_time_under_loss_delay_and_reordering(
         agreed += run.agree()
     print(f"loss {loss}: consistent {good / frames:.3f}, same view {agreed / frames:.3f}")
     assert good / frames > {0.0: 0.99, 0.3: 0.98, 0.5: 0.95}[loss]
+
+
+def role_changes(hysteresis: int) -> int:
+    """Robots 2 and 4 mirror images about a noisy ball: their striker utilities are close."""
+    spots = SPOTS | {2: (-500.0, 300.0), 4: (-500.0, -300.0)}
+    run = TeamRun(TeamNetwork(Channel(seed=2)), spots=spots,
+                  params=CoordinationParams(hysteresis=hysteresis))
+    rng = np.random.default_rng(5)
+    changes, previous = 0, None
+    for _ in range(30 * 20):
+        run.step(ball=tuple(rng.normal(0.0, 60.0, 2)))
+        roles = {p: a.role for p, a in run.last.items()}
+        changes += previous is not None and roles != previous
+        previous = roles
+    return changes
+
+
+def test_hysteresis_keeps_roles_when_two_robots_are_equally_good():
+    steady, flipping = role_changes(2000), role_changes(0)
+    assert steady <= 2 < flipping
