@@ -172,7 +172,7 @@ def replay(
 def view_command(
     path: Annotated[Path, typer.Argument(help="A replay (.jsonl.gz), or a plan log with --plan.")],
     plan: Annotated[list[Path] | None, typer.Option(
-        help="PNML of the logged plan (repeatable, one per sub-plan): opens the plan debugger.")
+        help="Net of the logged plan, .pnml or .plan (repeat for sub-plans): the plan debugger.")
     ] = None,
     port: Annotated[int, typer.Option(help="Port on 127.0.0.1 (0: any free one).")] = 8765,
     open_browser: Annotated[bool, typer.Option("--open", help="Open it in the web browser.")] = False,
@@ -191,6 +191,8 @@ def _mount_packages() -> None:
 
     app.add_typer(plan_app, name="plan", help="Petri Net Plans: check, show, run, debug.")
     app.add_typer(gait_app, name="gait", help="The walk in MuJoCo: validate, optimize, show.")
+    from spqr.sim.dataset_cli import app as dataset_app
+    app.add_typer(dataset_app, name="dataset", help="Camera datasets: render, show.")
 
 
 _mount_packages()
