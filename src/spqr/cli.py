@@ -191,6 +191,8 @@ def _mount_packages() -> None:
 
     app.add_typer(plan_app, name="plan", help="Petri Net Plans: check, show, run, debug.")
     app.add_typer(gait_app, name="gait", help="The walk in MuJoCo: validate, optimize, show.")
+    from spqr.sim.dataset_cli import app as dataset_app
+    app.add_typer(dataset_app, name="dataset", help="Camera datasets: render, show.")
 
 
 _mount_packages()
