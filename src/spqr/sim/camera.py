@@ -41,10 +41,12 @@ class FrameBuffers:
         def plane(dtype: type) -> np.ndarray:
             return np.zeros((height, width), dtype=dtype)
 
+        def image(dtype: type) -> np.ndarray:
+            return np.zeros((height, width, 3), dtype=dtype)
+
         return cls(plane(np.float64), plane(np.int64), plane(np.int16), plane(np.float64),
-                   plane(np.float64), plane(np.float64), np.zeros((height, width, 3)),
-                   np.zeros((height, width, 3)), np.zeros((height, width, 3), np.uint8),
-                   plane(np.uint8))
+                   plane(np.float64), plane(np.float64), image(np.float64), image(np.float64),
+                   image(np.uint8), plane(np.uint8))
 
 
 def noise_frame(time: float, robot: int) -> int:
@@ -133,7 +135,8 @@ class CameraRenderer:
         """The kernels in order, into `self.buffers` (cam is 3x4 camera -> global)."""
         b, sc = self.buffers, self.scene
         trace = (b.depth, b.material, b.objects, b.shade, b.hitx, b.hity)
-        K.trace_ground(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, *trace)
+        K.trace_ground(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, sc.hall,
+                       *trace)
         K.trace_boxes(cam, self.au, self.bv, self.lens, sc.boxes, *trace)
         if len(boxes):
             K.trace_boxes(cam, self.au, self.bv, self.lens, boxes, *trace)

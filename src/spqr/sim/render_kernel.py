@@ -97,12 +97,21 @@ def mix64(z: np.uint64) -> np.uint64:
 
 
 @njit(cache=True)
-def background_shade(dx: float, dy: float, dz: float) -> float:
-    """Brightness pattern of the hall behind the field (walls, people) by view direction."""
-    az = math.atan2(dy, dx)
-    elev = dz / math.sqrt(dx * dx + dy * dy + dz * dz)
-    band = (0.5 + 0.5 * math.sin(az * 23.0)) * (0.5 + 0.5 * math.sin(az * 7.0 + 1.0))
-    return (0.55 + 0.6 * band) * max(0.35, 1.0 - 1.5 * elev)
+def hall_hit(ox, oy, oz, dx, dy, dz, ground, hall) -> tuple[float, float, float]:
+    """Where a ray meets the walls of the hall (at the floor's edge), and their brightness
+    there: the pattern along the perimeter, darker higher up."""
+    wx, wy = ground[G_FLOOR_X], ground[G_FLOOR_Y]
+    tx = ((wx if dx > 0.0 else -wx) - ox) / dx if abs(dx) > 1e-12 else FAR
+    ty = ((wy if dy > 0.0 else -wy) - oy) / dy if abs(dy) > 1e-12 else FAR
+    t = min(tx, ty)
+    x, y = ox + t * dx, oy + t * dy
+    if tx < ty:  # an end wall (x = +-wx), else a side wall (y = +-wy)
+        s = wy + y if dx > 0.0 else 4.0 * wy + 2.0 * wx - (wy + y)
+    else:
+        s = 2.0 * wy + (wx - x) if dy > 0.0 else 4.0 * wy + 2.0 * wx + (wx + x)
+    n = hall.shape[0]
+    k = min(n - 1, max(0, int(s / (4.0 * (wx + wy)) * n)))
+    return x, y, hall[k] * max(0.35, 1.0 - (oz + t * dz) / 2500.0)
 
 
 @njit(cache=True)
@@ -141,9 +150,9 @@ def footprint(t: float, dx: float, dy: float, dz: float, ex: float, ey: float, e
 
 
 @njit(cache=True)
-def trace_ground(cam, au, bv, lens, ground, cells, depth, material, objects, shade, hitx, hity
+def trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, objects, shade, hitx, hity
                  ) -> None:
-    """Every pixel: the ground (z = 0) where its ray meets it, else the hall. Carpet pixels
+    """Every pixel: the ground (z = 0) where its ray meets it, else the hall's walls. Carpet pixels
     in grid cells no line reaches (`cells`), with a footprint narrower than the grid margin,
     skip the line tests."""
     ox, oy, oz = cam[0, 3], cam[1, 3], cam[2, 3]
@@ -176,42 +185,55 @@ def trace_ground(cam, au, bv, lens, ground, cells, depth, material, objects, sha
                 depth[j, i], shade[j, i], hitx[j, i], hity[j, i] = t, flat, x, y
             else:
                 mat, obj = M_BACKGROUND, OBJ_BACKGROUND
-                depth[j, i], hitx[j, i], hity[j, i] = FAR, ox, oy
-                shade[j, i] = background_shade(dx, dy, dz)
+                x, y, shade[j, i] = hall_hit(ox, oy, oz, dx, dy, dz, ground, hall)
+                depth[j, i], hitx[j, i], hity[j, i] = FAR, x, y
             material[j, i], objects[j, i] = mat, obj
 
 
 @njit(cache=True)
 def pixel_window(cam, lens, x0, x1, y0, y1, z0, z1, width, height) -> tuple[int, int, int, int]:
     """Columns [i0, i1) and rows [j0, j1) that may show the global box [x0,x1]x[y0,y1]x[z0,z1]:
-    nothing when it lies wholly outside one side of the view frustum, the whole image when
-    it reaches behind the near plane, else the bounding box of its projected corners."""
+    the bounding box of the projection of its part in front of the near plane (corners in
+    front, and where edges cross the near plane); empty when it lies wholly outside one
+    side of the view frustum."""
     fu, fv, cu, cv = lens[0], lens[1], lens[2], lens[3]
-    umin, umax, vmin, vmax = 1e30, -1e30, 1e30, -1e30
-    behind = left = right = top = bottom = 0
+    q = np.empty((8, 3))
+    left = right = top = bottom = 0
     for k in range(8):
-        px = x1 if k & 1 else x0
-        py = y1 if k & 2 else y0
-        pz = z1 if k & 4 else z0
-        rx, ry, rz = px - cam[0, 3], py - cam[1, 3], pz - cam[2, 3]
-        qx = cam[0, 0] * rx + cam[1, 0] * ry + cam[2, 0] * rz
-        qy = cam[0, 1] * rx + cam[1, 1] * ry + cam[2, 1] * rz
-        qz = cam[0, 2] * rx + cam[1, 2] * ry + cam[2, 2] * rz
-        left += cu * qx - fu * qy < 0.0
-        right += fu * qy + (width - cu) * qx < 0.0
-        top += cv * qx - fv * qz < 0.0
-        bottom += fv * qz + (height - cv) * qx < 0.0
-        if qx < NEAR:
-            behind += 1
-            continue
-        u, v = cu - fu * qy / qx, cv - fv * qz / qx
-        umin, umax, vmin, vmax = min(umin, u), max(umax, u), min(vmin, v), max(vmax, v)
-    if behind == 8 or left == 8 or right == 8 or top == 8 or bottom == 8:
+        rx = (x1 if k & 1 else x0) - cam[0, 3]
+        ry = (y1 if k & 2 else y0) - cam[1, 3]
+        rz = (z1 if k & 4 else z0) - cam[2, 3]
+        for a in range(3):
+            q[k, a] = cam[0, a] * rx + cam[1, a] * ry + cam[2, a] * rz
+        left += cu * q[k, 0] - fu * q[k, 1] < 0.0
+        right += fu * q[k, 1] + (width - cu) * q[k, 0] < 0.0
+        top += cv * q[k, 0] - fv * q[k, 2] < 0.0
+        bottom += fv * q[k, 2] + (height - cv) * q[k, 0] < 0.0
+    if left == 8 or right == 8 or top == 8 or bottom == 8:
         return 0, 0, 0, 0
-    if behind > 0:
-        return 0, width, 0, height
-    i0, i1 = max(0, int(math.floor(umin))), min(width, int(math.ceil(umax)) + 1)
-    j0, j1 = max(0, int(math.floor(vmin))), min(height, int(math.ceil(vmax)) + 1)
+    umin, umax, vmin, vmax = 1e30, -1e30, 1e30, -1e30
+    for k in range(8):
+        for bit in (0, 1, 2, 4):  # the corner itself, then its edges to higher corners
+            if bit == 0:
+                if q[k, 0] < NEAR:
+                    continue
+                qx, qy, qz = q[k, 0], q[k, 1], q[k, 2]
+            else:
+                m = k | bit
+                if k & bit or (q[k, 0] < NEAR) == (q[m, 0] < NEAR):
+                    continue
+                f = (NEAR - q[k, 0]) / (q[m, 0] - q[k, 0])
+                qx = NEAR
+                qy = q[k, 1] + f * (q[m, 1] - q[k, 1])
+                qz = q[k, 2] + f * (q[m, 2] - q[k, 2])
+            u, v = cu - fu * qy / qx, cv - fv * qz / qx
+            umin, umax, vmin, vmax = min(umin, u), max(umax, u), min(vmin, v), max(vmax, v)
+    if umin > umax:
+        return 0, 0, 0, 0  # wholly behind the near plane
+    i0 = min(width, max(0, int(math.floor(max(-1.0, umin)))))
+    i1 = min(width, max(0, int(math.ceil(min(width + 1.0, umax))) + 1))
+    j0 = min(height, max(0, int(math.floor(max(-1.0, vmin)))))
+    j1 = min(height, max(0, int(math.ceil(min(height + 1.0, vmax))) + 1))
     return i0, max(i0, i1), j0, max(j0, j1)
 
 

@@ -109,12 +109,24 @@ def lambert(n: np.ndarray) -> np.ndarray:
     return K.AMBIENT + (1.0 - K.AMBIENT) * np.maximum(0.0, n @ K.LIGHT_DIR)
 
 
-def background(f: Frame) -> None:
-    d = f.d
-    az = np.arctan2(d[..., 1], d[..., 0])
-    elev = d[..., 2] / np.linalg.norm(d, axis=-1)
-    band = (0.5 + 0.5 * np.sin(az * 23.0)) * (0.5 + 0.5 * np.sin(az * 7.0 + 1.0))
-    f.shade = (0.55 + 0.6 * band) * np.maximum(0.35, 1.0 - 1.5 * elev)
+def hall(f: Frame, g: np.ndarray, pattern: np.ndarray) -> None:
+    """Every ray on the hall's walls at the floor's edge (the ground then covers the rest)."""
+    d, o = f.d, f.o
+    wx, wy = g[G_FLOOR_X], g[G_FLOOR_Y]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tx = np.where(np.abs(d[..., 0]) > 1e-12,
+                      (np.where(d[..., 0] > 0.0, wx, -wx) - o[0]) / d[..., 0], K.FAR)
+        ty = np.where(np.abs(d[..., 1]) > 1e-12,
+                      (np.where(d[..., 1] > 0.0, wy, -wy) - o[1]) / d[..., 1], K.FAR)
+    t = np.minimum(tx, ty)
+    x, y = o[0] + t * d[..., 0], o[1] + t * d[..., 1]
+    end = np.where(d[..., 0] > 0.0, wy + y, 4.0 * wy + 2.0 * wx - (wy + y))
+    side = np.where(d[..., 1] > 0.0, 2.0 * wy + (wx - x), 4.0 * wy + 2.0 * wx + (wx + x))
+    s = np.where(tx < ty, end, side)
+    n = len(pattern)
+    k = np.clip((s / (4.0 * (wx + wy)) * n).astype(np.int64), 0, n - 1)
+    f.shade = pattern[k] * np.maximum(0.35, 1.0 - (o[2] + t * d[..., 2]) / 2500.0)
+    f.hitx, f.hity = x, y
 
 
 def footprint(t, d, e) -> tuple[np.ndarray, np.ndarray]:
@@ -288,7 +300,7 @@ def render_reference(cam: np.ndarray, au: np.ndarray, bv: np.ndarray, lens: np.n
                      table: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(yuv, labels, objects) of one frame; arguments as `CameraRenderer.draw` passes them."""
     f = Frame(cam, au, bv)
-    background(f)
+    hall(f, scene.ground, scene.hall)
     ground(f, cam, lens, scene.ground)
     boxes(f, scene.boxes)
     boxes(f, robot_boxes)

@@ -82,6 +82,7 @@ class StaticScene:
 
     ground: np.ndarray  # G_* entries, then 4 per line rectangle (x0, x1, y0, y1)
     line_cells: np.ndarray  # uint8 grid over the carpet (LINE_CELL mm): 1 where a line may be
+    hall: np.ndarray  # brightness of the hall walls around the floor, by perimeter position
     boxes: np.ndarray  # goal walls, BOX_COLUMNS each
     cylinders: np.ndarray  # goal posts and beacons, CYL_COLUMNS each
 
@@ -120,8 +121,18 @@ def static_scene(field: Field = FIELD) -> StaticScene:
         cylinders.append([b.x, b.y, b.radius, b.band_top, b.band_bottom,
                           (b.band_bottom + b.band_top) / 2, M_BEACON_WHITE,
                           COLOR_MATERIAL[b.bottom], COLOR_MATERIAL[b.top], OBJ_BEACON + k])
-    return StaticScene(ground, line_cells(field, np.array(rects).reshape(-1, 4)),
+    return StaticScene(ground, line_cells(field, np.array(rects).reshape(-1, 4)), hall_pattern(),
                        np.array(boxes, dtype=float), np.array(cylinders, dtype=float))
+
+
+def hall_pattern(size: int = 4096, seed: int = 2005) -> np.ndarray:
+    """Brightness (about 0.3..1.3) of the walls of the hall along their perimeter: blocks of
+    random width and brightness (people, tables, banners), softened over a few entries."""
+    rng = np.random.default_rng(seed)
+    widths = rng.integers(8, 90, size)
+    levels = rng.uniform(0.3, 1.3, size)
+    pattern = np.repeat(levels, widths)[:size]
+    return np.convolve(np.pad(pattern, 3, mode="wrap"), np.ones(7) / 7, mode="valid")
 
 
 def line_cells(field: Field, rects: np.ndarray) -> np.ndarray:
