@@ -26,6 +26,7 @@ from spqr.coordination import (  # noqa: E402
     Bid,
     Channel,
     ChannelParams,
+    CoordinationParams,
     Role,
     TeamMessage,
     TeamNetwork,
@@ -78,6 +79,8 @@ class Tally:
     crash_time: float | None = None
     return_time: float | None = None
     returned: int | None = None
+    crash_frames: int = 0
+    return_frames: int = 0
     reassign: float | None = None
     reenter: float | None = None
     utilities: list[list[Bid]] = field(default_factory=list)
@@ -102,11 +105,16 @@ def observe(record: dict, match: Match, robots: list[Crashable], tally: Tally, n
     tally.bad_steady += not ok and not crash_open and not return_open
     tally.changes += sum(1 for p, r in roles.items() if tally.previous.get(p, r) is not r)
     tally.previous = roles
-    if ok and tally.crash_time is not None and tally.reassign is None:
-        tally.reassign = now - tally.crash_time
+    # transients in PLAYING time: a goal's kick-off pause does not count
+    if tally.crash_time is not None and tally.reassign is None:
+        tally.crash_frames += 1
+        if ok:
+            tally.reassign = tally.crash_frames / 30
     back = tally.returned is None or tally.returned not in roles or roles[tally.returned] is not Role.NONE
-    if ok and tally.return_time is not None and tally.reenter is None and back:
-        tally.reenter = now - tally.return_time
+    if tally.return_time is not None and tally.reenter is None:
+        tally.return_frames += 1
+        if ok and back:
+            tally.reenter = tally.return_frames / 30
     if tally.playing % 30 == 0:
         tally.utilities.append([Bid(p, tuple(round(u * 10_000) for u in
                                              match.agents[p - 1].blackboard[RoleAssignment].utilities))
@@ -236,7 +244,7 @@ def consistency_figures(runs: list[dict]) -> tuple[list[Figure], dict]:
     for name in ("loss 30% latency 100 ms", "loss 30% latency 300 ms"):
         row = table[name]
         figures.append(Figure(f"reassignment after a crash, {name}", row["reassign_s_mean"] or float("nan"),
-                              "s", "drop timeout + consensus delay", 1.1,
+                              "s", "drop timeout (config)", CoordinationParams().timeout,
                               spread={"max": row["reassign_s_max"] or float("nan")}, target="< 1 s"))
         figures.append(Figure(f"role changes per minute (team), {name}", row["changes_per_minute"], "/min",
                               "loss 0 %, latency 0", base["changes_per_minute"]))
