@@ -13,6 +13,7 @@ from spqr.field.camera import (
     pixel_to_ground,
 )
 from spqr.representations.camera import COLOR_CODE
+from spqr.sim import state as S
 from spqr.sim.camera import CameraRenderer, noise_frame
 from spqr.sim.lighting import Lighting
 from spqr.sim.render_reference import render_reference
@@ -164,3 +165,22 @@ def test_kernel_draws_exactly_what_the_numpy_reference_draws(renderer):
         assert np.array_equal(labels, truth.labels)
         assert np.array_equal(objects, truth.objects)
         assert np.abs(yuv.astype(int) - img.yuv).max() <= 1
+
+
+def test_world_robots_are_drawn_unless_penalized():
+    from spqr.representations.game import TeamColor
+    from spqr.sim.world import World
+
+    world = World([(TeamColor.RED, 1), (TeamColor.BLUE, 1)], np.random.default_rng(0))
+    world.place_robot(0, 0.0, 0.0, 0.0)
+    world.place_robot(1, 600.0, 0.0, math.pi / 2)
+    world.place_ball(9000.0, 9000.0)
+    world.slots[0].head[:] = (0.0, 0.0, 0.1)
+    renderer = CameraRenderer(Lighting())
+    truth = renderer.render_world(world, 0, 0.0)[1]
+    assert truth.fraction(Color.BLUE) > 0.005 and np.any(truth.objects == OBJ_ROBOT + 1)
+    world.set_penalized(1, True)
+    assert not np.any(renderer.render_world(world, 0, 0.0)[1].objects == OBJ_ROBOT + 1)
+    team = renderer.render_team(world.robots[:, :3], world.robots[:, S.TEAM], np.zeros((2, 3)),
+                                world.ball_position, 0.0)
+    assert [img.robot for img, _ in team] == [0, 1]

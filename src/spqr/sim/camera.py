@@ -17,8 +17,9 @@ from spqr.field.camera import CameraIntrinsics, camera_pose
 from spqr.representations.camera import CameraImage, PixelTruth
 from spqr.sim import render_kernel as K
 from spqr.sim import state as S
-from spqr.sim.lighting import L_BLUR_U, L_BLUR_V, Lighting, gamma_table, vignette_map
+from spqr.sim.lighting import Lighting, gamma_table, vignette_map
 from spqr.sim.render_scene import MATERIAL_LABEL, REFLECTANCE, robot_boxes, static_scene
+from spqr.sim.visibility import camera_in_world, chain_array
 
 
 @dataclass(slots=True)
@@ -69,6 +70,7 @@ class CameraRenderer:
         self.bv = -(np.arange(h) + 0.5 - intr.cv) / intr.fv  # ray z per unit depth, by row
         self.lens = np.array([intr.fu, intr.fv, intr.cu, intr.cv])
         self.scene = static_scene(field)
+        self._chain = chain_array(robot, body_height, body_pitch)
         self.vignette = vignette_map(w, h, self.lighting.camera)
         self.table = gamma_table(self.lighting.camera.gamma)
         self.buffers = FrameBuffers.of(h, w)
@@ -100,11 +102,20 @@ class CameraRenderer:
         """
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
         row = int(np.flatnonzero(idx == robot_index)[0])
-        cam = self.camera(bodies[row], heads[row])
+        x, y, theta = (float(c) for c in bodies[row])
+        cam = camera_in_world(x, y, theta, *(float(h) for h in heads[row]), self._chain)
         blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
         boxes = robot_boxes(np.asarray(bodies, float), np.asarray(teams), robot_index, idx)
         return self.render_camera(cam, boxes, ball, time, noise_frame(time, robot_index),
                                   blur, robot_index)
+
+    def render_team(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
+                    ball: tuple[float, float], time: float,
+                    indices: np.ndarray | None = None) -> list[tuple[CameraImage, PixelTruth]]:
+        """Every robot's image this frame, in row order (the arrays as for `render`; the
+        match loop's `bodies, teams, heads` of the robots on the field, `indices` = on_field)."""
+        idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
+        return [self.render(bodies, teams, heads, ball, int(i), time, indices=idx) for i in idx]
 
     def render_world(self, world, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
@@ -123,7 +134,8 @@ class CameraRenderer:
     def render_camera(self, cam: np.ndarray, boxes: np.ndarray, ball: tuple[float, float],
                       time: float, frame: int, blur: tuple[float, float] = (0.0, 0.0),
                       robot_index: int = -1) -> tuple[CameraImage, PixelTruth]:
-        """The image from a camera pose (4x4 camera -> global), robot blocks as `boxes`."""
+        """The image from a camera pose (3x4 or 4x4 camera -> global), robot blocks as
+        `boxes` (`render_scene.robot_boxes`)."""
         b = self.buffers
         self.draw(np.ascontiguousarray(cam[:3, :4]), boxes, np.asarray(ball, float),
                   *self.lighting.light_array(time, frame, blur))
@@ -132,20 +144,10 @@ class CameraRenderer:
 
     def draw(self, cam: np.ndarray, boxes: np.ndarray, ball: np.ndarray, light: np.ndarray,
              spots: np.ndarray) -> None:
-        """The kernels in order, into `self.buffers` (cam is 3x4 camera -> global)."""
+        """The kernels, in one call, into `self.buffers` (cam is 3x4 camera -> global)."""
         b, sc = self.buffers, self.scene
-        trace = (b.depth, b.material, b.objects, b.shade, b.hitx, b.hity)
-        K.trace_ground(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, sc.hall,
-                       *trace)
-        K.trace_boxes(cam, self.au, self.bv, self.lens, sc.boxes, *trace)
-        if len(boxes):
-            K.trace_boxes(cam, self.au, self.bv, self.lens, boxes, *trace)
-        K.trace_cylinders(cam, self.au, self.bv, self.lens, sc.cylinders, *trace)
-        K.trace_ball(cam, self.au, self.bv, self.lens, ball, sc.ground, *trace)
-        K.expose(b.material, b.shade, b.hitx, b.hity, REFLECTANCE, light, spots,
-                 self.vignette, b.linear)
-        linear = b.linear
-        if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:
-            K.motion_blur(b.linear, light, b.blurred)
-            linear = b.blurred
-        K.encode(linear, b.material, light, self.table, MATERIAL_LABEL, b.yuv, b.labels)
+        boxes = boxes if len(boxes) else np.zeros((0, sc.boxes.shape[1]))
+        K.draw_frame(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, sc.hall,
+                     sc.boxes, sc.cylinders, boxes, ball, REFLECTANCE, light, spots,
+                     self.vignette, self.table, MATERIAL_LABEL, b.depth, b.material,
+                     b.objects, b.shade, b.hitx, b.hity, b.linear, b.blurred, b.yuv, b.labels)

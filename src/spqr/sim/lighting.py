@@ -12,6 +12,7 @@ dimming, sudden drop, flicker, one side dark, colour temperature shift.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -27,7 +28,7 @@ KINDS = ("constant", "dimming", "drop", "flicker", "side_dark", "temperature_shi
 SIDES = {"left": (0.0, 1.0), "right": (0.0, -1.0), "skyblue": (1.0, 0.0), "yellow": (-1.0, 0.0)}
 
 # entries of the per-frame light array the kernels read
-(L_INTENSITY, L_R, L_G, L_B, L_GX, L_GY, L_DARK, L_NX, L_NY, L_SOFT, L_GAIN, L_GAMMA, L_SAT,
+(L_INTENSITY, L_R, L_G, L_B, L_GX, L_GY, L_DARK, L_NX, L_NY, L_INV_SOFT, L_GAIN, L_GAMMA, L_SAT,
  L_NOISE_Y, L_NOISE_UV, L_SEED, L_FRAME, L_BLUR_U, L_BLUR_V) = range(19)
 LIGHT_COLUMNS = 19
 
@@ -39,6 +40,17 @@ def blackbody_rgb(temperature: float) -> np.ndarray:
     c2 = 1.4388e-2  # m K, second radiation constant
     radiance = wavelengths ** -5 / np.expm1(c2 / (wavelengths * temperature))
     return radiance / radiance[1]
+
+
+@functools.lru_cache(maxsize=256)
+def _camera_colour(temperature: float, white_balance: float) -> tuple[float, float, float]:
+    return tuple(blackbody_rgb(temperature) / blackbody_rgb(white_balance))
+
+
+def camera_colour(temperature: float, white_balance: float) -> np.ndarray:
+    """R, G, B gains the camera applies to light of `temperature` K, white-balanced for
+    `white_balance` K (1, 1, 1 when they agree)."""
+    return np.array(_camera_colour(float(temperature), float(white_balance)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -184,17 +196,19 @@ class Lighting:
         """(light, spots) arrays of time t for the kernels; `frame` keys the noise pattern,
         `blur` is the image motion (px) during the exposure."""
         ill, cam = self.scenario.illuminant(t), self.camera
-        colour = blackbody_rgb(ill.temperature) / blackbody_rgb(cam.white_balance)
+        colour = camera_colour(ill.temperature, cam.white_balance)
         a = np.zeros(LIGHT_COLUMNS)
         a[L_INTENSITY] = ill.intensity / E_REF
         a[L_R:L_B + 1] = colour
         a[L_GX], a[L_GY] = ill.gradient_x / 1000.0, ill.gradient_y / 1000.0
-        a[L_DARK], (a[L_NX], a[L_NY]), a[L_SOFT] = ill.dark_factor, ill.dark_normal, ill.dark_softness
+        a[L_DARK], (a[L_NX], a[L_NY]) = ill.dark_factor, ill.dark_normal
+        a[L_INV_SOFT] = 1.0 / ill.dark_softness
         a[L_GAIN], a[L_GAMMA], a[L_SAT] = cam.gain, cam.gamma, cam.saturation
         a[L_NOISE_Y], a[L_NOISE_UV] = cam.noise_y, cam.noise_uv
         a[L_SEED], a[L_FRAME] = self.seed % (2 ** 31), frame % (2 ** 31)
         a[L_BLUR_U], a[L_BLUR_V] = blur
-        spots = np.array([(s.x, s.y, s.radius, s.lux / E_REF) for s in ill.spots],
+        # spot rows: centre (mm), 1 / radius^2 (mm^-2), extra light relative to E_REF
+        spots = np.array([(s.x, s.y, 1.0 / s.radius ** 2, s.lux / E_REF) for s in ill.spots],
                          dtype=float).reshape(-1, 4)
         return a, spots
 

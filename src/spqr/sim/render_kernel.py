@@ -16,6 +16,7 @@ import numpy as np
 from numba import njit
 
 from spqr.sim.lighting import (
+    L_B,
     L_BLUR_U,
     L_BLUR_V,
     L_DARK,
@@ -24,6 +25,7 @@ from spqr.sim.lighting import (
     L_GX,
     L_GY,
     L_INTENSITY,
+    L_INV_SOFT,
     L_NOISE_UV,
     L_NOISE_Y,
     L_NX,
@@ -31,7 +33,6 @@ from spqr.sim.lighting import (
     L_R,
     L_SAT,
     L_SEED,
-    L_SOFT,
 )
 from spqr.sim.render_scene import (
     B_COS,
@@ -422,33 +423,33 @@ def trace_ball(cam, au, bv, lens, ball, ground, depth, material, objects, shade,
 
 
 @njit(cache=True, inline='always')
-def illuminance(x: float, y: float, light: np.ndarray, spots: np.ndarray) -> float:
-    """Illuminance relative to E_REF at a point (mm): `spqr.sim.lighting.illuminance`."""
-    ramp = max(0.05, 1.0 + light[L_GX] * x + light[L_GY] * y)
-    s = min(1.0, max(0.0, 0.5 + (light[L_NX] * x + light[L_NY] * y) / light[L_SOFT]))
-    e = light[L_INTENSITY] * ramp * (1.0 - (1.0 - light[L_DARK]) * s * s * (3.0 - 2.0 * s))
+def illuminance(x, y, intensity, gx, gy, dark, nx, ny, inv_soft, spots) -> float:
+    """Illuminance relative to E_REF at a point (mm), `spqr.sim.lighting.illuminance` with
+    the light array's entries passed as scalars (hoisted out of the pixel loop)."""
+    ramp = max(0.05, 1.0 + gx * x + gy * y)
+    s = min(1.0, max(0.0, 0.5 + (nx * x + ny * y) * inv_soft))
+    e = intensity * ramp * (1.0 - (1.0 - dark) * s * s * (3.0 - 2.0 * s))
     for k in range(spots.shape[0]):
         ddx, ddy = x - spots[k, 0], y - spots[k, 1]
-        q = max(0.0, 1.0 - (ddx * ddx + ddy * ddy) / (spots[k, 2] * spots[k, 2]))
+        q = max(0.0, 1.0 - (ddx * ddx + ddy * ddy) * spots[k, 2])
         e += spots[k, 3] * q * q
     return e
-
-
-@njit(cache=True, inline='always')
-def exposure_gain(j, i, material, shade, hitx, hity, light, spots) -> float:
-    """Gain * shading * relative illuminance of pixel (j, i): its signal per unit reflectance."""
-    return light[L_GAIN] * shade[j, i] * illuminance(hitx[j, i], hity[j, i], light, spots)
 
 
 @njit(cache=True)
 def expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear) -> None:
     """Linear camera signal: gain * reflectance * shading * illuminance * colour * vignette."""
+    gain, intensity, gx, gy = light[L_GAIN], light[L_INTENSITY], light[L_GX], light[L_GY]
+    dark, nx, ny, inv_soft = light[L_DARK], light[L_NX], light[L_NY], light[L_INV_SOFT]
+    cr, cg, cb = light[L_R], light[L_R + 1], light[L_B]
     for j in range(material.shape[0]):
         for i in range(material.shape[1]):
             m = material[j, i]
-            k = exposure_gain(j, i, material, shade, hitx, hity, light, spots)
-            for ch in range(3):
-                linear[j, i, ch] = reflectance[m, ch] * k * light[L_R + ch] * vignette[j, i, ch]
+            k = gain * shade[j, i] * illuminance(hitx[j, i], hity[j, i], intensity, gx, gy,
+                                                 dark, nx, ny, inv_soft, spots)
+            linear[j, i, 0] = reflectance[m, 0] * k * cr * vignette[j, i, 0]
+            linear[j, i, 1] = reflectance[m, 1] * k * cg * vignette[j, i, 1]
+            linear[j, i, 2] = reflectance[m, 2] * k * cb * vignette[j, i, 2]
 
 
 @njit(cache=True)
@@ -485,19 +486,19 @@ def noise_key(light: np.ndarray) -> np.uint64:
 
 
 @njit(cache=True, inline='always')
-def encode_pixel(r, g, b, j, i, width, key, light, table, yuv) -> None:
+def encode_pixel(r, g, b, j, i, width, key, sat, noise_y, noise_uv, table, yuv) -> None:
     """Linear RGB of pixel (j, i) -> gamma (table over [0, 1]), BT.601 YUV as OpenCV, saturation, noise."""
     top = table.shape[0] - 1
     r = table[int(min(1.0, max(0.0, r)) * top + 0.5)]
     g = table[int(min(1.0, max(0.0, g)) * top + 0.5)]
     b = table[int(min(1.0, max(0.0, b)) * top + 0.5)]
     y = 0.299 * r + 0.587 * g + 0.114 * b
-    u = 0.492 * light[L_SAT] * (b - y)
-    v = 0.877 * light[L_SAT] * (r - y)
+    u = 0.492 * sat * (b - y)
+    v = 0.877 * sat * (r - y)
     h = np.int64(mix64(key + np.uint64(j * width + i)))  # the same 64 bits, signed
-    y += light[L_NOISE_Y] / SUM4_STD * (_byte_sum(h, 0, 4) - 510.0)
-    u += light[L_NOISE_UV] / SUM2_STD * (_byte_sum(h, 4, 2) - 255.0)
-    v += light[L_NOISE_UV] / SUM2_STD * (_byte_sum(h, 6, 2) - 255.0)
+    y += noise_y * (_byte_sum(h, 0, 4) - 510.0)
+    u += noise_uv * (_byte_sum(h, 4, 2) - 255.0)
+    v += noise_uv * (_byte_sum(h, 6, 2) - 255.0)
     yuv[j, i, 0] = int(min(255.0, max(0.0, y)) + 0.5)
     yuv[j, i, 1] = int(min(255.0, max(0.0, u + 128.0)) + 0.5)
     yuv[j, i, 2] = int(min(255.0, max(0.0, v + 128.0)) + 0.5)
@@ -507,9 +508,29 @@ def encode_pixel(r, g, b, j, i, width, key, light, table, yuv) -> None:
 def encode(linear, material, light, table, material_label, yuv, labels) -> None:
     """The YUV image of a linear signal, and each pixel's colour-class label."""
     key = noise_key(light)
+    sat, noise_y, noise_uv = light[L_SAT], light[L_NOISE_Y] / SUM4_STD, light[L_NOISE_UV] / SUM2_STD
     w = material.shape[1]
     for j in range(material.shape[0]):
         for i in range(w):
-            encode_pixel(linear[j, i, 0], linear[j, i, 1], linear[j, i, 2], j, i, w, key, light,
-                         table, yuv)
+            encode_pixel(linear[j, i, 0], linear[j, i, 1], linear[j, i, 2], j, i, w, key, sat,
+                         noise_y, noise_uv, table, yuv)
             labels[j, i] = material_label[material[j, i]]
+
+
+@njit(cache=True)
+def draw_frame(cam, au, bv, lens, ground, cells, hall, static_boxes, cylinders, robot_boxes,
+               ball, reflectance, light, spots, vignette, table, material_label, depth,
+               material, objects, shade, hitx, hity, linear, blurred, yuv, labels) -> None:
+    """One whole frame: trace every surface, expose, blur if the camera moved, encode."""
+    trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, objects, shade,
+                 hitx, hity)
+    trace_boxes(cam, au, bv, lens, static_boxes, depth, material, objects, shade, hitx, hity)
+    trace_boxes(cam, au, bv, lens, robot_boxes, depth, material, objects, shade, hitx, hity)
+    trace_cylinders(cam, au, bv, lens, cylinders, depth, material, objects, shade, hitx, hity)
+    trace_ball(cam, au, bv, lens, ball, ground, depth, material, objects, shade, hitx, hity)
+    expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear)
+    if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:
+        motion_blur(linear, light, blurred)
+        encode(blurred, material, light, table, material_label, yuv, labels)
+    else:
+        encode(linear, material, light, table, material_label, yuv, labels)

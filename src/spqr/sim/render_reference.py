@@ -20,6 +20,7 @@ from spqr.sim.lighting import (
     L_GX,
     L_GY,
     L_INTENSITY,
+    L_INV_SOFT,
     L_NOISE_UV,
     L_NOISE_Y,
     L_NX,
@@ -27,7 +28,6 @@ from spqr.sim.lighting import (
     L_R,
     L_SAT,
     L_SEED,
-    L_SOFT,
 )
 from spqr.sim.render_scene import (
     B_COS,
@@ -248,10 +248,11 @@ def ball(f: Frame, position: np.ndarray, g: np.ndarray) -> None:
 
 def illuminance(x, y, light, spots) -> np.ndarray:
     ramp = np.maximum(0.05, 1.0 + light[L_GX] * x + light[L_GY] * y)
-    s = np.clip(0.5 + (light[L_NX] * x + light[L_NY] * y) / light[L_SOFT], 0.0, 1.0)
+    s = np.clip(0.5 + (light[L_NX] * x + light[L_NY] * y) * light[L_INV_SOFT], 0.0, 1.0)
     e = light[L_INTENSITY] * ramp * (1.0 - (1.0 - light[L_DARK]) * s * s * (3.0 - 2.0 * s))
-    for sx, sy, radius, lux in spots:
-        q = np.maximum(0.0, 1.0 - ((x - sx) ** 2 + (y - sy) ** 2) / (radius * radius))
+    for sx, sy, inv_r2, lux in spots:
+        dx, dy = x - sx, y - sy
+        q = np.maximum(0.0, 1.0 - (dx * dx + dy * dy) * inv_r2)
         e = e + lux * q * q
     return e
 
@@ -287,9 +288,10 @@ def encode(linear: np.ndarray, light: np.ndarray, table: np.ndarray) -> np.ndarr
         key = mix64(np.array([U64(int(light[L_SEED])) * K._GOLDEN + U64(int(light[L_FRAME]))]))
         bits = mix64(key + np.arange(h * w, dtype=U64)).reshape(h, w)
     byte = [((bits >> U64(8 * k)) & U64(255)).astype(np.float64) for k in range(8)]
-    y = y + light[L_NOISE_Y] / K.SUM4_STD * (byte[0] + byte[1] + byte[2] + byte[3] - 510.0)
-    u = u + light[L_NOISE_UV] / K.SUM2_STD * (byte[4] + byte[5] - 255.0)
-    v = v + light[L_NOISE_UV] / K.SUM2_STD * (byte[6] + byte[7] - 255.0)
+    noise_y, noise_uv = light[L_NOISE_Y] / K.SUM4_STD, light[L_NOISE_UV] / K.SUM2_STD
+    y = y + noise_y * (byte[0] + byte[1] + byte[2] + byte[3] - 510.0)
+    u = u + noise_uv * (byte[4] + byte[5] - 255.0)
+    v = v + noise_uv * (byte[6] + byte[7] - 255.0)
     planes = [y, u + 128.0, v + 128.0]
     return np.stack([(np.clip(p, 0.0, 255.0) + 0.5).astype(np.uint8) for p in planes], axis=-1)
 

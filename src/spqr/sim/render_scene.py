@@ -72,7 +72,9 @@ ROBOT_PARTS = (
 """ERS-7 blocks (FIELD.md: body 240 long, 134.4 wide, legs at x +-65 and y +-62.5; head
 top near 250 mm standing)."""
 MARK_HALF = 70.0  # mm: the team jersey covers the body's middle 140 mm
-TEAM_MATERIAL = (M_RED, M_BLUE)
+_PART_EXTENTS = np.array([p[:6] for p in ROBOT_PARTS])
+_PART_MATERIALS = np.array([p[6] for p in ROBOT_PARTS], dtype=float)
+_PART_MARKS = np.array([MARK_HALF if p[7] else 0.0 for p in ROBOT_PARTS])
 WALL = 15.0  # mm: thickness of the goal walls
 
 
@@ -166,15 +168,13 @@ def robot_boxes(bodies: np.ndarray, teams: np.ndarray, observer: int,
     """
     n = len(bodies)
     idx = np.arange(n) if indices is None else np.asarray(indices)
-    keep = np.flatnonzero(idx != observer) if observer >= 0 else np.arange(n)
-    out = np.zeros((len(keep) * len(ROBOT_PARTS), BOX_COLUMNS))
-    for p, (x0, x1, y0, y1, z0, z1, mat, marked) in enumerate(ROBOT_PARTS):
-        rows = out[p::len(ROBOT_PARTS)]
-        rows[:, B_X], rows[:, B_Y] = bodies[keep, 0], bodies[keep, 1]
-        rows[:, B_COS], rows[:, B_SIN] = np.cos(bodies[keep, 2]), np.sin(bodies[keep, 2])
-        rows[:, B_X0:B_Z1 + 1] = (x0, x1, y0, y1, z0, z1)
-        rows[:, B_MAT], rows[:, B_OBJ] = mat, OBJ_ROBOT + idx[keep]
-        if marked:
-            rows[:, B_MARK] = MARK_HALF
-            rows[:, B_MARK_MAT] = np.where(np.asarray(teams)[keep] > 0.5, M_BLUE, M_RED)
-    return out
+    keep = idx != observer
+    body, team, ids = np.asarray(bodies, float)[keep], np.asarray(teams)[keep], idx[keep]
+    out = np.empty((len(body), len(ROBOT_PARTS), BOX_COLUMNS))
+    out[:, :, B_X], out[:, :, B_Y] = body[:, :1], body[:, 1:2]
+    out[:, :, B_COS], out[:, :, B_SIN] = np.cos(body[:, 2:3]), np.sin(body[:, 2:3])
+    out[:, :, B_X0:B_Z1 + 1] = _PART_EXTENTS
+    out[:, :, B_MAT], out[:, :, B_OBJ] = _PART_MATERIALS, (OBJ_ROBOT + ids)[:, None]
+    out[:, :, B_MARK] = _PART_MARKS
+    out[:, :, B_MARK_MAT] = np.where(team > 0.5, M_BLUE, M_RED)[:, None]
+    return out.reshape(-1, BOX_COLUMNS)
