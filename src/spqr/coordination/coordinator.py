@@ -30,6 +30,9 @@ from spqr.representations.coordination import Role, RoleAssignment
 
 
 class Coordinator:
+    """The coordination of robot `player` of team `team`: `step` once per cognition frame with
+    the packets received since the previous one; returns the assignment and the packet to send."""
+
     def __init__(self, team: int, player: int, params: CoordinationParams | None = None,
                  plan: PlanTokens | None = None) -> None:
         self.params = params or CoordinationParams()
