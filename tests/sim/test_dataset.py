@@ -67,3 +67,11 @@ def test_a_missing_scenario_is_a_one_line_error(tmp_path):
     result = CliRunner().invoke(app, ["render", "--out", str(tmp_path), "--scenario", "disco"])
     assert result.exit_code == 2
     assert "no scenario 'disco'" in result.output
+
+
+def test_scenarios_sheet_shows_each_scenario_at_each_time(tmp_path):
+    config = tmp_path / "lighting.toml"
+    config.write_text('[scenario.a]\nkind = "constant"\n[scenario.b]\nkind = "flicker"\n')
+    out = tmp_path / "sheet.png"
+    run("scenarios", "--out", str(out), "--config", str(config), "--times", "0,0.25")
+    assert cv2.imread(str(out)).shape == (2 * 160, 3 * 208, 3)  # 4 tiles, 3 a row

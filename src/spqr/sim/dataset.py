@@ -154,3 +154,31 @@ def side_by_side(path: str | Path, out: str | Path | None = None, scale: int = 2
     target = Path(out) if out else Path(path).with_name(Path(path).stem + "_labels.png")
     cv2.imwrite(str(target), cv2.cvtColor(pair, cv2.COLOR_RGB2BGR))
     return target
+
+
+SHOWCASE = View(
+    bodies=np.array([[-300.0, -900.0, 2.78], [-1500.0, -200.0, -0.4], [-2250.0, 150.0, 0.3],
+                     [-1100.0, 500.0, 2.0]]),
+    teams=np.array([0, 1, 1, 0]),
+    heads=np.array([[-0.1, 0.0, 0.2], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]),
+    ball=(-1000.0, -600.0), observer=0, time=0.0)
+"""A view of the yellow goal and a beacon with robots of both teams and the ball."""
+
+
+def scenario_sheet(lighting_of: Callable[[str], object], rows: list[tuple[str, list[float]]],
+                   out: str | Path, view: View = SHOWCASE, columns: int = 3) -> Path:
+    """PNG grid of one view under each (scenario, times) row: how each scenario changes it."""
+    tiles = []
+    for name, times in rows:
+        renderer = CameraRenderer(lighting_of(name))
+        for t in times:
+            image, _ = renderer.render(view.bodies, view.teams, view.heads, view.ball,
+                                       view.observer, t)
+            tile = cv2.cvtColor(image.yuv, cv2.COLOR_YUV2BGR)
+            cv2.putText(tile, f"{name} t={t:g}s", (3, 12), cv2.FONT_HERSHEY_PLAIN, 0.8,
+                        (255, 255, 255), 1)
+            tiles.append(tile)
+    tiles += [np.zeros_like(tiles[-1])] * (-len(tiles) % columns)
+    grid = np.vstack([np.hstack(tiles[i:i + columns]) for i in range(0, len(tiles), columns)])
+    cv2.imwrite(str(out), grid)
+    return Path(out)

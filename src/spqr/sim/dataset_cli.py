@@ -17,7 +17,13 @@ from rich.table import Table
 
 from spqr.core.errors import SpqrError
 from spqr.sim.camera import CameraRenderer
-from spqr.sim.dataset import random_views, render_dataset, replay_views, side_by_side
+from spqr.sim.dataset import (
+    random_views,
+    render_dataset,
+    replay_views,
+    scenario_sheet,
+    side_by_side,
+)
 from spqr.sim.lighting import LIGHTING_CONFIG, load_lighting
 
 app = typer.Typer(help="Camera datasets: rendered ERS-7 images with pixel ground truth.",
@@ -91,3 +97,19 @@ def show(
 ) -> None:
     """Write a side-by-side PNG of a frame: the image | its colour-class labels."""
     console.print(str(side_by_side(file, out, scale)))
+
+
+@app.command()
+@_errors
+def scenarios(
+    out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("scenarios.png"),
+    config: Annotated[Path, typer.Option(help="Lighting config (TOML).")] = LIGHTING_CONFIG,
+    times: Annotated[str, typer.Option(help="Comma-separated times (s) per scenario.")
+                     ] = "0,6,30",
+) -> None:
+    """One view under every scenario of the config, at the given times: a contact sheet."""
+    from spqr.sim.lighting import scenario_names
+
+    at = [float(t) for t in times.split(",")]
+    rows = [(name, at) for name in scenario_names(config)]
+    console.print(str(scenario_sheet(lambda name: load_lighting(name, config), rows, out)))
