@@ -3,8 +3,8 @@
 from pathlib import Path
 
 import pytest
+from team_helpers import FPS, seen
 
-from conftest import FPS, seen
 from spqr.coordination import (
     Channel,
     ChannelParams,

@@ -3,8 +3,8 @@ and consistency under loss, delay and reordering."""
 
 import numpy as np
 import pytest
+from team_helpers import SPOTS, TeamRun, ball_path
 
-from conftest import SPOTS, TeamRun, ball_path
 from spqr.coordination import Channel, ChannelParams, CoordinationParams, Rejection, Role, TeamNetwork
 
 LOSSY = ChannelParams(loss=0.3, delay=0.1, jitter=0.1, reorder=0.1, duplicate=0.05)

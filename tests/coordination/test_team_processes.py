@@ -8,8 +8,7 @@ import sys
 import time
 
 import pytest
-
-from conftest import SPOTS
+from team_helpers import SPOTS
 
 PLAYERS = (1, 2, 3, 4)
 

@@ -7,8 +7,8 @@ for a bounded number of frames instead of asserting a timing.
 import socket
 
 import pytest
+from team_helpers import TeamRun
 
-from conftest import TeamRun
 from spqr.coordination import (
     CoordinationError,
     Rejection,

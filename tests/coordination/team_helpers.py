@@ -5,8 +5,6 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-import pytest
-
 from spqr.coordination import CoordinationParams, Coordinator, Role, RoleAssignment, Situation
 from spqr.coordination.roles import ROLES
 
@@ -101,8 +99,3 @@ def consistent(assignments: dict[int, RoleAssignment], active: list[int], keeper
                ) -> bool:
     roles = [assignments[p].role for p in active]
     return len(set(roles)) == len(roles) and set(roles) == expected_roles(active, keeper_fixed)
-
-
-@pytest.fixture
-def team_run() -> type[TeamRun]:
-    return TeamRun
