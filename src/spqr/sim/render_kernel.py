@@ -54,6 +54,7 @@ from spqr.sim.render_scene import (
     C_X,
     C_Y,
     C_Z1,
+    CIRCLE_BIT,
     G_BALL_R,
     G_CARPET_X,
     G_CARPET_Y,
@@ -79,6 +80,7 @@ from spqr.sim.render_scene import (
 LIGHT_DIR = np.array([0.25, 0.15, 0.956])  # overhead lamps, slightly towards +x +y (unit)
 AMBIENT = 0.55  # share of light reaching a surface whatever its orientation (hall diffuse)
 SPECULAR = 0.25  # highlight strength on the ball
+ALL_LINES = np.int64(-1)  # a line mask with every bit set
 NEAR = 1.0  # mm: hits nearer than this along the axis are ignored
 FAR = 1e9  # depth of the background
 # splitmix64 constants (Steele et al. 2014): one 64-bit hash per pixel feeds its noise
@@ -116,30 +118,29 @@ def hall_hit(ox, oy, oz, dx, dy, dz, ground, hall) -> tuple[float, float, float]
 
 
 @njit(cache=True)
-def ground_material(x: float, y: float, ext_x: float, ext_y: float, ground: np.ndarray
-                    ) -> tuple[int, int]:
-    """(material, object) of the ground at (x, y): line, carpet, floor, or -1 beyond.
+def carpet_material(x: float, y: float, ext_x: float, ext_y: float, ground: np.ndarray,
+                    mask: np.int64) -> tuple[int, int]:
+    """(material, object) of the carpet at (x, y), testing the lines of `mask` (bit k line k,
+    bit CIRCLE_BIT the centre circle).
 
     ext_x, ext_y: the pixel's footprint on the ground (mm); a line narrower than it is drawn
     one footprint wide, so that far lines stay continuous as the camera's area sampling
     keeps them (a point sample would break them into dashes).
     """
-    if abs(x) <= ground[G_CARPET_X] and abs(y) <= ground[G_CARPET_Y]:
-        half = ground[G_LINE_HALF]
-        wx, wy = max(0.0, 0.5 * ext_x - half), max(0.0, 0.5 * ext_y - half)
-        for k in range(int(ground[G_LINES])):
+    half = ground[G_LINE_HALF]
+    wx, wy = max(0.0, 0.5 * ext_x - half), max(0.0, 0.5 * ext_y - half)
+    for k in range(int(ground[G_LINES])):
+        if (mask >> k) & 1:
             b = G_LINES + 1 + 4 * k
             if ground[b] - wx <= x <= ground[b + 1] + wx and ground[b + 2] - wy <= y <= ground[b + 3] + wy:
                 return M_LINE, OBJ_LINE
+    if (mask >> CIRCLE_BIT) & 1:
         r2 = x * x + y * y
         wr = half + max(wx, wy)
         lo, hi = ground[G_CIRCLE_R] - wr, ground[G_CIRCLE_R] + wr
         if lo * lo <= r2 <= hi * hi:
             return M_LINE, OBJ_LINE
-        return M_CARPET, OBJ_CARPET
-    if abs(x) <= ground[G_FLOOR_X] and abs(y) <= ground[G_FLOOR_Y]:
-        return M_FLOOR, OBJ_FLOOR
-    return -1, -1
+    return M_CARPET, OBJ_CARPET
 
 
 @njit(cache=True, inline='always')
@@ -153,9 +154,9 @@ def footprint(t: float, dx: float, dy: float, dz: float, ex: float, ey: float, e
 @njit(cache=True)
 def trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, objects, shade, hitx, hity
                  ) -> None:
-    """Every pixel: the ground (z = 0) where its ray meets it, else the hall's walls. Carpet pixels
-    in grid cells no line reaches (`cells`), with a footprint narrower than the grid margin,
-    skip the line tests."""
+    """Every pixel: the ground (z = 0) where its ray meets it, else the hall's walls. Carpet
+    pixels test only the lines their grid cell lists (`cells`), all of them when their
+    footprint is wider than the grid's margin."""
     ox, oy, oz = cam[0, 3], cam[1, 3], cam[2, 3]
     flat = AMBIENT + (1.0 - AMBIENT) * LIGHT_DIR[2]
     su, sv = -1.0 / lens[0], -1.0 / lens[1]  # ray change per pixel step in u and in v
@@ -176,12 +177,14 @@ def trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, object
                 ux, uy = footprint(t, dx, dy, dz, su * cam[0, 1], su * cam[1, 1], su * cam[2, 1])
                 vx, vy = footprint(t, dx, dy, dz, sv * cam[0, 2], sv * cam[1, 2], sv * cam[2, 2])
                 ex, ey = ux + vx, uy + vy
-                if (abs(x) <= hx and abs(y) <= hy and max(ex, ey) <= wide
-                        and cells[min(last_i, int((x + hx) * inv)),
-                                  min(last_j, int((y + hy) * inv))] == 0):
+                if abs(x) <= hx and abs(y) <= hy:
+                    mask = ALL_LINES if max(ex, ey) > wide else cells[
+                        min(last_i, int((x + hx) * inv)), min(last_j, int((y + hy) * inv))]
                     mat, obj = M_CARPET, OBJ_CARPET
-                else:
-                    mat, obj = ground_material(x, y, ex, ey, ground)
+                    if mask != 0:
+                        mat, obj = carpet_material(x, y, ex, ey, ground, mask)
+                elif abs(x) <= ground[G_FLOOR_X] and abs(y) <= ground[G_FLOOR_Y]:
+                    mat, obj = M_FLOOR, OBJ_FLOOR
             if mat >= 0:
                 depth[j, i], shade[j, i], hitx[j, i], hity[j, i] = t, flat, x, y
             else:
@@ -437,12 +440,14 @@ def illuminance(x, y, intensity, gx, gy, dark, nx, ny, inv_soft, spots) -> float
 
 
 @njit(cache=True)
-def expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear) -> None:
-    """Linear camera signal: gain * reflectance * shading * illuminance * colour * vignette."""
+def expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear, j0, j1
+           ) -> None:
+    """Linear camera signal of rows [j0, j1): gain * reflectance * shading * illuminance *
+    colour * vignette."""
     gain, intensity, gx, gy = light[L_GAIN], light[L_INTENSITY], light[L_GX], light[L_GY]
     dark, nx, ny, inv_soft = light[L_DARK], light[L_NX], light[L_NY], light[L_INV_SOFT]
     cr, cg, cb = light[L_R], light[L_R + 1], light[L_B]
-    for j in range(material.shape[0]):
+    for j in range(j0, j1):
         for i in range(material.shape[1]):
             m = material[j, i]
             k = gain * shade[j, i] * illuminance(hitx[j, i], hity[j, i], intensity, gx, gy,
@@ -505,12 +510,12 @@ def encode_pixel(r, g, b, j, i, width, key, sat, noise_y, noise_uv, table, yuv) 
 
 
 @njit(cache=True)
-def encode(linear, material, light, table, material_label, yuv, labels) -> None:
-    """The YUV image of a linear signal, and each pixel's colour-class label."""
+def encode(linear, material, light, table, material_label, yuv, labels, j0, j1) -> None:
+    """The YUV image of a linear signal, and each pixel's colour-class label, rows [j0, j1)."""
     key = noise_key(light)
     sat, noise_y, noise_uv = light[L_SAT], light[L_NOISE_Y] / SUM4_STD, light[L_NOISE_UV] / SUM2_STD
     w = material.shape[1]
-    for j in range(material.shape[0]):
+    for j in range(j0, j1):
         for i in range(w):
             encode_pixel(linear[j, i, 0], linear[j, i, 1], linear[j, i, 2], j, i, w, key, sat,
                          noise_y, noise_uv, table, yuv)
@@ -528,9 +533,12 @@ def draw_frame(cam, au, bv, lens, ground, cells, hall, static_boxes, cylinders, 
     trace_boxes(cam, au, bv, lens, robot_boxes, depth, material, objects, shade, hitx, hity)
     trace_cylinders(cam, au, bv, lens, cylinders, depth, material, objects, shade, hitx, hity)
     trace_ball(cam, au, bv, lens, ball, ground, depth, material, objects, shade, hitx, hity)
-    expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear)
+    h = depth.shape[0]
     if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:
+        expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear, 0, h)
         motion_blur(linear, light, blurred)
-        encode(blurred, material, light, table, material_label, yuv, labels)
-    else:
-        encode(linear, material, light, table, material_label, yuv, labels)
+        encode(blurred, material, light, table, material_label, yuv, labels, 0, h)
+        return
+    for j in range(h):  # row by row: each row's signal is encoded while still in cache
+        expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear, j, j + 1)
+        encode(linear, material, light, table, material_label, yuv, labels, j, j + 1)

@@ -59,6 +59,7 @@ CYL_COLUMNS = 10
  G_MARGIN, G_LINES) = range(10)
 LINE_CELL = 50.0  # mm: cell of the grid that marks where lines may be
 LINE_MARGIN = 60.0  # mm: a cell is marked when a line, widened this much, reaches into it
+CIRCLE_BIT = 40  # bit of the centre circle in a cell's line mask
 
 ROBOT_PARTS = (
     # x0, x1, y0, y1, z0, z1 (robot frame, mm), material, marked part
@@ -83,7 +84,7 @@ class StaticScene:
     """The field's fixed parts: ground (carpet, lines, floor), goals and beacons."""
 
     ground: np.ndarray  # G_* entries, then 4 per line rectangle (x0, x1, y0, y1)
-    line_cells: np.ndarray  # uint8 grid over the carpet (LINE_CELL mm): 1 where a line may be
+    line_cells: np.ndarray  # int64 grid over the carpet (LINE_CELL mm): masks of nearby lines
     hall: np.ndarray  # brightness of the hall walls around the floor, by perimeter position
     boxes: np.ndarray  # goal walls, BOX_COLUMNS each
     cylinders: np.ndarray  # goal posts and beacons, CYL_COLUMNS each
@@ -138,8 +139,10 @@ def hall_pattern(size: int = 4096, seed: int = 2005) -> np.ndarray:
 
 
 def line_cells(field: Field, rects: np.ndarray) -> np.ndarray:
-    """The grid of carpet cells a line (widened by LINE_MARGIN) reaches into: the ground
-    kernel tests the lines one by one only there."""
+    """Per carpet cell, a bit mask of the lines that (widened by LINE_MARGIN) reach into it:
+    bit k for line k, bit CIRCLE_BIT for the centre circle; the ground kernel tests only
+    those lines there."""
+    assert len(rects) < CIRCLE_BIT
     nx = int(math.ceil(field.carpet_length / LINE_CELL))
     ny = int(math.ceil(field.carpet_width / LINE_CELL))
     x0 = -field.carpet_length / 2 + LINE_CELL * np.arange(nx)
@@ -147,17 +150,17 @@ def line_cells(field: Field, rects: np.ndarray) -> np.ndarray:
     lo_x, lo_y = np.meshgrid(x0, y0, indexing="ij")
     hi_x, hi_y = lo_x + LINE_CELL, lo_y + LINE_CELL
     m = LINE_MARGIN
-    cells = np.zeros((nx, ny), dtype=bool)
-    for a, b, c, d in rects:
-        cells |= (hi_x >= a - m) & (lo_x <= b + m) & (hi_y >= c - m) & (lo_y <= d + m)
+    cells = np.zeros((nx, ny), dtype=np.int64)
+    for k, (a, b, c, d) in enumerate(rects):
+        reach = (hi_x >= a - m) & (lo_x <= b + m) & (hi_y >= c - m) & (lo_y <= d + m)
+        cells |= reach.astype(np.int64) << k
     # the centre circle: the cell's nearest and farthest points from the centre
-    near_x = np.clip(0.0, lo_x, hi_x)
-    near_y = np.clip(0.0, lo_y, hi_y)
-    near = np.hypot(near_x, near_y)
+    near = np.hypot(np.clip(0.0, lo_x, hi_x), np.clip(0.0, lo_y, hi_y))
     far = np.hypot(np.maximum(abs(lo_x), abs(hi_x)), np.maximum(abs(lo_y), abs(hi_y)))
-    band = field.center_circle_radius, field.line_width / 2 + m
-    cells |= (near <= band[0] + band[1]) & (far >= band[0] - band[1])
-    return cells.astype(np.uint8)
+    radius, half = field.center_circle_radius, field.line_width / 2 + m
+    circle = (near <= radius + half) & (far >= radius - half)
+    cells |= circle.astype(np.int64) << CIRCLE_BIT
+    return cells
 
 
 def robot_boxes(bodies: np.ndarray, teams: np.ndarray, observer: int,
