@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from spqr.sim import render_kernel as K
+from spqr.sim import render_develop as D
 from spqr.sim.lighting import (
     L_B,
     L_BLUR_U,
@@ -30,6 +30,7 @@ from spqr.sim.lighting import (
     L_SEED,
 )
 from spqr.sim.render_scene import (
+    AMBIENT,
     B_COS,
     B_MARK,
     B_MARK_MAT,
@@ -49,6 +50,7 @@ from spqr.sim.render_scene import (
     C_X,
     C_Y,
     C_Z1,
+    FAR,
     G_BALL_R,
     G_CARPET_X,
     G_CARPET_Y,
@@ -57,18 +59,21 @@ from spqr.sim.render_scene import (
     G_FLOOR_Y,
     G_LINE_HALF,
     G_LINES,
+    LIGHT_DIR,
     M_BACKGROUND,
     M_BALL,
     M_CARPET,
     M_FLOOR,
     M_LINE,
     MATERIAL_LABEL,
+    NEAR,
     OBJ_BACKGROUND,
     OBJ_BALL,
     OBJ_CARPET,
     OBJ_FLOOR,
     OBJ_LINE,
     REFLECTANCE,
+    SPECULAR,
     StaticScene,
 )
 
@@ -82,7 +87,7 @@ class Frame:
         self.o = cam[:, 3]
         self.d = cam[:, 0] + au[None, :, None] * cam[:, 1] + bv[:, None, None] * cam[:, 2]
         h, w = len(bv), len(au)
-        self.depth = np.full((h, w), K.FAR)
+        self.depth = np.full((h, w), FAR)
         self.material = np.full((h, w), M_BACKGROUND, dtype=np.int64)
         self.objects = np.full((h, w), OBJ_BACKGROUND, dtype=np.int16)
         self.shade = np.zeros((h, w))
@@ -106,7 +111,7 @@ class Frame:
 
 
 def lambert(n: np.ndarray) -> np.ndarray:
-    return K.AMBIENT + (1.0 - K.AMBIENT) * np.maximum(0.0, n @ K.LIGHT_DIR)
+    return AMBIENT + (1.0 - AMBIENT) * np.maximum(0.0, n @ LIGHT_DIR)
 
 
 def hall(f: Frame, g: np.ndarray, pattern: np.ndarray) -> None:
@@ -115,9 +120,9 @@ def hall(f: Frame, g: np.ndarray, pattern: np.ndarray) -> None:
     wx, wy = g[G_FLOOR_X], g[G_FLOOR_Y]
     with np.errstate(divide="ignore", invalid="ignore"):
         tx = np.where(np.abs(d[..., 0]) > 1e-12,
-                      (np.where(d[..., 0] > 0.0, wx, -wx) - o[0]) / d[..., 0], K.FAR)
+                      (np.where(d[..., 0] > 0.0, wx, -wx) - o[0]) / d[..., 0], FAR)
         ty = np.where(np.abs(d[..., 1]) > 1e-12,
-                      (np.where(d[..., 1] > 0.0, wy, -wy) - o[1]) / d[..., 1], K.FAR)
+                      (np.where(d[..., 1] > 0.0, wy, -wy) - o[1]) / d[..., 1], FAR)
     t = np.minimum(tx, ty)
     x, y = o[0] + t * d[..., 0], o[1] + t * d[..., 1]
     end = np.where(d[..., 0] > 0.0, wy + y, 4.0 * wy + 2.0 * wx - (wy + y))
@@ -156,8 +161,8 @@ def ground(f: Frame, cam: np.ndarray, lens: np.ndarray, g: np.ndarray) -> None:
     floor = down & ~carpet & (np.abs(x) <= g[G_FLOOR_X]) & (np.abs(y) <= g[G_FLOOR_Y])
     material = np.where(carpet, np.where(line, M_LINE, M_CARPET), M_FLOOR)
     obj = np.where(carpet, np.where(line, OBJ_LINE, OBJ_CARPET), OBJ_FLOOR)
-    flat = K.AMBIENT + (1.0 - K.AMBIENT) * K.LIGHT_DIR[2]
-    f.take(np.where(carpet | floor, t, K.FAR), material, obj, np.full(t.shape, flat))
+    flat = AMBIENT + (1.0 - AMBIENT) * LIGHT_DIR[2]
+    f.take(np.where(carpet | floor, t, FAR), material, obj, np.full(t.shape, flat))
 
 
 def boxes(f: Frame, rows: np.ndarray) -> None:
@@ -169,7 +174,7 @@ def boxes(f: Frame, rows: np.ndarray) -> None:
         d = f.d
         ld = np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1], d[..., 2]],
                       axis=-1)
-        t0, t1 = np.full(d.shape[:2], K.NEAR), np.full(d.shape[:2], K.FAR)
+        t0, t1 = np.full(d.shape[:2], NEAR), np.full(d.shape[:2], FAR)
         face = np.zeros(d.shape[:2], dtype=np.int64)
         for axis in range(3):
             lo_b, hi_b = box[B_X0 + 2 * axis], box[B_X0 + 2 * axis + 1]
@@ -186,7 +191,7 @@ def boxes(f: Frame, rows: np.ndarray) -> None:
             t0 = np.where(outside, 1.0, np.where(enter, ta, t0))
             t1 = np.where(outside, 0.0, np.where(flat, t1, np.minimum(t1, tb)))
         hit = (t0 <= t1) & (face != 0)
-        t = np.where(hit, t0, K.FAR)
+        t = np.where(hit, t0, FAR)
         p = f.point(np.where(hit, t, 0.0))
         sign = np.where(face > 0, 1.0, -1.0)
         axis = np.abs(face)
@@ -210,14 +215,14 @@ def cylinders(f: Frame, rows: np.ndarray) -> None:
         b = mx * d[..., 0] + my * d[..., 1]
         disc = b * b - a * (mx * mx + my * my - r * r)
         ok = (a > 1e-12) & (disc >= 0.0)
-        ts = np.where(ok, (-b - np.sqrt(np.where(ok, disc, 0.0))) / np.where(ok, a, 1.0), K.FAR)
+        ts = np.where(ok, (-b - np.sqrt(np.where(ok, disc, 0.0))) / np.where(ok, a, 1.0), FAR)
         zs = o[2] + ts * d[..., 2]
-        side = ok & (ts >= K.NEAR) & (zs >= 0.0) & (zs <= top)
+        side = ok & (ts >= NEAR) & (zs >= 0.0) & (zs <= top)
         cap_t = (top - o[2]) / np.where(d[..., 2] < 0.0, d[..., 2], -1.0)
         px, py = mx + cap_t * d[..., 0], my + cap_t * d[..., 1]
-        cap = ~side & (o[2] > top) & (d[..., 2] < 0.0) & (cap_t >= K.NEAR) & (
+        cap = ~side & (o[2] > top) & (d[..., 2] < 0.0) & (cap_t >= NEAR) & (
             px * px + py * py <= r * r)
-        t = np.where(side, ts, np.where(cap, cap_t, K.FAR))
+        t = np.where(side, ts, np.where(cap, cap_t, FAR))
         n = np.stack([np.where(side, (mx + ts * d[..., 0]) / r, 0.0),
                       np.where(side, (my + ts * d[..., 1]) / r, 0.0),
                       np.where(cap, 1.0, 0.0)], axis=-1)
@@ -236,14 +241,14 @@ def ball(f: Frame, position: np.ndarray, g: np.ndarray) -> None:
     b = d @ m
     disc = b * b - a * (m @ m - r * r)
     ok = disc >= 0.0
-    t = np.where(ok, (-b - np.sqrt(np.where(ok, disc, 0.0))) / a, K.FAR)
-    t = np.where(t >= K.NEAR, t, K.FAR)
-    n = (f.point(np.where(t < K.FAR, t, 0.0)) - centre) / r
+    t = np.where(ok, (-b - np.sqrt(np.where(ok, disc, 0.0))) / a, FAR)
+    t = np.where(t >= NEAR, t, FAR)
+    n = (f.point(np.where(t < FAR, t, 0.0)) - centre) / r
     view = -d / np.sqrt(a)[..., None]
-    half = K.LIGHT_DIR + view
+    half = LIGHT_DIR + view
     half /= np.linalg.norm(half, axis=-1, keepdims=True)
     spec = np.maximum(0.0, np.sum(n * half, axis=-1)) ** 24
-    f.take(t, np.full(t.shape, M_BALL), OBJ_BALL, lambert(n) + K.SPECULAR * spec)
+    f.take(t, np.full(t.shape, M_BALL), OBJ_BALL, lambert(n) + SPECULAR * spec)
 
 
 def illuminance(x, y, light, spots) -> np.ndarray:
@@ -272,8 +277,8 @@ def motion_blur(linear: np.ndarray, light: np.ndarray) -> np.ndarray:
 
 
 def mix64(z: np.ndarray) -> np.ndarray:
-    z = (z ^ (z >> U64(30))) * K._MIX1
-    z = (z ^ (z >> U64(27))) * K._MIX2
+    z = (z ^ (z >> U64(30))) * D.MIX1
+    z = (z ^ (z >> U64(27))) * D.MIX2
     return z ^ (z >> U64(31))
 
 
@@ -285,10 +290,10 @@ def encode(linear: np.ndarray, light: np.ndarray, table: np.ndarray) -> np.ndarr
     v = 0.877 * light[L_SAT] * (rgb[..., 0] - y)
     h, w = linear.shape[:2]
     with np.errstate(over="ignore"):
-        key = mix64(np.array([U64(int(light[L_SEED])) * K._GOLDEN + U64(int(light[L_FRAME]))]))
+        key = mix64(np.array([U64(int(light[L_SEED])) * D.GOLDEN + U64(int(light[L_FRAME]))]))
         bits = mix64(key + np.arange(h * w, dtype=U64)).reshape(h, w)
     byte = [((bits >> U64(8 * k)) & U64(255)).astype(np.float64) for k in range(8)]
-    noise_y, noise_uv = light[L_NOISE_Y] / K.SUM4_STD, light[L_NOISE_UV] / K.SUM2_STD
+    noise_y, noise_uv = light[L_NOISE_Y] / D.SUM4_STD, light[L_NOISE_UV] / D.SUM2_STD
     y = y + noise_y * (byte[0] + byte[1] + byte[2] + byte[3] - 510.0)
     u = u + noise_uv * (byte[4] + byte[5] - 255.0)
     v = v + noise_uv * (byte[6] + byte[7] - 255.0)

@@ -16,6 +16,12 @@ import numpy as np
 from spqr.field.model import FIELD, Color, Field
 from spqr.representations.camera import COLOR_CODE
 
+LIGHT_DIR = np.array([0.25, 0.15, 0.956])  # overhead lamps, slightly towards +x +y (unit)
+AMBIENT = 0.55  # share of light reaching a surface whatever its orientation (hall diffuse)
+SPECULAR = 0.25  # highlight strength on the ball
+NEAR = 1.0  # mm: hits nearer than this along the axis are ignored
+FAR = 1e9  # depth of the background
+
 # material ids (rows of MATERIALS)
 (M_BACKGROUND, M_FLOOR, M_CARPET, M_LINE, M_BALL, M_YELLOW, M_SKYBLUE, M_PINK, M_BEACON_WHITE,
  M_ROBOT_BODY, M_ROBOT_DARK, M_RED, M_BLUE) = range(13)
