@@ -11,13 +11,13 @@ from __future__ import annotations
 
 import math
 import os
-import time
 
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
 from benchmarks.common import Figure, measure, report  # noqa: E402
+from benchmarks.oracle import cpu_seconds  # noqa: E402
 from spqr.sim.camera import CameraRenderer, noise_frame  # noqa: E402
 from spqr.sim.lighting import load_lighting  # noqa: E402
 from spqr.sim.render_reference import render_reference  # noqa: E402
@@ -60,16 +60,6 @@ def reference_runner(renderer: CameraRenderer, frames: list):
                              renderer.lens, renderer.scene, robot_boxes(bodies, teams, 0), ball,
                              light, spots, renderer.vignette, renderer.table)
     return run
-
-
-def cpu_seconds(run, repeats: int = 5) -> float:
-    """Least process CPU time of `run`: robust when other jobs share the cores."""
-    samples = []
-    for _ in range(repeats):
-        start = time.process_time()
-        run()
-        samples.append(time.process_time() - start)
-    return min(samples)
 
 
 def main() -> None:
