@@ -110,12 +110,16 @@ class CameraRenderer:
                                   blur, robot_index)
 
     def render_team(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
-                    ball: tuple[float, float], time: float,
-                    indices: np.ndarray | None = None) -> list[tuple[CameraImage, PixelTruth]]:
-        """Every robot's image this frame, in row order (the arrays as for `render`; the
-        match loop's `bodies, teams, heads` of the robots on the field, `indices` = on_field)."""
+                    ball: tuple[float, float], time: float, indices: np.ndarray | None = None,
+                    head_rates: np.ndarray | None = None
+                    ) -> list[tuple[CameraImage, PixelTruth]]:
+        """Every robot's image this frame, in row order (the arrays as for `render`: the
+        match loop's `bodies, teams, heads` of the robots on the field, `indices` = on_field;
+        `head_rates` (n, 3) rad/s for motion blur)."""
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
-        return [self.render(bodies, teams, heads, ball, int(i), time, indices=idx) for i in idx]
+        return [self.render(bodies, teams, heads, ball, int(i), time, indices=idx,
+                            head_rates=None if head_rates is None else tuple(head_rates[row]))
+                for row, i in enumerate(idx)]
 
     def render_world(self, world, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
