@@ -53,7 +53,10 @@ def match(
     teams: Annotated[tuple[str, str], typer.Option(
         help="Team configs for red and blue (a name in spqr/robot/teams or a .toml path).")
     ] = ("baseline", "baseline"),
-    perception: Annotated[str, typer.Option(help="Percept source: oracle or camera.")] = "oracle",
+    perception: Annotated[str, typer.Option(
+        help="oracle, or camera: also render every robot's image each frame.")] = "oracle",
+    lighting: Annotated[str, typer.Option(
+        help="Lighting scenario for --perception camera (configs/lighting.toml).")] = "constant",
     out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
@@ -69,7 +72,8 @@ def match(
 
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
                          perception=perception, out=out or default_replay_path(seed),
-                         sim_params=sim_params, gamecontroller_port=gamecontroller)
+                         sim_params=sim_params, gamecontroller_port=gamecontroller,
+                         lighting=lighting)
     game = Match(config)
     total = duration * halves
     if view:

@@ -32,9 +32,12 @@ from spqr.representations.modeling import (
     RobotPose,
 )
 from spqr.representations.motion import MotionRequest
+from spqr.representations.camera import CameraImage
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
 from spqr.sim import state as S
+from spqr.sim.camera import CameraRenderer
+from spqr.sim.lighting import load_lighting
 from spqr.sim.oracle import Oracle
 from spqr.sim.params import SimParams
 from spqr.sim.referee import Referee, Rules
@@ -42,6 +45,7 @@ from spqr.sim.world import TICK, World
 
 PERCEPTION_SOURCES = ("oracle", "camera")
 NOTHING_SEEN = Percepts()
+NO_IMAGE = CameraImage()  # oracle mode, or a penalized robot
 GAMECONTROLLER_FRAMES = FRAMES_PER_SECOND // 2  # the GameController sends every 500 ms
 
 
@@ -60,14 +64,12 @@ class MatchConfig:
     numbers: tuple[tuple[int, ...], tuple[int, ...]] | None = None  # red, blue; else 1..players
     rules: Path | None = None  # TOML with a [rules] table (durations, penalties)
     gamecontroller_port: int | None = None  # also send RoboCupGameControlData to 127.0.0.1
+    lighting: str = "constant"  # lighting scenario of the camera renderer (configs/lighting.toml)
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
             raise ConfigError(f"--perception {self.perception!r}: expected one of "
                               f"{', '.join(PERCEPTION_SOURCES)}")
-        if self.perception == "camera":
-            raise ConfigError("--perception camera needs the camera renderer and camera "
-                              "perception, which are not built yet; use --perception oracle")
         if self.half_duration <= 0 or self.halves < 1:
             raise ConfigError("match duration: --duration must be > 0 s and --halves >= 1")
         if not 1 <= self.players_per_team <= 4:
@@ -115,6 +117,10 @@ class Match:
         self.referee = Referee(self.world, dataclasses.replace(
             rules, half_duration=config.half_duration, halves=config.halves))
         self.oracle = Oracle()
+        # Camera mode renders every robot's image each frame; until camera perception exists
+        # the percepts still come from the oracle, so the images are there to be recorded.
+        self.camera = (CameraRenderer(load_lighting(config.lighting, seed=config.seed))
+                       if config.perception == "camera" else None)
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
         self.stats = MatchStats(self.world)
         self.frame = 0
@@ -177,6 +183,11 @@ class Match:
         seen = self.oracle.perceive_team(bodies, heads, world.ball_position, teams,
                                          self.oracle_rng) if len(on_field) else []
         percepts_of = dict(zip(on_field.tolist(), seen, strict=True))
+        images = {}
+        if self.camera is not None and len(on_field):
+            rendered = self.camera.render_team(bodies, teams, heads, world.ball_position, now,
+                                               indices=on_field)
+            images = {int(i): image for i, (image, _) in zip(on_field, rendered, strict=True)}
         poses = world.robots[:, [S.X, S.Y, S.TH]].tolist()
         odometry = world.odometry_all()
         frame_info = FrameInfo(self.frame, now)
@@ -191,6 +202,7 @@ class Match:
             request = agent.think((
                 game, frame_info, odometry[i], world.motion_info(i), truth,
                 percepts.ball, percepts.landmarks, percepts.lines, percepts.robots,
+                images.get(i, NO_IMAGE),
             ))
             world.command(i, request, dt)
             if record:

@@ -9,6 +9,7 @@ from typing import Any
 
 from spqr.core import Blackboard, ConfigError, ModuleManager, Representation, load_toml
 from spqr.representations.coordination import TeamMessages
+from spqr.representations.camera import CameraImage
 from spqr.representations.game import GameState
 from spqr.representations.modeling import FrameInfo, GroundTruthPose, PlayerIdentity
 from spqr.representations.motion import MotionInfo, MotionRequest, OdometryData
@@ -19,7 +20,7 @@ TEAMS_DIR = Path(__file__).parent / "teams"
 # What the body and the world put on every robot's blackboard each cognition frame.
 SENSOR_INPUTS: tuple[type[Representation], ...] = (
     GameState, FrameInfo, PlayerIdentity, OdometryData, MotionInfo, GroundTruthPose,
-    BallPercept, LandmarkPercept, LinePercept, RobotPercept, TeamMessages,
+    BallPercept, LandmarkPercept, LinePercept, RobotPercept, TeamMessages, CameraImage,
 )
 
 # Packages whose import registers modules (each module registers itself by name).
