@@ -57,6 +57,10 @@ def match(
         help="oracle, or camera: also render every robot's image each frame.")] = "oracle",
     lighting: Annotated[str, typer.Option(
         help="Lighting scenario for --perception camera (configs/lighting.toml).")] = "constant",
+    radio: Annotated[Path | None, typer.Option(
+        help="Team network for coordinated teams: a TOML with a [channel] table "
+             "(loss, delay, jitter, reorder, duplicate), e.g. configs/coordination_lossy.toml.")
+    ] = None,
     out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
@@ -73,7 +77,7 @@ def match(
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
                          perception=perception, out=out or default_replay_path(seed),
                          sim_params=sim_params, gamecontroller_port=gamecontroller,
-                         lighting=lighting)
+                         lighting=lighting, radio=radio)
     game = Match(config)
     total = duration * halves
     if view:

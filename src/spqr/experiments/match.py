@@ -17,6 +17,10 @@ from typing import Any
 
 import numpy as np
 
+from spqr.coordination.channel import Channel, ChannelParams
+from spqr.coordination.config import load_channel
+from spqr.coordination.match_wiring import NetworkedTeams
+from spqr.coordination.network import TeamNetwork
 from spqr.core import ConfigError
 from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
 from spqr.experiments.stats import MatchStats, game_record
@@ -33,6 +37,7 @@ from spqr.representations.modeling import (
 )
 from spqr.representations.motion import MotionRequest
 from spqr.representations.camera import CameraImage
+from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
 from spqr.sim import state as S
@@ -65,6 +70,7 @@ class MatchConfig:
     rules: Path | None = None  # TOML with a [rules] table (durations, penalties)
     gamecontroller_port: int | None = None  # also send RoboCupGameControlData to 127.0.0.1
     lighting: str = "constant"  # lighting scenario of the camera renderer (configs/lighting.toml)
+    radio: Path | None = None  # team network: a coordination TOML's [channel] (loss, delay...)
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -122,10 +128,21 @@ class Match:
         self.camera = (CameraRenderer(load_lighting(config.lighting, seed=config.seed))
                        if config.perception == "camera" else None)
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
+        self.network = self.team_network(config, root)
+        if self.network is not None:
+            self.agents = self.network.wrap(self.agents)
         self.stats = MatchStats(self.world)
         self.frame = 0
         self.gamecontroller = (GameControlSender(port=config.gamecontroller_port)
                                if config.gamecontroller_port else None)
+
+    def team_network(self, config: MatchConfig, root: np.random.Generator) -> NetworkedTeams | None:
+        """The simulated radio, when some robot's modules read team messages."""
+        if not any(TeamMessages in module.requires
+                   for agent in self.agents for module in agent.manager.modules):
+            return None
+        params = load_channel(config.radio) if config.radio else ChannelParams()
+        return NetworkedTeams(TeamNetwork(Channel(params, seed=int(root.integers(2**31)))))
 
     def header(self) -> dict[str, Any]:
         return {
@@ -234,6 +251,9 @@ class Match:
             out["pose"] = [int(sign * pose.x), int(sign * pose.y), round(theta, 3), int(pose.deviation)]
         if ball is not None and ball.known:
             out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
+        roles = bb.get(RoleAssignment)
+        if roles is not None:
+            out["role"] = roles.role.value
         return out
 
     def truth(self) -> dict[str, Any]:

@@ -1,0 +1,32 @@
+"""A coordinated team in a match: roles over the simulated radio, recorded in the replay."""
+
+from collections import Counter
+from pathlib import Path
+
+import pytest
+
+from spqr.experiments.match import Match, MatchConfig
+from spqr.representations.coordination import RoleAssignment
+
+LOSSY = Path(__file__).parents[2] / "configs" / "coordination_lossy.toml"  # 30 % loss, delays
+
+
+@pytest.mark.parametrize("radio", [None, LOSSY])
+def test_every_role_is_held_once_and_all_robots_agree(radio):
+    match = Match(MatchConfig(seed=5, half_duration=40.0, halves=1, radio=radio,
+                              teams=("coordinated", "baseline")))
+    consistent = frames = 0
+    while not match.referee.finished:
+        record = match.step()
+        if record["game"]["phase"] != "playing":
+            continue
+        frames += 1
+        held = Counter(view.get("role") for view in record["robots"][:4])
+        beliefs = {tuple(agent.blackboard[RoleAssignment].team_roles) for agent in match.agents[:4]}
+        consistent += all(n == 1 for n in held.values()) and len(held) == 4 and len(beliefs) == 1
+    assert match.network is not None and frames > 900
+    assert consistent / frames > 0.9  # transients after role changes are short
+
+
+def test_baseline_teams_have_no_radio():
+    assert Match(MatchConfig(seed=1, half_duration=1.0, halves=1)).network is None
