@@ -27,6 +27,8 @@ from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, normalize_angle
 from spqr.gamecontroller import GameControlSender
 from spqr.replay import ReplayWriter
+from spqr.representations.camera import CameraImage
+from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import (
     BallModel,
@@ -36,8 +38,6 @@ from spqr.representations.modeling import (
     RobotPose,
 )
 from spqr.representations.motion import MotionRequest
-from spqr.representations.camera import CameraImage
-from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
 from spqr.sim import state as S
