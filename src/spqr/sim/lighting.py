@@ -207,9 +207,9 @@ class Lighting:
         a[L_NOISE_Y], a[L_NOISE_UV] = cam.noise_y, cam.noise_uv
         a[L_SEED], a[L_FRAME] = self.seed % (2 ** 31), frame % (2 ** 31)
         a[L_BLUR_U], a[L_BLUR_V] = blur
-        # spot rows: centre (mm), 1 / radius^2 (mm^-2), extra light relative to E_REF
-        spots = np.array([(s.x, s.y, 1.0 / s.radius ** 2, s.lux / E_REF) for s in ill.spots],
-                         dtype=float).reshape(-1, 4)
+        # spot rows: centre (mm), 1 / radius^2 (mm^-2), extra light relative to E_REF, radius
+        spots = np.array([(s.x, s.y, 1.0 / s.radius ** 2, s.lux / E_REF, s.radius)
+                          for s in ill.spots], dtype=float).reshape(-1, 5)
         return a, spots
 
     def with_seed(self, seed: int) -> Lighting:

@@ -55,8 +55,9 @@ def illuminance(x, y, intensity, gx, gy, dark, nx, ny, inv_soft, spots) -> float
     e = intensity * ramp * (1.0 - (1.0 - dark) * s * s * (3.0 - 2.0 * s))
     for k in range(spots.shape[0]):
         ddx, ddy = x - spots[k, 0], y - spots[k, 1]
-        q = max(0.0, 1.0 - (ddx * ddx + ddy * ddy) * spots[k, 2])
-        e += spots[k, 3] * q * q
+        if abs(ddx) < spots[k, 4] and abs(ddy) < spots[k, 4]:  # inside the spot's square
+            q = max(0.0, 1.0 - (ddx * ddx + ddy * ddy) * spots[k, 2])
+            e += spots[k, 3] * q * q
     return e
 
 

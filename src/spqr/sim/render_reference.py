@@ -255,7 +255,7 @@ def illuminance(x, y, light, spots) -> np.ndarray:
     ramp = np.maximum(0.05, 1.0 + light[L_GX] * x + light[L_GY] * y)
     s = np.clip(0.5 + (light[L_NX] * x + light[L_NY] * y) * light[L_INV_SOFT], 0.0, 1.0)
     e = light[L_INTENSITY] * ramp * (1.0 - (1.0 - light[L_DARK]) * s * s * (3.0 - 2.0 * s))
-    for sx, sy, inv_r2, lux in spots:
+    for sx, sy, inv_r2, lux, _radius in spots:
         dx, dy = x - sx, y - sy
         q = np.maximum(0.0, 1.0 - (dx * dx + dy * dy) * inv_r2)
         e = e + lux * q * q
