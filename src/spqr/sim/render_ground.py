@@ -82,10 +82,10 @@ def carpet_material(x: float, y: float, ext_x: float, ext_y: float, ground: np.n
 
 
 @njit(cache=True, inline='always')
-def footprint(t: float, dx: float, dy: float, dz: float, ex: float, ey: float, ez: float
-              ) -> tuple[float, float]:
+def footprint(t: float, dx: float, dy: float, inv_dz: float, ex: float, ey: float,
+              ez: float) -> tuple[float, float]:
     """|d(ground point)/d(pixel step e)| in x and y: t (e - (e_z / d_z) d)."""
-    k = ez / dz
+    k = ez * inv_dz
     return abs(t * (ex - k * dx)), abs(t * (ey - k * dy))
 
 
@@ -98,6 +98,8 @@ def trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, object
     ox, oy, oz = cam[0, 3], cam[1, 3], cam[2, 3]
     flat = AMBIENT + (1.0 - AMBIENT) * LIGHT_DIR[2]
     su, sv = -1.0 / lens[0], -1.0 / lens[1]  # ray change per pixel step in u and in v
+    eux, euy, euz = su * cam[0, 1], su * cam[1, 1], su * cam[2, 1]
+    evx, evy, evz = sv * cam[0, 2], sv * cam[1, 2], sv * cam[2, 2]
     hx, hy, inv = ground[G_CARPET_X], ground[G_CARPET_Y], 1.0 / ground[G_CELL]
     wide = 2.0 * (ground[G_MARGIN] + ground[G_LINE_HALF])
     last_i, last_j = cells.shape[0] - 1, cells.shape[1] - 1
@@ -110,10 +112,11 @@ def trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, object
             mat, obj = -1, -1
             t = x = y = 0.0
             if dz < -1e-9:
-                t = -oz / dz
+                inv_dz = 1.0 / dz
+                t = -oz * inv_dz
                 x, y = ox + t * dx, oy + t * dy
-                ux, uy = footprint(t, dx, dy, dz, su * cam[0, 1], su * cam[1, 1], su * cam[2, 1])
-                vx, vy = footprint(t, dx, dy, dz, sv * cam[0, 2], sv * cam[1, 2], sv * cam[2, 2])
+                ux, uy = footprint(t, dx, dy, inv_dz, eux, euy, euz)
+                vx, vy = footprint(t, dx, dy, inv_dz, evx, evy, evz)
                 ex, ey = ux + vx, uy + vy
                 if abs(x) <= hx and abs(y) <= hy:
                     mask = ALL_LINES if max(ex, ey) > wide else cells[

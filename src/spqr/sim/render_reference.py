@@ -134,8 +134,8 @@ def hall(f: Frame, g: np.ndarray, pattern: np.ndarray) -> None:
     f.hitx, f.hity = x, y
 
 
-def footprint(t, d, e) -> tuple[np.ndarray, np.ndarray]:
-    k = e[2] / d[..., 2]
+def footprint(t, d, inv_dz, e) -> tuple[np.ndarray, np.ndarray]:
+    k = e[2] * inv_dz
     return np.abs(t * (e[0] - k * d[..., 0])), np.abs(t * (e[1] - k * d[..., 1]))
 
 
@@ -143,11 +143,12 @@ def ground(f: Frame, cam: np.ndarray, lens: np.ndarray, g: np.ndarray) -> None:
     """Carpet, lines (widened to one pixel footprint), floor."""
     d = f.d
     down = d[..., 2] < -1e-9
-    t = np.where(down, -f.o[2] / np.where(down, d[..., 2], -1.0), 0.0)
+    inv_dz = 1.0 / np.where(down, d[..., 2], -1.0)
+    t = np.where(down, -f.o[2] * inv_dz, 0.0)
     p = f.point(t)
     x, y = p[..., 0], p[..., 1]
-    ux, uy = footprint(t, d, -cam[:, 1] / lens[0])
-    vx, vy = footprint(t, d, -cam[:, 2] / lens[1])
+    ux, uy = footprint(t, d, inv_dz, (-1.0 / lens[0]) * cam[:, 1])
+    vx, vy = footprint(t, d, inv_dz, (-1.0 / lens[1]) * cam[:, 2])
     half = g[G_LINE_HALF]
     wx, wy = np.maximum(0.0, 0.5 * (ux + vx) - half), np.maximum(0.0, 0.5 * (uy + vy) - half)
     line = np.zeros(x.shape, dtype=bool)
