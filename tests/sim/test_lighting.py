@@ -52,6 +52,9 @@ def test_unknown_keys_and_kinds_are_reported_with_the_file(tmp_path):
     bad.write_text('[scenario.x]\nkind = "strobe"\n')
     with pytest.raises(ConfigError, match="kind: 'strobe' is not one of"):
         load_lighting("x", bad)
+    bad.write_text('[scenario.x]\nkind = "constant"\nspots = [[0.0, 0.0, 0.0, 100.0]]\n')
+    with pytest.raises(ConfigError, match="radius > 0"):
+        load_lighting("x", bad)
     with pytest.raises(ConfigError, match="no scenario 'nope'"):
         load_lighting("nope", LIGHTING_CONFIG)
 

@@ -156,9 +156,13 @@ class Scenario:
         if self.dark_side not in SIDES:
             raise ConfigError(f"{where}.dark_side: {self.dark_side!r} is not one of "
                               f"{', '.join(SIDES)}")
+        for name in ("intensity", "temperature", "end_temperature", "dark_softness"):
+            if not getattr(self, name) > 0:
+                raise ConfigError(f"{where}.{name}: must be > 0, got {getattr(self, name)}")
         for row in self.spots:
-            if len(row) != 4:
-                raise ConfigError(f"{where}.spots: each spot is [x, y, radius, lux], got {row}")
+            if len(row) != 4 or not row[2] > 0:
+                raise ConfigError(f"{where}.spots: each spot is [x, y, radius > 0, lux], "
+                                  f"got {row}")
 
     def _ramp(self, t: float) -> float:
         return min(1.0, max(0.0, (t - self.start) / self.duration)) if self.duration > 0 else 1.0
