@@ -52,6 +52,12 @@ LEVEL_MATCHES, LEVEL_SECONDS = 20, 120.0
 FIELD_ROLES = [r for r in ROLES if r is not Role.GOALKEEPER]
 
 
+def radio(match: Match, params: ChannelParams, seed: int) -> NetworkedTeams:
+    """The match's team network (the match wires one for coordinated teams) on this channel."""
+    match.network.network = TeamNetwork(Channel(params, seed=seed))
+    return match.network
+
+
 class Crashable:
     """A robot whose process can die: while `crashed` it stands and sends nothing."""
 
@@ -124,9 +130,8 @@ def observe(record: dict, match: Match, robots: list[Crashable], tally: Tally, n
 def play(seed: int, loss: float, latency: float, seconds: float = MATCH_SECONDS) -> dict:
     match = Match(MatchConfig(seed=seed, half_duration=seconds, halves=1,
                               teams=("coordinated", "baseline")))
-    channel = Channel(ChannelParams(loss=loss, delay=latency, jitter=0.2 * latency), seed=seed)
-    hub = NetworkedTeams(TeamNetwork(channel))
-    robots = [Crashable(a) for a in hub.wrap(match.agents)]
+    hub = radio(match, ChannelParams(loss=loss, delay=latency, jitter=0.2 * latency), seed)
+    robots = [Crashable(a) for a in match.agents]
     match.agents = robots
     tally, crashed = Tally(), None
     playing_time = 0.0
@@ -264,8 +269,8 @@ def match_level(matches: int = LEVEL_MATCHES, seconds: float = LEVEL_SECONDS) ->
         differences = []
         for seed in range(1, matches + 1):
             match = Match(MatchConfig(seed=seed, half_duration=seconds, halves=1, teams=(team, "baseline")))
-            channel = Channel(ChannelParams(loss=0.1, delay=0.1, jitter=0.02), seed=seed)
-            match.agents = NetworkedTeams(TeamNetwork(channel)).wrap(match.agents)
+            if match.network is not None:
+                radio(match, ChannelParams(loss=0.1, delay=0.1, jitter=0.02), seed)
             score = match.run().score
             goals_for += score["red"]
             goals_against += score["blue"]

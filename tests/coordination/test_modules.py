@@ -3,7 +3,9 @@ real (short, seeded) matches with the team network wired in."""
 
 from collections import Counter
 
-from spqr.coordination import Channel, ChannelParams, Rejection, Role, TeamNetwork
+import pytest
+
+from spqr.coordination import Channel, ChannelParams, CoordinationError, Rejection, Role, TeamNetwork
 from spqr.coordination.match_wiring import NetworkedTeams
 from spqr.experiments.match import Match, MatchConfig
 from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
@@ -27,8 +29,7 @@ def test_team_packets_serialise_for_replays():
 def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
     match = Match(MatchConfig(seed=4, half_duration=20.0, halves=1,
                               teams=("coordinated", "coordinated")))
-    match.agents = NetworkedTeams(TeamNetwork(Channel(ChannelParams(loss=0.1, delay=0.05), seed=4))
-                                  ).wrap(match.agents)
+    match.network.network = TeamNetwork(Channel(ChannelParams(loss=0.1, delay=0.05), seed=4))
     good, playing = Counter(), Counter()
 
     def on_frame(record):
@@ -49,5 +50,12 @@ def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
 
 def test_without_a_network_every_robot_plays_alone_without_failing():
     match = Match(MatchConfig(seed=2, half_duration=5.0, halves=1, teams=("coordinated", "baseline")))
+    match.agents = [a.agent for a in match.agents]  # off the radio: no TeamMessages at all
     match.run()
     assert match.agents[2].blackboard[RoleAssignment].live == [3]
+
+
+def test_agents_already_on_a_network_are_not_wrapped_twice():
+    match = Match(MatchConfig(seed=2, half_duration=5.0, halves=1, teams=("coordinated", "baseline")))
+    with pytest.raises(CoordinationError, match="already on a team network"):
+        NetworkedTeams(TeamNetwork()).wrap(match.agents)

@@ -3,7 +3,10 @@ wrapped so that its `think` gets this frame's `TeamMessages` and hands its
 `OutgoingTeamMessage` back.
 
     hub = NetworkedTeams(TeamNetwork(Channel(ChannelParams(loss=0.3), seed=seed)))
-    match.agents = hub.wrap(match.agents)
+    agents = hub.wrap(agents)
+
+`spqr.experiments.match.Match` does this itself for teams whose modules read `TeamMessages`
+(`match.network`, its channel from `MatchConfig.radio`).
 
 The first robot to think in a new frame triggers the network's `deliver` for the whole
 frame: the packets of the previous frame go out, and what is due now comes in. Packets thus
@@ -16,6 +19,7 @@ from __future__ import annotations
 from collections.abc import Hashable, Iterable
 from typing import Any, Protocol
 
+from spqr.coordination.errors import CoordinationError
 from spqr.core import Blackboard, Representation
 from spqr.representations.coordination import OutgoingTeamMessage, TeamMessages
 from spqr.representations.modeling import FrameInfo, PlayerIdentity
@@ -45,6 +49,12 @@ class NetworkedTeams:
         self.bytes_sent: dict[Hashable, int] = {}
 
     def wrap(self, agents: Iterable[ThinkingAgent]) -> list[NetworkedAgent]:
+        """The agents on this network; an agent already on one is refused (its inner network
+        would hand it a second, different set of packets each frame)."""
+        agents = list(agents)
+        if any(isinstance(a, NetworkedAgent) for a in agents):
+            raise CoordinationError("agents already on a team network: wrap the plain agents, "
+                                    "or replace that network's channel")
         wrapped = [NetworkedAgent(a, self) for a in agents]
         self.pending = {w.key: None for w in wrapped}
         return wrapped
