@@ -61,6 +61,11 @@ def match(
         help="Team network for coordinated teams: a TOML with a [channel] table "
              "(loss, delay, jitter, reorder, duplicate), e.g. configs/coordination_lossy.toml.")
     ] = None,
+    record_camera: Annotated[int | None, typer.Option(
+        help="Store this robot's camera frames in the replay (robot index 0..7 in the replay's "
+             "order; implies --perception camera).")] = None,
+    camera_every: Annotated[int, typer.Option(
+        help="With --record-camera: store every k-th frame.")] = 1,
     out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
@@ -75,9 +80,11 @@ def match(
     from spqr.experiments.match import Match, MatchConfig
 
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
-                         perception=perception, out=out or default_replay_path(seed),
+                         perception="camera" if record_camera is not None else perception,
+                         out=out or default_replay_path(seed),
                          sim_params=sim_params, gamecontroller_port=gamecontroller,
-                         lighting=lighting, radio=radio)
+                         lighting=lighting, radio=radio, record_camera=record_camera,
+                         camera_every=camera_every)
     game = Match(config)
     total = duration * halves
     if view:

@@ -71,6 +71,8 @@ class MatchConfig:
     gamecontroller_port: int | None = None  # also send RoboCupGameControlData to 127.0.0.1
     lighting: str = "constant"  # lighting scenario of the camera renderer (configs/lighting.toml)
     radio: Path | None = None  # team network: a coordination TOML's [channel] (loss, delay...)
+    record_camera: int | None = None  # robot index whose camera frames go into the replay
+    camera_every: int = 1  # record every k-th frame of that robot's camera
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -85,6 +87,15 @@ class MatchConfig:
                 raise ConfigError(f"player numbers {numbers}: expected distinct numbers 1..4")
         for team in self.teams:
             team_config_path(team)
+        if self.record_camera is not None:
+            robots = 2 * self.players_per_team
+            if not 0 <= self.record_camera < robots:
+                raise ConfigError(f"--record-camera {self.record_camera}: expected a robot index "
+                                  f"0..{robots - 1} (the replay's robot order)")
+            if self.perception != "camera":
+                raise ConfigError("--record-camera needs --perception camera")
+            if self.camera_every < 1:
+                raise ConfigError("--camera-every must be >= 1")
 
     def to_dict(self) -> dict[str, Any]:
         return {k: (str(v) if isinstance(v, Path) else v)
@@ -127,6 +138,11 @@ class Match:
         # the percepts still come from the oracle, so the images are there to be recorded.
         self.camera = (CameraRenderer(load_lighting(config.lighting, seed=config.seed))
                        if config.perception == "camera" else None)
+        self.recorder = None
+        if config.record_camera is not None:
+            from spqr.viewer.camera_frames import CameraRecorder
+
+            self.recorder = CameraRecorder(config.record_camera, config.camera_every)
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
         self.network = self.team_network(config, root)
         if self.network is not None:
@@ -154,6 +170,7 @@ class Match:
                                       strict=True)],
             "robots": [{"team": s.team.value, "number": s.number} for s in self.world.slots],
             "frames_per_second": FRAMES_PER_SECOND,
+            **({"camera": self.recorder.header()} if self.recorder else {}),
         }
 
     def run(self, progress: Callable[[float, GameState], None] | None = None,
@@ -231,11 +248,28 @@ class Match:
         self.frame += 1
         if not record:
             return None
-        return {
+        out = {
             "frame": self.frame - 1, "tick": world.tick, "time": round(world.tick * TICK, 3),
             "game": game_record(game), "truth": self.truth(), "robots": views,
             "events": [e.to_dict() for e in self.referee.events[n_before:]],
         }
+        if self.recorder is not None and self.recorder.wants(self.frame - 1):
+            out["camera"] = self.camera_record(on_field, rendered if images else [],
+                                               bodies, heads, percepts_of)
+        return out
+
+    def camera_record(self, on_field: np.ndarray, rendered: list, bodies: np.ndarray,
+                      heads: np.ndarray, percepts_of: dict[int, Percepts]) -> dict[str, Any]:
+        """The recorded robot's camera this frame (before the world stepped); a penalized
+        robot has none."""
+        i = self.recorder.robot
+        rows = on_field.tolist()
+        if i not in rows:
+            return {"robot": i, "penalized": True}
+        row = rows.index(i)
+        image, truth = rendered[row]
+        return self.recorder.record(image, truth, percepts_of[i], tuple(bodies[row]),
+                                    self.camera.camera(bodies[row], heads[row]))
 
     @staticmethod
     def view(agent: Agent, flip: bool, request: MotionRequest, penalized: bool) -> dict[str, Any]:

@@ -1,11 +1,12 @@
 // Frames fetched from the server in chunks, on demand, with a bounded cache: the page never
 // holds a whole 20-minute match.
 const CHUNK = 256;
-const KEEP = 48;   // chunks kept (about 12 000 frames)
+const KEEP = 48;   // chunks kept by default (about 12 000 frames)
 
 export class FrameStore {
-  constructor(count) {
+  constructor(count, keep = KEEP) {
     this.count = count;
+    this.keep = keep;
     this.chunks = new Map();    // chunk number -> array of frames
     this.loading = new Map();   // chunk number -> promise
   }
@@ -38,7 +39,7 @@ export class FrameStore {
       .then((frames) => {
         if (stale) this.chunks.delete(n);
         this.chunks.set(n, frames);
-        while (this.chunks.size > KEEP) this.chunks.delete(this.chunks.keys().next().value);
+        while (this.chunks.size > this.keep) this.chunks.delete(this.chunks.keys().next().value);
       })
       .finally(() => this.loading.delete(n));
     this.loading.set(n, promise);

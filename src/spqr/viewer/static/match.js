@@ -2,25 +2,28 @@
 // playback controls and keyboard shortcuts, and the selected robot's view of the world.
 import { View, drawField, drawRobot, drawBelief, drawBallBelief, drawFieldOfView, drawBall, drawTrail } from "./field.js";
 import { FrameStore } from "./frames.js";
+import { CameraPanel } from "./camera.js";
 import { Timeline } from "./timeline.js";
 
 const FPS = 30;
 const TRAIL = 60;            // frames of ball trail (2 s)
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
+const CAMERA_KEEP = 8;       // chunks kept when frames carry camera images (about 3 MB each)
 const SHOWN_EVENTS = new Set(["goal", "penalty", "return", "half_time", "phase", "ball_out"]);
 const $ = (id) => document.getElementById(id);
 
 const state = { index: 0, position: 0, playing: false, speed: 1, selected: null, follow: false, drawn: -1 };
-let meta, store, view, timeline;
+let meta, store, view, timeline, camera = null;
 
 async function main() {
   meta = await (await fetch("/api/match")).json();
-  store = new FrameStore(meta.frames);
+  store = new FrameStore(meta.frames, meta.header.camera ? CAMERA_KEEP : undefined);
   view = new View($("field"), meta.header.field);
   timeline = new Timeline($("timeline"), (i) => { stopFollowing(); seek(i); });
   $("name").textContent = meta.name;
   if (meta.truncated) setStatus(`truncated: ${meta.problem}`, "warn");
   buildRobotButtons();
+  if (meta.header.camera) camera = new CameraPanel($("camera"), meta.header.camera, robotName(meta.header.camera.robot));
   setEvents(meta.events);
   bindControls();
   drawField(view);              // the empty field until the first frame is here (live)
@@ -169,11 +172,26 @@ function draw(frame) {
   }
   showHud(frame);
   showRobot(frame);
+  if (camera) showCamera();
   markCurrentEvent();
   timeline.count = Math.max(1, store.count);
   timeline.draw(state.index);
   state.drawn = state.index;
   document.body.dataset.frame = String(state.index);
+}
+
+// The camera record of this frame, or of the last recorded frame before it (every k-th).
+function showCamera() {
+  const every = meta.header.camera.every || 1;
+  for (let j = state.index; j > state.index - every && j >= 0; j--) {
+    const f = store.get(j);
+    if (f && f.camera) {
+      if (camera.root.dataset.recorded === String(j)) camera.keep(state.index);
+      else camera.show(f.camera, state.index, j);
+      return;
+    }
+  }
+  camera.show(null, state.index, -1);
 }
 
 // The last event at or before the frame is highlighted and kept in view in the list.
