@@ -184,3 +184,10 @@ def test_world_robots_are_drawn_unless_penalized():
     team = renderer.render_team(world.robots[:, :3], world.robots[:, S.TEAM], np.zeros((2, 3)),
                                 world.ball_position, 0.0)
     assert [img.robot for img, _ in team] == [0, 1]
+
+
+def test_an_observer_not_in_the_rows_is_a_clear_error(renderer):
+    from spqr.sim.errors import SimError
+
+    with pytest.raises(SimError, match="robot 5 must be one of the 1 rows"):
+        renderer.render(np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), (0.0, 0.0), 5, 0.0)

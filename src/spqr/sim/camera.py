@@ -9,6 +9,7 @@ A renderer reuses its buffers (one per thread) and copies the outputs it returns
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -17,9 +18,13 @@ from spqr.field.camera import CameraIntrinsics, camera_pose
 from spqr.representations.camera import CameraImage, PixelTruth
 from spqr.sim import render_kernel as K
 from spqr.sim import state as S
+from spqr.sim.errors import SimError
 from spqr.sim.lighting import Lighting, gamma_table, vignette_map
 from spqr.sim.render_scene import MATERIAL_LABEL, REFLECTANCE, robot_boxes, static_scene
 from spqr.sim.visibility import camera_in_world, chain_array
+
+if TYPE_CHECKING:
+    from spqr.sim.world import World
 
 
 @dataclass(slots=True)
@@ -101,7 +106,11 @@ class CameraRenderer:
         indices (object ids; `robot_index` is one of them), default 0..n-1.
         """
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
-        row = int(np.flatnonzero(idx == robot_index)[0])
+        rows = np.flatnonzero(idx == robot_index)
+        if len(rows) != 1 or len(idx) != len(bodies) or len(heads) != len(bodies):
+            raise SimError(f"render: robot {robot_index} must be one of the {len(bodies)} "
+                           f"rows of bodies and heads (indices {idx.tolist()})")
+        row = int(rows[0])
         x, y, theta = (float(c) for c in bodies[row])
         cam = camera_in_world(x, y, theta, *(float(h) for h in heads[row]), self._chain)
         blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
@@ -121,7 +130,7 @@ class CameraRenderer:
                             head_rates=None if head_rates is None else tuple(head_rates[row]))
                 for row, i in enumerate(idx)]
 
-    def render_world(self, world, robot_index: int, time: float
+    def render_world(self, world: World, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
         """Robot `robot_index`'s image in a `spqr.sim.world.World` (penalized robots are off
         the field and not drawn)."""
