@@ -37,7 +37,7 @@ from spqr.sim.render_scene import (
 ALL_LINES = np.int64(-1)  # a line mask with every bit set
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def hall_hit(ox, oy, oz, dx, dy, dz, ground, hall) -> tuple[float, float, float]:
     """Where a ray meets the walls of the hall (at the floor's edge), and their brightness
     there: the pattern along the perimeter, darker higher up."""
@@ -55,7 +55,7 @@ def hall_hit(ox, oy, oz, dx, dy, dz, ground, hall) -> tuple[float, float, float]
     return x, y, hall[k] * max(0.35, 1.0 - (oz + t * dz) / 2500.0)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def carpet_material(x: float, y: float, ext_x: float, ext_y: float, ground: np.ndarray,
                     mask: np.int64) -> tuple[int, int]:
     """(material, object) of the carpet at (x, y), testing the lines of `mask` (bit k line k,
