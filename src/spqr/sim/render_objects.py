@@ -45,18 +45,16 @@ from spqr.sim.render_scene import (
 
 
 @njit(cache=True)
-def pixel_window(cam, lens, x0, x1, y0, y1, z0, z1, width, height) -> tuple[int, int, int, int]:
-    """Columns [i0, i1) and rows [j0, j1) that may show the global box [x0,x1]x[y0,y1]x[z0,z1]:
-    the bounding box of the projection of its part in front of the near plane (corners in
-    front, and where edges cross the near plane); empty when it lies wholly outside one
-    side of the view frustum."""
+def corner_window(cam, lens, corners, width, height) -> tuple[int, int, int, int]:
+    """Columns [i0, i1) and rows [j0, j1) that may show a box given by its 8 global corners
+    (corner k at the low or high end of axis a as bit a of k is 0 or 1): the bounding box of
+    the projection of its part in front of the near plane (corners in front, and where edges
+    cross the near plane); empty when it lies wholly outside one side of the view frustum."""
     fu, fv, cu, cv = lens[0], lens[1], lens[2], lens[3]
     q = np.empty((8, 3))
     left = right = top = bottom = 0
     for k in range(8):
-        rx = (x1 if k & 1 else x0) - cam[0, 3]
-        ry = (y1 if k & 2 else y0) - cam[1, 3]
-        rz = (z1 if k & 4 else z0) - cam[2, 3]
+        rx, ry, rz = corners[k, 0] - cam[0, 3], corners[k, 1] - cam[1, 3], corners[k, 2] - cam[2, 3]
         for a in range(3):
             q[k, a] = cam[0, a] * rx + cam[1, a] * ry + cam[2, a] * rz
         left += cu * q[k, 0] - fu * q[k, 1] < 0.0
@@ -89,6 +87,17 @@ def pixel_window(cam, lens, x0, x1, y0, y1, z0, z1, width, height) -> tuple[int,
     j0 = min(height, max(0, int(math.floor(max(-1.0, vmin)))))
     j1 = min(height, max(0, int(math.ceil(min(height + 1.0, vmax))) + 1))
     return i0, max(i0, i1), j0, max(j0, j1)
+
+
+@njit(cache=True)
+def pixel_window(cam, lens, x0, x1, y0, y1, z0, z1, width, height) -> tuple[int, int, int, int]:
+    """Pixel window of the global axis-aligned box [x0,x1]x[y0,y1]x[z0,z1]."""
+    corners = np.empty((8, 3))
+    for k in range(8):
+        corners[k, 0] = x1 if k & 1 else x0
+        corners[k, 1] = y1 if k & 2 else y0
+        corners[k, 2] = z1 if k & 4 else z0
+    return corner_window(cam, lens, corners, width, height)
 
 
 @njit(cache=True, inline='always')
@@ -134,13 +143,16 @@ def hit_box(box, ox, oy, oz, dx, dy, dz) -> tuple[float, int]:
 
 @njit(cache=True)
 def box_window(cam, lens, box, width, height) -> tuple[int, int, int, int]:
-    """Pixel window of an oriented box (its global axis-aligned bound)."""
+    """Pixel window of an oriented box (its 8 true corners)."""
     c, s = box[B_COS], box[B_SIN]
-    ax = max(abs(box[B_X0]), abs(box[B_X0 + 1]))
-    ay = max(abs(box[B_X0 + 2]), abs(box[B_X0 + 3]))
-    ex, ey = abs(c) * ax + abs(s) * ay, abs(s) * ax + abs(c) * ay
-    return pixel_window(cam, lens, box[B_X] - ex, box[B_X] + ex, box[B_Y] - ey, box[B_Y] + ey,
-                        box[B_X0 + 4], box[B_X0 + 5], width, height)
+    corners = np.empty((8, 3))
+    for k in range(8):
+        lx = box[B_X0 + 1] if k & 1 else box[B_X0]
+        ly = box[B_X0 + 3] if k & 2 else box[B_X0 + 2]
+        corners[k, 0] = box[B_X] + c * lx - s * ly
+        corners[k, 1] = box[B_Y] + s * lx + c * ly
+        corners[k, 2] = box[B_X0 + 5] if k & 4 else box[B_X0 + 4]
+    return corner_window(cam, lens, corners, width, height)
 
 
 @njit(cache=True)
