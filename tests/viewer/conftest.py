@@ -141,3 +141,35 @@ def open_page(browser):
     for page in pages:
         assert not page.errors, page.errors
         page.close()
+
+
+CAMERA_ROBOT = 2     # red 3: in the pre-game phases and the kick-off it faces the ball
+
+
+@pytest.fixture(scope="session")
+def camera_replay_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A real match recorded with `spqr match --record-camera 2` (one 5-second half with its
+    pre-game phases, about 630 frames, each with red 3's camera)."""
+    from typer.testing import CliRunner
+
+    from spqr.cli import app
+
+    out = tmp_path_factory.mktemp("camera") / "camera.jsonl.gz"
+    result = CliRunner().invoke(app, ["match", "--seed", "3", "--duration", "5", "--halves", "1",
+                                      "--record-camera", str(CAMERA_ROBOT), "--out", str(out),
+                                      "--json"])
+    assert result.exit_code == 0, result.output
+    return out
+
+
+@pytest.fixture(scope="session")
+def camera_robot() -> int:
+    return CAMERA_ROBOT
+
+
+@pytest.fixture(scope="module")
+def camera_server(camera_replay_path: Path) -> Iterator[ViewerServer]:
+    server = ViewerServer(match=ReplayFrames(camera_replay_path))
+    server.start()
+    yield server
+    server.stop()

@@ -1,0 +1,111 @@
+"""The camera panel in Chromium on a replay recorded with `spqr match --record-camera`: the
+image, the segmentation and the detected objects are drawn, pixel for pixel where the
+recorded frame says, and follow the timeline; without camera frames the panel is absent."""
+
+import numpy as np
+import pytest
+
+from spqr.representations.camera import COLOR_CLASSES
+from spqr.viewer import ReplayFrames
+from spqr.viewer.camera_frames import LABEL_RGB, decode_frame
+
+SCALE = 2            # canvas pixels per image pixel (camera.js)
+ORANGE_CODE, GREEN_CODE = COLOR_CLASSES.index("orange"), COLOR_CLASSES.index("green")
+PALETTE = np.array([LABEL_RGB[c.value] for c in COLOR_CLASSES])
+
+
+@pytest.fixture(scope="module")
+def frames(camera_replay_path):
+    return ReplayFrames(camera_replay_path)
+
+
+@pytest.fixture(scope="module")
+def ball_frame(frames) -> int:
+    """A frame whose ball percept's centre pixel is orange in the labels, with carpet too."""
+    for k in range(frames.count()):
+        record = frames.frame(k)["camera"]
+        ball = record.get("ball")
+        if ball and 0 <= ball[0] < 208 and 0 <= ball[1] < 160 and 3 < ball[2] < 20:
+            _, labels = decode_frame(record)
+            if labels[int(ball[1]), int(ball[0])] == ORANGE_CODE and (labels == GREEN_CODE).mean() > 0.3:
+                return k
+    raise AssertionError("no recorded frame shows the ball on the carpet")
+
+
+def show(page, index: int) -> None:
+    page.evaluate(f"viewer.seek({index})")
+    page.wait_for_function(f"document.getElementById('camera').dataset.shown === '{index}'"
+                           f" && document.getElementById('camera').dataset.recorded === '{index}'")
+
+
+def pixels(page, canvas: str, points: list[tuple[int, int]]) -> list[tuple[int, int, int]]:
+    """Colours of a camera canvas at image pixels (u, v) (the centre of each scaled pixel)."""
+    return [tuple(c) for c in page.evaluate("""([id, points, s]) => {
+        const ctx = document.getElementById(id).getContext('2d');
+        return points.map(([u, v]) => Array.from(
+            ctx.getImageData(u * s + 1, v * s + 1, 1, 1).data.slice(0, 3))); }""",
+        [canvas, points, SCALE])]
+
+
+def close(color, expected, tolerance) -> bool:
+    return all(abs(int(a) - int(b)) <= tolerance for a, b in zip(color, expected, strict=True))
+
+
+@pytest.fixture
+def page(open_page, camera_server):
+    page = open_page(camera_server.url)
+    page.wait_for_function("document.body.dataset.frame === '0'")
+    return page
+
+
+def test_image_segmentation_and_ball_are_drawn_where_the_frame_says(page, frames, ball_frame):
+    show(page, ball_frame)
+    assert page.is_visible("#camera")
+    record = frames.frame(ball_frame)["camera"]
+    rgb, labels = decode_frame(record)
+    u, v, radius = record["ball"]
+    ball = (int(u), int(v))
+    rows, cols = np.nonzero(labels == GREEN_CODE)
+    carpet = [(int(cols[k]), int(rows[k])) for k in np.linspace(0, len(rows) - 1, 12).astype(int)]
+    # segmentation: every class colour exactly where the labels are
+    drawn = pixels(page, "camera-labels", [ball, *carpet])
+    assert drawn[0] == tuple(LABEL_RGB["orange"])
+    assert all(c == tuple(LABEL_RGB["green"]) for c in drawn[1:])
+    # image: the browser's JPEG decoding agrees with OpenCV's, orange ball on green carpet
+    image = pixels(page, "camera-image", [ball, *carpet])
+    for (cu, cv), color in zip([ball, *carpet], image, strict=True):
+        assert close(color, rgb[cv, cu], 24), ((cu, cv), color, rgb[cv, cu])
+    r, g, b = image[0]
+    assert r > g > b and r - b > 60
+    assert all(c[1] > c[0] and c[1] > c[2] for c in image[1:])
+    # detected objects: the ball percept's circle in orange on the dimmed image
+    ring = page.evaluate("""([u, v, r, s]) => {
+        const ctx = document.getElementById('camera-objects').getContext('2d');
+        const d = ctx.getImageData(Math.round((u + Math.max(2, r)) * s) - 2, Math.round(v * s) - 2, 5, 5).data;
+        let best = 1e9;
+        for (let k = 0; k < d.length; k += 4)
+          best = Math.min(best, Math.abs(d[k] - 255) + Math.abs(d[k + 1] - 140) + Math.abs(d[k + 2]));
+        return best; }""", [u, v, radius, SCALE])
+    assert ring < 60
+    assert "ball at" in page.inner_text("#camera-note")
+
+
+def test_the_panel_follows_the_timeline(page, frames, ball_frame):
+    show(page, ball_frame)
+    before = pixels(page, "camera-labels", [(u, v) for u in range(4, 208, 17) for v in range(4, 160, 13)])
+    later = min(frames.count() - 1, ball_frame + 150)
+    show(page, later)
+    _, labels = decode_frame(frames.frame(later)["camera"])
+    points = [(u, v) for u in range(4, 208, 17) for v in range(4, 160, 13)]
+    after = pixels(page, "camera-labels", points)
+    assert after == [tuple(PALETTE[labels[v, u]]) for u, v in points]
+    assert after != before
+    page.keyboard.press("ArrowRight")   # one frame forward: the next recorded image
+    page.wait_for_function(f"document.getElementById('camera').dataset.recorded === '{later + 1}'")
+
+
+def test_without_camera_frames_there_is_no_panel(open_page, replay_server):
+    page = open_page(replay_server.url)
+    page.wait_for_function("document.body.dataset.frame === '0'")
+    assert "camera" not in replay_server.match.header
+    assert page.is_hidden("#camera")
