@@ -86,7 +86,7 @@ export class CameraPanel {
   drawMarks(record) {
     const ctx = this.canvases.objects.getContext("2d");
     ctx.lineWidth = 2;
-    ctx.font = "11px system-ui, sans-serif";
+    ctx.font = "600 12px system-ui, sans-serif";
     for (const [kind, label, u0, v0, u1, v1] of record.marks || []) {
       ctx.strokeStyle = ctx.fillStyle = MARK_COLORS[kind] || "#fff";
       ctx.setLineDash(kind === "goal" ? [5, 3] : []);
@@ -98,7 +98,7 @@ export class CameraPanel {
         ctx.moveTo(u0 * SCALE, v0 * SCALE); ctx.lineTo(u1 * SCALE, v1 * SCALE);
       }
       ctx.stroke();
-      if (label && kind !== "goal") ctx.fillText(label, Math.min(u0, u1) * SCALE + 3, Math.min(v0, v1) * SCALE - 3);
+      if (label && kind !== "goal") labelAt(ctx, label, Math.min(u0, u1) * SCALE + 3, Math.min(v0, v1) * SCALE - 3);
     }
     ctx.setLineDash([]);
     if (record.ball) {
@@ -109,6 +109,19 @@ export class CameraPanel {
       ctx.stroke();
     }
   }
+}
+
+// Text readable on any background: a dark outline under the mark's colour.
+function labelAt(ctx, text, x, y) {
+  x = Math.max(2, Math.min(x, ctx.canvas.width - ctx.measureText(text).width - 2));
+  y = Math.max(12, y);
+  ctx.save();
+  ctx.lineWidth = 3;
+  ctx.strokeStyle = "rgba(0,0,0,0.85)";
+  ctx.setLineDash([]);
+  ctx.strokeText(text, x, y);
+  ctx.restore();
+  ctx.fillText(text, x, y);
 }
 
 function decode(src) {

@@ -8,7 +8,7 @@ import { Timeline } from "./timeline.js";
 const FPS = 30;
 const TRAIL = 60;            // frames of ball trail (2 s)
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
-const CAMERA_KEEP = 8;       // chunks kept when frames carry camera images (about 3 MB each)
+const CAMERA_KEEP = 8;       // chunks kept when frames carry camera images (about 2 MB each)
 const SHOWN_EVENTS = new Set(["goal", "penalty", "return", "half_time", "phase", "ball_out"]);
 const $ = (id) => document.getElementById(id);
 
