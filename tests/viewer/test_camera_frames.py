@@ -98,3 +98,28 @@ def test_bad_record_camera_is_a_clear_error():
     result = CliRunner().invoke(app, ["match", "--record-camera", "8", "--duration", "1"])
     assert result.exit_code == 2
     assert "--record-camera 8: expected a robot index 0..7" in result.output
+
+
+def test_beacon_and_post_marks_lie_on_their_colours(replay):
+    """Projected through the true camera pose, a perceived beacon's segment runs over pink
+    labels, a post's over its goal's colour (within 4 px: the percepts' bearing noise)."""
+    codes = {c.value: i for i, c in enumerate(COLOR_CLASSES)}
+    found = total = 0
+    for frame in replay.frames[::3]:
+        record = frame["camera"]
+        marks = [m for m in record.get("marks", ()) if m[0] in ("beacon", "post")
+                 and 0 <= (m[2] + m[4]) / 2 < 208 and 0 <= (m[3] + m[5]) / 2 < 160]
+        if not marks:
+            continue
+        _, labels = decode_frame(record)
+        for kind, label, u0, v0, u1, v1 in marks:
+            want = codes["pink"] if kind == "beacon" else codes[label.split()[0]]
+            hit = False
+            for t in np.linspace(0.0, 1.0, 10):
+                u, v = u0 + t * (u1 - u0), int(np.clip(v0 + t * (v1 - v0), 0, 159))
+                if 0 <= u < 208:
+                    hit |= bool((labels[v, max(0, int(u) - 4):int(u) + 5] == want).any())
+            found += hit
+            total += 1
+    assert total > 30
+    assert found >= 0.7 * total, (found, total)

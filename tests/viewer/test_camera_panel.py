@@ -81,7 +81,8 @@ def test_image_segmentation_and_ball_are_drawn_where_the_frame_says(page, frames
     # detected objects: the ball percept's circle in orange on the dimmed image
     ring = page.evaluate("""([u, v, r, s]) => {
         const ctx = document.getElementById('camera-objects').getContext('2d');
-        const d = ctx.getImageData(Math.round((u + Math.max(2, r)) * s) - 2, Math.round(v * s) - 2, 5, 5).data;
+        const x = Math.round((u + Math.max(2, r)) * s), y = Math.round(v * s);
+        const d = ctx.getImageData(x - 2, y - 2, 5, 5).data;
         let best = 1e9;
         for (let k = 0; k < d.length; k += 4)
           best = Math.min(best, Math.abs(d[k] - 255) + Math.abs(d[k + 1] - 140) + Math.abs(d[k + 2]));
