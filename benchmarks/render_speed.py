@@ -69,10 +69,14 @@ def main() -> None:
     slow = measure(reference_runner(renderer, frames), repeats=3, warmup=1)
     fast_ms, slow_ms = fast.median / SCENES * 1e3, slow.median / SCENES * 1e3
     cpu_ms = cpu_seconds(kernel_runner(renderer, frames)) / SCENES * 1e3
+    cpu_ref_ms = cpu_seconds(reference_runner(renderer, frames), repeats=2) / SCENES * 1e3
     figures = [
         Figure("render 208x160 frame (numba, one core)", fast_ms, "ms",
                "pure-numpy reference (same renderer)", slow_ms,
                spread={"min": fast.min / SCENES * 1e3, "max": fast.max / SCENES * 1e3},
+               target="<= 1 ms"),
+        Figure("render, CPU time per frame (least of 5; robust on a shared machine)", cpu_ms,
+               "ms", "pure-numpy reference, CPU time (least of 2)", cpu_ref_ms,
                target="<= 1 ms"),
         Figure("camera per simulated second (8 robots x 30 Hz)", fast_ms * FRAMES_PER_SECOND,
                "ms", "real time", 1000.0, target="< 0.25"),
@@ -80,7 +84,6 @@ def main() -> None:
     report("render_speed", figures, seed=SEED,
            extra={"scenes": SCENES, "robots": ROBOTS, "scenario": "osaka",
                   "render_cpu_ms_min": cpu_ms})
-    print(f"CPU time per frame (least of 5, shared machine): {cpu_ms:.3f} ms")
 
 
 if __name__ == "__main__":
