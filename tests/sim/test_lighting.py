@@ -156,3 +156,19 @@ def test_motion_blur_smears_along_the_pan():
     step = lambda y: np.abs(np.diff(y[..., 0], axis=1)).max()  # noqa: E731 (sharpest edge)
     assert step(b.yuv.astype(float)) < 0.3 * step(a)  # ~12 px of smear
     assert np.array_equal(truth.labels, CameraRenderer(sharp).render(*args)[1].labels)
+
+
+def test_kernel_illuminance_is_the_documented_formula():
+    from spqr.sim.lighting import E_REF, L_DARK, L_GX, L_GY, L_INTENSITY, L_INV_SOFT, L_NX, L_NY
+    from spqr.sim.render_develop import illuminance as kernel_illuminance
+
+    scenario = Scenario(kind="side_dark", intensity=1200.0, gradient_x=0.05, gradient_y=-0.03,
+                        dark_side="skyblue", dark_factor=0.5,
+                        spots=[[500.0, 300.0, 900.0, 250.0], [-1500.0, 0.0, 600.0, 100.0]])
+    light, spots = Lighting(scenario).light_array(0.0, 0)
+    ill = scenario.illuminant(0.0)
+    rng = np.random.default_rng(4)
+    for x, y in rng.uniform([-3000, -2000], [3000, 2000], (200, 2)):
+        e = kernel_illuminance(x, y, light[L_INTENSITY], light[L_GX], light[L_GY],
+                               light[L_DARK], light[L_NX], light[L_NY], light[L_INV_SOFT], spots)
+        assert e * E_REF == pytest.approx(ill.at(x, y), rel=1e-9)
