@@ -2,6 +2,8 @@
 image, the segmentation and the detected objects are drawn, pixel for pixel where the
 recorded frame says, and follow the timeline; without camera frames the panel is absent."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -110,3 +112,30 @@ def test_without_camera_frames_there_is_no_panel(open_page, replay_server):
     page.wait_for_function("document.body.dataset.frame === '0'")
     assert "camera" not in replay_server.match.header
     assert page.is_hidden("#camera")
+
+
+def test_live_mode_shows_the_camera_of_the_running_match(open_page):
+    """`spqr match --view --record-camera N`: the live page follows the match's camera too."""
+    from spqr.experiments.match import Match, MatchConfig
+    from spqr.viewer import LiveFrames, ViewerServer
+
+    game = Match(MatchConfig(seed=4, half_duration=4, halves=1, perception="camera",
+                             record_camera=6))
+    feed = LiveFrames(game.header())
+    server = ViewerServer(match=feed)
+    server.start()
+    try:
+        feed.push(game.step())
+        page = open_page(server.url)
+        page.wait_for_function("document.getElementById('camera').dataset.recorded === '0'")
+        assert page.text_content("#camera-robot") == "blue 3"
+        for _ in range(40):
+            feed.push(game.step())
+        feed.finish({"type": "summary", "score": {}, "frames": feed.count()})
+        page.wait_for_function("document.body.dataset.liveFinished === 'true'")
+        page.wait_for_function("document.getElementById('camera').dataset.recorded === '40'")
+        _, labels = decode_frame(json.loads(feed.batch(40, 1))[0]["camera"])
+        points = [(u, v) for u in range(4, 208, 23) for v in range(4, 160, 19)]
+        assert pixels(page, "camera-labels", points) == [tuple(PALETTE[labels[v, u]]) for u, v in points]
+    finally:
+        server.stop()
