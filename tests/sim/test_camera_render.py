@@ -191,3 +191,15 @@ def test_an_observer_not_in_the_rows_is_a_clear_error(renderer):
 
     with pytest.raises(SimError, match="robot 5 must be one of the 1 rows"):
         renderer.render(np.zeros((1, 3)), np.zeros(1), np.zeros((1, 3)), (0.0, 0.0), 5, 0.0)
+
+
+def test_robots_cast_soft_shadows_that_keep_the_carpet_green(renderer):
+    other = (600.0, 0.0, math.pi / 2)
+    scene = dict(body=(0.0, 0.0, 0.0), head=(-0.1, 0.0, 0.0))
+    img, truth, cam = look(renderer, **scene, others=[other], teams=[1])
+    bare = look(renderer, **scene)[0]
+    near = pixel_of((525.0, 0.0, 0.0), cam)  # at the body's near side, inside the shadow
+    far = pixel_of((525.0, -185.0, 0.0), cam)  # outside it
+    assert truth.labels[near] == truth.labels[far] == COLOR_CODE[Color.GREEN]
+    assert int(img.yuv[near][0]) < int(bare.yuv[near][0]) - 3
+    assert img.yuv[far][0] == bare.yuv[far][0]

@@ -13,20 +13,22 @@ from numba import njit
 from spqr.sim.lighting import L_BLUR_U, L_BLUR_V
 from spqr.sim.render_develop import encode, expose, motion_blur
 from spqr.sim.render_ground import trace_ground
-from spqr.sim.render_objects import trace_ball, trace_boxes, trace_cylinders
+from spqr.sim.render_objects import shade_shadows, trace_ball, trace_boxes, trace_cylinders
 
 
 @njit  # not cached: numba cannot see changes in the kernels it calls from other modules
 def draw_frame(cam, au, bv, lens, ground, cells, hall, static_boxes, cylinders, robot_boxes,
                ball, reflectance, light, spots, vignette, table, material_label, depth,
                material, objects, shade, hitx, hity, linear, blurred, yuv, labels) -> None:
-    """One whole frame: trace every surface, expose, blur if the camera moved, encode."""
+    """One whole frame: trace every surface, shadows under the robots, expose, blur if the
+    camera moved, encode."""
     trace_ground(cam, au, bv, lens, ground, cells, hall, depth, material, objects, shade,
                  hitx, hity)
     trace_boxes(cam, au, bv, lens, static_boxes, depth, material, objects, shade, hitx, hity)
     trace_boxes(cam, au, bv, lens, robot_boxes, depth, material, objects, shade, hitx, hity)
     trace_cylinders(cam, au, bv, lens, cylinders, depth, material, objects, shade, hitx, hity)
     trace_ball(cam, au, bv, lens, ball, ground, depth, material, objects, shade, hitx, hity)
+    shade_shadows(cam, lens, robot_boxes, material, shade, hitx, hity)
     h = depth.shape[0]
     if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:
         expose(material, shade, hitx, hity, reflectance, light, spots, vignette, linear, 0, h)

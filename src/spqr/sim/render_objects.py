@@ -38,8 +38,14 @@ from spqr.sim.render_scene import (
     G_BALL_R,
     LIGHT_DIR,
     M_BALL,
+    M_CARPET,
+    M_FLOOR,
+    M_LINE,
     NEAR,
     OBJ_BALL,
+    SHADOW_DEPTH,
+    SHADOW_X,
+    SHADOW_Y,
     SPECULAR,
 )
 
@@ -285,3 +291,28 @@ def trace_ball(cam, au, bv, lens, ball, ground, depth, material, objects, shade,
             depth[j, i], material[j, i], objects[j, i] = t, M_BALL, OBJ_BALL
             shade[j, i] = ball_shade((x - cx) / r, (y - cy) / r, (z - cz) / r, dx, dy, dz)
             hitx[j, i], hity[j, i] = x, y
+
+
+@njit(cache=True)
+def shade_shadows(cam, lens, boxes, material, shade, hitx, hity) -> None:
+    """Soft shadows on the ground under the robots: the ground pixels within an ellipse
+    under each marked (body) block darken by up to SHADOW_DEPTH at its centre."""
+    h, w = material.shape
+    reach = max(SHADOW_X, SHADOW_Y)
+    for b in range(boxes.shape[0]):
+        box = boxes[b]
+        if box[B_MARK] <= 0.0:
+            continue  # the body casts the shadow, for the whole robot
+        c, s, bx, by = box[B_COS], box[B_SIN], box[B_X], box[B_Y]
+        i0, i1, j0, j1 = pixel_window(cam, lens, bx - reach, bx + reach, by - reach,
+                                      by + reach, 0.0, 0.0, w, h)
+        for j in range(j0, j1):
+            for i in range(i0, i1):
+                m = material[j, i]
+                if m != M_CARPET and m != M_LINE and m != M_FLOOR:
+                    continue
+                dx, dy = hitx[j, i] - bx, hity[j, i] - by
+                lx, ly = (c * dx + s * dy) / SHADOW_X, (c * dy - s * dx) / SHADOW_Y
+                q = 1.0 - (lx * lx + ly * ly)
+                if q > 0.0:
+                    shade[j, i] *= 1.0 - SHADOW_DEPTH * q * q

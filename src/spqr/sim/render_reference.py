@@ -73,6 +73,9 @@ from spqr.sim.render_scene import (
     OBJ_FLOOR,
     OBJ_LINE,
     REFLECTANCE,
+    SHADOW_DEPTH,
+    SHADOW_X,
+    SHADOW_Y,
     SPECULAR,
     StaticScene,
 )
@@ -252,6 +255,19 @@ def ball(f: Frame, position: np.ndarray, g: np.ndarray) -> None:
     f.take(t, np.full(t.shape, M_BALL), OBJ_BALL, lambert(n) + SPECULAR * spec)
 
 
+def shadows(f: Frame, rows: np.ndarray) -> None:
+    """Soft shadows on the visible ground under each robot's body block."""
+    on_ground = np.isin(f.material, (M_CARPET, M_LINE, M_FLOOR))
+    for box in rows:
+        if box[B_MARK] <= 0.0:
+            continue
+        c, s = box[B_COS], box[B_SIN]
+        dx, dy = f.hitx - box[B_X], f.hity - box[B_Y]
+        lx, ly = (c * dx + s * dy) / SHADOW_X, (c * dy - s * dx) / SHADOW_Y
+        q = 1.0 - (lx * lx + ly * ly)
+        f.shade = np.where(on_ground & (q > 0.0), f.shade * (1.0 - SHADOW_DEPTH * q * q), f.shade)
+
+
 def illuminance(x, y, light, spots) -> np.ndarray:
     ramp = np.maximum(0.05, 1.0 + light[L_GX] * x + light[L_GY] * y)
     s = np.clip(0.5 + (light[L_NX] * x + light[L_NY] * y) * light[L_INV_SOFT], 0.0, 1.0)
@@ -314,6 +330,7 @@ def render_reference(cam: np.ndarray, au: np.ndarray, bv: np.ndarray, lens: np.n
     boxes(f, robot_boxes)
     cylinders(f, scene.cylinders)
     ball(f, ball_xy, scene.ground)
+    shadows(f, robot_boxes)
     gain = light[L_GAIN] * f.shade * illuminance(f.hitx, f.hity, light, spots)
     linear = REFLECTANCE[f.material] * gain[..., None] * light[L_R:L_B + 1] * vignette
     if abs(light[L_BLUR_U]) + abs(light[L_BLUR_V]) >= 0.5:

@@ -21,6 +21,8 @@ AMBIENT = 0.55  # share of light reaching a surface whatever its orientation (ha
 SPECULAR = 0.25  # highlight strength on the ball
 NEAR = 1.0  # mm: hits nearer than this along the axis are ignored
 FAR = 1e9  # depth of the background
+SHADOW_X, SHADOW_Y = 170.0, 105.0  # mm: semi-axes of the soft shadow under a robot
+SHADOW_DEPTH = 0.5  # share of the light the robot keeps from the ground under its centre
 
 # material ids (rows of MATERIALS)
 (M_BACKGROUND, M_FLOOR, M_CARPET, M_LINE, M_BALL, M_YELLOW, M_SKYBLUE, M_PINK, M_BEACON_WHITE,
