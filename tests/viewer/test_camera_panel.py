@@ -139,3 +139,34 @@ def test_live_mode_shows_the_camera_of_the_running_match(open_page):
         assert pixels(page, "camera-labels", points) == [tuple(PALETTE[labels[v, u]]) for u, v in points]
     finally:
         server.stop()
+
+
+def test_with_camera_every_k_a_frame_shows_the_last_recorded_image(open_page):
+    from spqr.experiments.match import Match, MatchConfig
+    from spqr.viewer import LiveFrames, ViewerServer
+
+    game = Match(MatchConfig(seed=4, half_duration=4, halves=1, perception="camera",
+                             record_camera=1, camera_every=3))
+    feed = LiveFrames(game.header())
+    for _ in range(8):
+        feed.push(game.step())
+    feed.finish({"type": "summary", "score": {}, "frames": feed.count()})
+    server = ViewerServer(match=feed)
+    server.start()
+    try:
+        page = open_page(server.url)
+        page.wait_for_function("document.body.dataset.frame === '0'")
+        page.evaluate("viewer.seek(5)")
+        page.wait_for_function("document.getElementById('camera').dataset.shown === '5'")
+        assert page.get_attribute("#camera", "data-recorded") == "3"
+        assert "(recorded frame 4)" in page.text_content("#camera-note")
+        page.keyboard.press("ArrowLeft")   # index 4: the same recorded image, the note follows
+        page.wait_for_function("document.getElementById('camera').dataset.shown === '4'")
+        assert "(recorded frame 4)" in page.text_content("#camera-note")
+        page.evaluate("viewer.seek(3)")
+        page.wait_for_function("document.getElementById('camera').dataset.shown === '3'")
+        assert "recorded frame" not in page.text_content("#camera-note")
+        page.evaluate("viewer.seek(6)")
+        page.wait_for_function("document.getElementById('camera').dataset.recorded === '6'")
+    finally:
+        server.stop()

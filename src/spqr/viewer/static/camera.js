@@ -44,14 +44,16 @@ export class CameraPanel {
     this.drawLabels(labels);
     this.drawImage(this.canvases.objects, image, 0.45);
     this.drawMarks(record);
-    note.textContent = describe(record, from === index ? "" : ` (recorded frame ${from + 1})`);
-    this.shown = index;
-    this.root.dataset.shown = String(index);
+    this.described = describe(record);
     this.root.dataset.recorded = String(from);
+    this.keep(index);
   }
 
   // The record on screen stays (every k-th frame recorded): only the frame it stands for moves.
   keep(index) {
+    const from = Number(this.root.dataset.recorded);
+    this.root.querySelector("#camera-note").textContent =
+      this.described + (from === index ? "" : ` (recorded frame ${from + 1})`);
     this.shown = index;
     this.root.dataset.shown = String(index);
   }
@@ -136,10 +138,10 @@ function blank(canvas) {
   ctx.fillRect(0, 0, canvas.width, canvas.height);
 }
 
-function describe(record, suffix) {
+function describe(record) {
   const counts = {};
   for (const m of record.marks || []) counts[m[0]] = (counts[m[0]] || 0) + 1;
   const parts = Object.entries(counts).map(([k, n]) => `${n} ${k}${n > 1 ? "s" : ""}`);
   const ball = record.ball ? `ball at (${record.ball[0]}, ${record.ball[1]}) r ${record.ball[2]} px` : "no ball";
-  return `${ball}; ${parts.join(", ") || "no landmarks"}${suffix}`;
+  return `${ball}; ${parts.join(", ") || "no landmarks"}`;
 }
