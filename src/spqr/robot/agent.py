@@ -8,8 +8,8 @@ from pathlib import Path
 from typing import Any
 
 from spqr.core import Blackboard, ConfigError, ModuleManager, Representation, load_toml
-from spqr.representations.coordination import TeamMessages
 from spqr.representations.camera import CameraImage
+from spqr.representations.coordination import TeamMessages
 from spqr.representations.game import GameState
 from spqr.representations.modeling import FrameInfo, GroundTruthPose, PlayerIdentity
 from spqr.representations.motion import MotionInfo, MotionRequest, OdometryData
