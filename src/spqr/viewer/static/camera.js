@@ -51,6 +51,7 @@ export class CameraPanel {
 
   // The record on screen stays (every k-th frame recorded): only the frame it stands for moves.
   keep(index) {
+    this.token++;                               // an image still decoding is not wanted now
     const from = Number(this.root.dataset.recorded);
     this.root.querySelector("#camera-note").textContent =
       this.described + (from === index ? "" : ` (recorded frame ${from + 1})`);
