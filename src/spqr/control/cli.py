@@ -79,6 +79,8 @@ def optimize(
     generations: Annotated[int, typer.Option(min=1)] = 20,
     population: Annotated[int, typer.Option(min=2)] = 10,
     request: Annotated[float, typer.Option(help="Forward request (mm/s) while scoring.")] = 420.0,
+    seconds: Annotated[float, typer.Option(
+        min=0.5, help="Scored walk per trial (s), after a 2 s warm-up.")] = 6.0,
     stability_weight: Annotated[float, typer.Option(
         help="mm/s of speed traded per degree of roll+pitch std.")] = 10.0,
     camera_weight: Annotated[float, typer.Option(
@@ -96,8 +98,8 @@ def optimize(
     from spqr.control import optimize as opt
 
     base = load_gait(gait)
-    objective = opt.Objective(request=request, stability_weight=stability_weight,
-                              camera_weight=camera_weight)
+    objective = opt.Objective(request=request, seconds=seconds,
+                              stability_weight=stability_weight, camera_weight=camera_weight)
     result = _search(f"optimising {gait}", generations, workers, ray, as_json,
                      lambda mapper, progress: opt.optimize(
                          base, generations, population, seed=seed, objective=objective,

@@ -1,0 +1,171 @@
+"""`spqr gait optimize --ray ADDRESS` on a real local Ray cluster (2 CPUs, loopback only).
+
+The cluster is `ray start --head --block` in its own process group, bound to 127.0.0.1 with a
+per-test token; the finalizer stops it by that process's id (not `ray stop`, which would
+stop every Ray instance of the user on the machine). Without Ray the cluster tests skip,
+unless CI is set: there Ray is part of the dev extras and its absence fails.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import math
+import os
+import secrets
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+HAVE_RAY = importlib.util.find_spec("ray") is not None
+SPQR = [sys.executable, "-c", "from spqr.cli import app; app(prog_name='spqr')"]
+TINY = ["gait", "optimize", "--generations", "2", "--population", "3", "--seconds", "1",
+        "--request", "250", "--seed", "3", "--json"]
+
+
+def needs_ray() -> None:
+    if HAVE_RAY:
+        return
+    if os.environ.get("CI"):
+        pytest.fail("CI is set but Ray is not installed: `pip install -e '.[dev]'` installs "
+                    "ray>=2.9 (the --ray path of `spqr gait optimize` must be tested in CI)")
+    pytest.skip("Ray is not installed (pip install 'spqr[ray]'); CI is unset")
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def listening(port: int) -> bool:
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=0.5):
+            return True
+    except OSError:
+        return False
+
+
+def spqr(args: list[str], env: dict[str, str], timeout: float = 120) -> subprocess.CompletedProcess:
+    return subprocess.run(SPQR + args, env=env, capture_output=True, text=True, timeout=timeout)
+
+
+@dataclass
+class Cluster:
+    address: str
+    env: dict[str, str]  # for drivers: the cluster's token, nothing about its loopback mode
+    temp: Path
+
+
+@pytest.fixture(scope="module")
+def ray_cluster(request):
+    needs_ray()
+    ray_cli = Path(sys.executable).with_name("ray")
+    if not ray_cli.exists():
+        ray_cli = Path(shutil.which("ray") or "ray")
+    temp = Path(tempfile.mkdtemp(prefix="spqr-ray-", dir="/tmp"))  # Ray's sockets: short path
+    port = free_port()
+    token = secrets.token_hex(32)
+    base = {k: v for k, v in os.environ.items() if not k.startswith("RAY_")}
+    base |= {"RAY_AUTH_TOKEN": token, "RAY_USAGE_STATS_ENABLED": "0"}
+    log = (temp / "ray_start.log").open("w")
+    head = subprocess.Popen(
+        [str(ray_cli), "start", "--head", "--block", "--node-ip-address=127.0.0.1",
+         f"--port={port}", "--num-cpus=2", "--include-dashboard=false",
+         "--object-store-memory=100000000", f"--temp-dir={temp}", "--disable-usage-stats"],
+        # Ray's loopback-only mode: the GCS, raylet and agents listen on 127.0.0.1 only.
+        env=base | {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"},
+        stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+
+    def stop() -> None:
+        if head.poll() is None:
+            head.terminate()  # `ray start --block` drains and stops the processes it started
+            try:
+                head.wait(45)
+            except subprocess.TimeoutExpired:
+                pass
+        try:
+            os.killpg(head.pid, signal.SIGKILL)  # whatever of its group is left
+        except ProcessLookupError:
+            pass
+        head.wait()
+        log.close()
+        shutil.rmtree(temp, ignore_errors=True)
+
+    request.addfinalizer(stop)
+    deadline = time.monotonic() + 60
+    while "Ray runtime started" not in (temp / "ray_start.log").read_text():
+        if head.poll() is not None or time.monotonic() > deadline:
+            pytest.fail("ray start failed:\n" + (temp / "ray_start.log").read_text()[-3000:])
+        time.sleep(0.2)
+    assert listening(port)
+    return Cluster(f"127.0.0.1:{port}", base, temp)
+
+
+def finite(value) -> bool:
+    if isinstance(value, dict):
+        return all(finite(v) for v in value.values())
+    if isinstance(value, list):
+        return all(finite(v) for v in value)
+    return not isinstance(value, float) or math.isfinite(value)
+
+
+def test_optimize_over_ray_matches_the_process_pool(ray_cluster, tmp_path):
+    out, plot = tmp_path / "ray.toml", tmp_path / "ray.png"
+    run = spqr(TINY + ["--ray", ray_cluster.address, "--out", str(out), "--plot", str(plot)],
+               ray_cluster.env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    result = json.loads(run.stdout)
+
+    assert [c["generation"] for c in result["curve"]] == [1, 2]
+    assert result["curve"][-1]["evaluations"] == 2 * 3
+    assert finite(result) and len(result["best_trials"]) == 2
+    assert result["best_score"] >= result["start_score"]
+    assert "normal_handset_optimized" in tomllib.loads(out.read_text())["gait"]
+    assert plot.stat().st_size > 1000
+    # The candidates were walked by the cluster's workers, not by the driver.
+    logs = {p.resolve() for p in ray_cluster.temp.glob("session_*/logs/worker-*.out")}
+    tasks = sum(p.read_text().count(":task_name:_call") for p in logs)  # session_latest: a link
+    assert tasks == 2 * 3
+
+    # Same seed on the local process pool: the same search, the same numbers.
+    local = spqr(TINY + ["--workers", "2", "--out", str(tmp_path / "pool.toml"),
+                         "--plot", str(tmp_path / "pool.png")], ray_cluster.env)
+    assert local.returncode == 0, local.stderr[-3000:]
+    pool = json.loads(local.stdout)
+    assert pool.keys() == result.keys()
+    assert pool["curve"] == result["curve"]
+    assert pool["best"] == result["best"]
+
+
+def test_a_bad_ray_address_is_a_one_line_error_with_exit_2():
+    needs_ray()
+    env = {k: v for k, v in os.environ.items() if not k.startswith("RAY_")}
+    for address in ("nonsense", f"127.0.0.1:{free_port()}"):
+        start = time.monotonic()
+        run = spqr(["gait", "optimize", "--generations", "1", "--ray", address], env, 60)
+        assert run.returncode == 2, run.stderr
+        lines = run.stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error: --ray") and address in lines[0]
+        assert time.monotonic() - start < 30
+
+
+def test_without_ray_installed_the_error_names_the_extra(tmp_path):
+    # Runs with or without Ray: the child process cannot import it.
+    code = ("import sys; sys.modules['ray'] = None; from spqr.cli import app; "
+            "app(prog_name='spqr')")
+    run = subprocess.run([sys.executable, "-c", code, "gait", "optimize", "--generations", "1",
+                          "--ray", "127.0.0.1:6379", "--out", str(tmp_path / "o.toml")],
+                         capture_output=True, text=True, timeout=60)
+    assert run.returncode == 2
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "pip install 'spqr[ray]'" in lines[0], run.stderr
