@@ -45,7 +45,7 @@ from spqr.representations.motion import MotionRequest  # noqa: E402
 SEED = 2005
 LOSSES = (0.0, 0.1, 0.3, 0.5)
 LATENCIES = (0.0, 0.1, 0.3)
-SEEDS = (1, 2, 3)
+SEEDS = (1, 2, 3, 4, 5, 6)
 MATCH_SECONDS = 90.0
 CRASH_AT, CRASH_SECONDS = 30.0, 15.0
 LEVEL_MATCHES, LEVEL_SECONDS = 20, 120.0
