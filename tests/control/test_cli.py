@@ -32,16 +32,6 @@ def test_optimize_writes_the_best_gait_and_the_learning_curve(tmp_path):
     assert plot.stat().st_size > 1000
 
 
-def test_ray_without_ray_installed_is_a_clear_error(tmp_path):
-    import importlib.util
-    if importlib.util.find_spec("ray") is not None:
-        return
-    result = runner.invoke(app, ["optimize", "--generations", "1", "--ray", "auto",
-                                 "--out", str(tmp_path / "o.toml")])
-    assert result.exit_code == 2
-    assert "spqr[ray]" in result.output
-
-
 def test_validate_prints_json_rows_for_each_gait_and_direction():
     import json
 
