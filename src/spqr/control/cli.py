@@ -2,47 +2,29 @@
 
 from __future__ import annotations
 
-import functools
 import json
 import os
 from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import Annotated, Any
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; must precede `import mujoco`
 
 import typer  # noqa: E402
 from rich.console import Console  # noqa: E402
-from rich.markup import escape  # noqa: E402
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn  # noqa: E402
 from rich.table import Table  # noqa: E402
 
 from spqr.control.actions import Action  # noqa: E402
 from spqr.control.errors import ControlError  # noqa: E402
 from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gait, load_gaits  # noqa: E402
-from spqr.core.errors import SpqrError  # noqa: E402
+from spqr.core.cli_errors import user_errors
 
 app = typer.Typer(help="ERS-7 gaits in MuJoCo: optimise, validate, calibrate, show.",
                   no_args_is_help=True, pretty_exceptions_enable=False)
 console = Console()
-F = TypeVar("F", bound=Callable[..., Any])
 OPTIMIZED_CONFIG = CONFIG_DIR / "motion_optimized.toml"
 IMG_DIR = Path(__file__).resolve().parents[3] / "docs" / "img"
-
-
-def _errors(fn: F) -> F:
-    """Control (and any spqr) error → one line on stderr, exit code 2."""
-
-    @functools.wraps(fn)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        try:
-            return fn(*args, **kwargs)
-        except (SpqrError, OSError) as err:
-            Console(stderr=True).print(f"[red]error:[/red] {escape(str(err))}", highlight=False,
-                                       soft_wrap=True)
-            raise typer.Exit(2) from None
-
-    return wrapper  # type: ignore[return-value]
 
 
 def _merge_gait_table(path: Path, toml_table: str, name: str) -> None:
@@ -72,7 +54,7 @@ def _search(description: str, generations: int, workers: int, ray: str | None, q
 
 
 @app.command()
-@_errors
+@user_errors
 def optimize(
     gait: Annotated[str, typer.Option(help="Starting gait, configs/motion.toml.")
                     ] = "normal_handset",
@@ -125,7 +107,7 @@ def optimize(
 
 
 @app.command("optimize-kick")
-@_errors
+@user_errors
 def optimize_kick(
     kick: Annotated[str, typer.Option(help="Kick in configs/motion_actions.toml.")] = "forward",
     gait: Annotated[str, typer.Option(help="Gait whose stance the kick starts from.")] = "normal",
@@ -169,7 +151,7 @@ def optimize_kick(
 
 
 @app.command("optimize-block")
-@_errors
+@user_errors
 def optimize_block(
     block: Annotated[str, typer.Option(help="Block in configs/motion_actions.toml.")] = "left",
     gait: Annotated[str, typer.Option(help="Gait whose stance the block starts from.")
@@ -244,7 +226,7 @@ def _learning_curve(curve: list[dict[str, float]], start: float, path: Path, nam
 
 
 @app.command()
-@_errors
+@user_errors
 def validate(
     gait: Annotated[list[str] | None, typer.Option(help="Gaits to walk (repeatable).")] = None,
     seconds: Annotated[float, typer.Option(min=3.0)] = 30.0,
@@ -277,7 +259,7 @@ def validate(
 
 
 @app.command()
-@_errors
+@user_errors
 def calibrate(
     out: Annotated[Path | None, typer.Option(help="Simulator calibration TOML.")] = None,
 ) -> None:
@@ -308,7 +290,7 @@ def _show_action(name: str, gait: GaitParameters, frames: int, out: Path | None)
 
 
 @app.command()
-@_errors
+@user_errors
 def show(
     gait: str = "normal",
     speed: Annotated[float, typer.Option(help="Forward request, mm/s.")] = 300.0,

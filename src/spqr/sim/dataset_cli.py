@@ -2,11 +2,9 @@
 
 from __future__ import annotations
 
-import functools
 import json
-from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any, TypeVar
+from typing import Annotated
 
 import numpy as np
 import typer
@@ -15,7 +13,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from spqr.core.errors import SpqrError
+from spqr.core.cli_errors import user_errors
 from spqr.sim.camera import CameraRenderer
 from spqr.sim.dataset import (
     random_views,
@@ -29,26 +27,10 @@ from spqr.sim.lighting import LIGHTING_CONFIG, load_lighting
 app = typer.Typer(help="Camera datasets: rendered ERS-7 images with pixel ground truth.",
                   no_args_is_help=True, pretty_exceptions_enable=False)
 console = Console()
-F = TypeVar("F", bound=Callable[..., Any])
-
-
-def _errors(fn: F) -> F:
-    """spqr errors and unwritable paths -> one line on stderr, exit code 2."""
-
-    @functools.wraps(fn)
-    def wrapper(*args: Any, **kwargs: Any) -> Any:
-        try:
-            return fn(*args, **kwargs)
-        except (SpqrError, OSError) as err:
-            Console(stderr=True).print(f"[red]error:[/red] {escape(str(err))}", highlight=False,
-                                       soft_wrap=True)
-            raise typer.Exit(2) from None
-
-    return wrapper  # type: ignore[return-value]
 
 
 @app.command()
-@_errors
+@user_errors
 def render(
     out: Annotated[Path, typer.Option(help="Directory for the frames (PNG + .npz).")],
     scenario: Annotated[str, typer.Option(help="Lighting scenario in the lighting config.")
@@ -88,7 +70,7 @@ def render(
 
 
 @app.command()
-@_errors
+@user_errors
 def show(
     file: Annotated[Path, typer.Argument(help="A frame's .npz from `spqr dataset render`.")],
     out: Annotated[Path | None, typer.Option(help="PNG to write (default beside the frame).")
@@ -100,7 +82,7 @@ def show(
 
 
 @app.command()
-@_errors
+@user_errors
 def scenarios(
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("scenarios.png"),
     config: Annotated[Path, typer.Option(help="Lighting config (TOML).")] = LIGHTING_CONFIG,
