@@ -13,9 +13,8 @@ from pathlib import Path
 
 from spqr.control.errors import GaitConfigError
 from spqr.control.robot import ROBOT
-from spqr.core.config import load_toml
+from spqr.core.config import CONFIG_DIR, load_toml
 
-CONFIG_DIR = Path(__file__).resolve().parents[3] / "configs"
 MOTION_CONFIG = CONFIG_DIR / "motion.toml"
 LOCI = ("rectangle", "ellipse")
 

@@ -11,7 +11,9 @@ from spqr.core.errors import ConfigError
 
 C = TypeVar("C")
 
-CONFIG_DIR = Path(__file__).resolve().parents[1] / "configs"
+# The repository's configs/ (DESIGN.md §2), beside src/: found from a source checkout or an
+# editable install, which is how spqr is installed (`make`).
+CONFIG_DIR = Path(__file__).resolve().parents[3] / "configs"
 
 
 def load_toml(path: str | Path) -> dict[str, Any]:

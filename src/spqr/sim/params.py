@@ -1,8 +1,8 @@
 """Motion-model, kick and ball parameters of the simulator, with defaults and TOML loading.
 
-Defaults are hand-set from the 2005 literature (FIELD.md: ERS-7 forward walks of 300-450
-mm/s); the control issue's MuJoCo calibration (`configs/motion_calibration.toml`) replaces
-them with measured values when present.
+The dataclass defaults are hand-set from the 2005 literature (FIELD.md: ERS-7 forward walks
+of 300-450 mm/s); `SimParams.calibrated()`, what matches use, replaces the walk and the blocks
+with the values measured in MuJoCo (`configs/motion_calibration.toml`).
 """
 
 from __future__ import annotations
@@ -12,8 +12,11 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from spqr.core.config import bind, load_toml
+from spqr.core.config import CONFIG_DIR, bind, load_toml
 from spqr.core.errors import ConfigError
+
+
+CALIBRATION = CONFIG_DIR / "motion_calibration.toml"  # written by `spqr gait calibrate`
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,9 +95,23 @@ class SimParams:
     ball: BallModel = field(default_factory=BallModel)
 
     @classmethod
-    def load(cls, path: str | Path | None) -> SimParams:
-        """Defaults overridden by a TOML file with [gaits.NAME], [kicks.NAME], [body], [ball]."""
+    def calibrated(cls) -> SimParams:
+        """The hand-set model with the walk and the blocks measured in MuJoCo (the control
+        issue's `configs/motion_calibration.toml`). Its kicks are not taken: the MuJoCo kicks
+        meet the ball with one paw in a 20 mm window and send it at under 1 m/s, which no
+        2005 power kick resembles; they stay hand-set until the kicks are better."""
         params = cls()
+        if not CALIBRATION.exists():
+            return params
+        measured = load_toml(CALIBRATION)
+        walk_and_blocks = {k: v for k, v in measured.items() if k in ("gaits", "body")}
+        return params.merged(walk_and_blocks, str(CALIBRATION))
+
+    @classmethod
+    def load(cls, path: str | Path | None) -> SimParams:
+        """The calibrated model overridden by a TOML file with [gaits.NAME], [kicks.NAME],
+        [body], [ball]."""
+        params = cls.calibrated()
         if path is None:
             return params
         return params.merged(load_toml(path), str(path))
