@@ -15,7 +15,6 @@ from typing import Any
 from spqr.core.config import CONFIG_DIR, bind, load_toml
 from spqr.core.errors import ConfigError
 
-
 CALIBRATION = CONFIG_DIR / "motion_calibration.toml"  # written by `spqr gait calibrate`
 
 
