@@ -58,6 +58,7 @@ class Executor:
         self.library, self.clock, self.log = library, clock, log
         self.path = path or self.plan.name
         self.marking = list(self.plan.initial)
+        self._memo: dict[tuple, _View] = {}
         self._plan_actions = frozenset(a for a in self.plan.place_action if a)
         self.instances: dict[str, Action] = {}
         self.started_at: dict[str, float] = {}
@@ -65,52 +66,94 @@ class Executor:
         self.status = Status.RUNNING
         self._fired: list[_Ready] | tuple[()] = ()
         self._events: list[tuple[str, str]] = []
-        self._refresh()
-        for name in self._active_names:
+        self._view = self._refresh()
+        for name in self._view.names:
             self._call(name, "start")
         if self.log is not None:
             self.log.header(self)
-        if self._terminal:           # a plan that starts in its goal (or fail) marking
+        if self._view.terminal:           # a plan that starts in its goal (or fail) marking
             self._settle()
 
     # -- the tick --------------------------------------------------------------------------
     def tick(self) -> Status:
-        """Advance the plan by one tick; returns the status after it."""
+        """Advance the plan by one tick; returns the status after it.
+
+        The hot path, one method: the current `_View` (memoised per marking) holds the bound
+        steps and the enabled transitions with their guards pre-classified, and its successor
+        after a given firing, so a firing tick allocates only the list of what fired."""
         self._fired = ()
-        if self.status is not Status.RUNNING:
+        if self.status is not _RUNNING:
             return self.status
         self.ticks += 1
-        for step in self._steps:
+        view = self._view
+        for step in view.steps:
             step()
         cache = self._cache              # the atoms sampled this tick
         if cache:
             cache.clear()
-        ready = self._ready_transitions(cache) if self._checks else ()
-        fired = self._fire_all(ready) if ready else ()
-        if fired:
-            self._advance(fired)
-        if self.log is not None:
+        log = self.log
+        checks = view.checks
+        if not checks:
+            if log is not None:
+                self.log.tick(self, (), cache)
+                self._events.clear()
+            return self.status
+        # (2) guards, all sampled before anything fires
+        ready = []
+        for t, kind, arg in checks:
+            if kind is _ALWAYS:
+                ready.append(t)
+            elif kind is _GUARD:
+                if arg(self._sample):
+                    ready.append(t)
+            else:
+                value = arg.finished if kind is _FINISHED else arg.failed
+                if log is not None:
+                    cache[t.flag[2]] = bool(value)
+                if value:
+                    ready.append(t)
+        if not ready:
+            if log is not None:
+                self.log.tick(self, (), cache)
+                self._events.clear()
+            return self.status
+        # (3) fire in priority order; the first ready one is enabled (the view says so),
+        # later ones only if the earlier firings of this tick left them enabled
+        m, fired = self.marking, []
+        for t in ready:
+            if fired:
+                blocked = False
+                for p, w in t.pre:
+                    if m[p] < w:
+                        blocked = True
+                        break
+                if blocked:
+                    continue
+            fired.append(t)
+            for p, d in t.delta:
+                m[p] += d
+            effects = t.effects
+            if effects is None:
+                effects = self._bind(t)
+            for effect in effects:
+                effect()
+        self._fired = fired
+        # (4) the view of the new marking: memoised after this view and this firing
+        key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
+        following = view.following
+        nxt = following.get(key) if following is not None else None
+        if nxt is None:
+            nxt = self._refresh(fired)
+            if following is not None and nxt.following is not None and len(following) < 64:
+                following[key] = nxt
+        else:
+            self._view = nxt
+        if nxt.terminal:
+            self._settle()
+        if log is not None:
             self.log.tick(self, fired, cache)
             self._events.clear()
         return self.status
-
-    def _advance(self, fired: list[_Ready]) -> None:
-        """After firing: the new views, then goal/fail. The marking after firing depends only
-        on the marking before and what fired, so successor views are memoised too."""
-        self._fired = fired
-        succ = (self._view, fired[0].index) if len(fired) == 1 else (
-            self._view, *[t.index for t in fired])
-        view = self._successor.get(succ) if self._view >= 0 else None
-        if view is None:
-            self._refresh()
-            if succ[0] >= 0 and self._view >= 0:
-                self._successor[succ] = self._view
-        else:
-            self._view = view
-            (self._active_names, self._steps, self._enabled, self._checks,
-             self._terminal) = self._views[view]
-        if self._terminal:
-            self._settle()
 
     def run(self, max_ticks: int = 10_000) -> Status:
         while self.status is Status.RUNNING and self.ticks < max_ticks:
@@ -119,82 +162,49 @@ class Executor:
 
     def stop(self) -> None:
         """Stop from outside (a parent plan interrupted us): interrupt what is running."""
-        for name in self._active_names:
+        for name in self._view.names:
             self._call(name, "interrupt")
-        self._active_names, self._steps = [], []
+        self._view = self._view.stopped()
 
     # -- internals ---------------------------------------------------------------------------
-    def _ready_transitions(self, cache: dict[str, bool]) -> list[_Ready]:
-        """Enabled transitions whose guard holds. An implicit `a.finished`/`a.failed` guard
-        reads the running action's flag directly (the hot path); others go through `sample`."""
-        ready, sample, logging = [], self._sample, self.log is not None
-        for t, inst in self._checks:
-            if inst is not None:
-                value = inst.finished if t.flag[1] == "finished" else inst.failed
-                if logging:
-                    cache[t.flag[2]] = bool(value)
-                if value:
-                    ready.append(t)
-            elif t.guard is None:
-                ready.append(t)
-            elif t.check(sample):
-                ready.append(t)
-        return ready
-
-    def _fire_all(self, ready: list[_Ready]) -> list[_Ready]:
-        """Fire in priority order, skipping those an earlier firing disabled; returns the
-        fired ones. (One loop for all of them: this is the executor's hot path.)"""
-        m, marked, fired = self.marking, self._marked, []
-        for t in ready:
-            for p, w in t.pre:
-                if m[p] < w:
-                    break
-            else:
-                for p, w in t.pre:
-                    m[p] -= w
-                    if not m[p]:
-                        marked.discard(p)
-                for p, w in t.post:
-                    m[p] += w
-                    marked.add(p)
-                effects = t.effects if t.effects is not None else self._bind(t)
-                for effect in effects:
-                    effect()
-                fired.append(t)
-        return fired
-
-    def _refresh(self) -> None:
-        """Recompute the running actions and the structurally enabled transitions."""
+    def _refresh(self, fired: list[_Ready] | None = None) -> _View:
+        """The view of the current marking: running actions, their steps, the structurally
+        enabled transitions and their guards. Markings recur (loops): views are memoised."""
         m, plan = self.marking, self.plan
-        if not hasattr(self, "_marked"):
-            self._marked, self._memo = {p for p, n in enumerate(m) if n}, {}
-            self._views, self._successor = [], {}
-        marked = sorted(self._marked)
+        if fired is None:
+            marked = [p for p, n in enumerate(m) if n]
+        else:                       # only the places of the last view and those fed may be
+            places = set(self._view.marked)
+            for t in fired:
+                places.update(p for p, _ in t.post)
+            marked = sorted(p for p in places if m[p])
         key = tuple([(p, m[p]) for p in marked])
         view = self._memo.get(key)
-        if view is not None:     # markings recur (loops): their views are the same
+        if view is not None:
             self._view = view
-            (self._active_names, self._steps, self._enabled, self._checks,
-             self._terminal) = self._views[view]
-            return
-        self._active_names = list(dict.fromkeys(
-            plan.place_action[p] for p in marked if plan.place_action[p]))
-        self._steps = [self._instance(n).step for n in self._active_names]
+            return view
+        names = list(dict.fromkeys(plan.place_action[p] for p in marked if plan.place_action[p]))
+        steps = [self._instance(n).step for n in names]
         candidates = sorted({t for p in marked for t in plan.place_out[p]})
-        self._enabled = [self._ready[t] for t in candidates
-                         if all(m[p] >= w for p, w in plan.transitions[t].pre)]
-        self._checks = [(t, self.instances.get(t.flag[0]) if t.flag else None)
-                        for t in self._enabled]
-        self._terminal = bool((plan.goal and _covers(m, plan.goal)) or
-                              (plan.fail and _covers(m, plan.fail)))
-        self._view = len(self._views)
-        if self._view < 4096:
-            self._memo[key] = self._view
-            self._views.append((self._active_names, self._steps, self._enabled, self._checks,
-                                self._terminal))
-        else:
-            self._view = -1          # not memoised: successors are not either
-            self._successor.clear()
+        enabled = [self._ready[t] for t in candidates
+                   if all(m[p] >= w for p, w in plan.transitions[t].pre)]
+        checks = []
+        for t in enabled:
+            inst = self.instances.get(t.flag[0]) if t.flag else None
+            if inst is not None:
+                checks.append((t, _FINISHED if t.flag[1] == "finished" else _FAILED, inst))
+            elif t.guard is None:
+                checks.append((t, _ALWAYS, None))
+            else:
+                checks.append((t, _GUARD, t.check))
+        terminal = bool((plan.goal and _covers(m, plan.goal)) or
+                        (plan.fail and _covers(m, plan.fail)))
+        memoised = len(self._memo) < 4096
+        view = _View(tuple(marked), names, steps, checks, terminal, {} if memoised else None)
+        if memoised:
+            self._memo[key] = view
+        self._view = view
+        return view
 
     def _settle(self) -> None:
         """Stop at the goal marking (checked first) or the fail marking."""
@@ -237,9 +247,17 @@ class Executor:
     def _effect(self, name: str, fn: str) -> Callable[[], None]:
         inst = self._instance(name)
         method = getattr(inst, fn)
-        if fn != "start" and self.log is None:
+        if self.log is not None:
+            return lambda: self._call(name, fn)
+        if fn != "start":
             return method
-        return lambda: self._call(name, fn)
+        started_at, clock = self.started_at, self.clock
+
+        def start() -> None:            # what _call does for a start, without a log
+            inst.finished = inst.failed = False
+            started_at[name] = clock()
+            method()
+        return start
 
     def _call(self, name: str, fn: str) -> None:
         inst = self.instances.get(name) or self._instance(name)
@@ -322,7 +340,7 @@ class Executor:
 
     @property
     def active_actions(self) -> list[str]:
-        return list(self._active_names)
+        return list(self._view.names)
 
     def marked(self) -> dict[str, int]:
         ids = self.plan.place_ids
@@ -339,13 +357,44 @@ def _covers(marking: list[int], target: tuple[tuple[int, int], ...]) -> bool:
     return True
 
 
-class _Ready:
-    """A compiled transition with its guard compiled to a closure, for the hot loop."""
+_RUNNING = Status.RUNNING
+_ALWAYS, _FINISHED, _FAILED, _GUARD = "always", "finished", "failed", "guard"   # check kinds
 
-    __slots__ = ("index", "id", "pre", "post", "calls", "guard", "check", "flag", "effects")
+
+class _View:
+    """What the tick needs in one marking: the sorted marked places, the running actions and
+    their bound steps, the enabled transitions in priority order as (transition, kind, arg)
+    checks - kind `_ALWAYS` (no guard), `_FINISHED`/`_FAILED` (arg: the action whose flag is
+    the whole guard) or `_GUARD` (arg: the compiled guard) - whether the marking is terminal,
+    and the views after the firings seen from it (None when not memoised)."""
+
+    __slots__ = ("marked", "names", "steps", "checks", "terminal", "following")
+
+    def __init__(self, marked: tuple[int, ...], names: list[str], steps: list, checks: list,
+                 terminal: bool, following: dict | None) -> None:
+        self.marked, self.names, self.steps, self.checks = marked, names, steps, checks
+        self.terminal, self.following = terminal, following
+
+    def stopped(self) -> _View:
+        """The same marking with nothing running (after `Executor.stop`)."""
+        return _View(self.marked, [], [], self.checks, self.terminal, self.following)
+
+
+class _Ready:
+    """A compiled transition with its guard compiled to a closure, for the hot loop; `delta`
+    is its net change of the marking, (place, tokens) for each place it changes."""
+
+    __slots__ = ("index", "id", "pre", "post", "delta", "calls", "guard", "check", "flag",
+                 "effects")
 
     def __init__(self, t: CompiledTransition, actions: frozenset[str]) -> None:
         self.index, self.id, self.pre, self.post, self.calls = t.index, t.id, t.pre, t.post, t.calls
+        change: dict[int, int] = {}
+        for p, w in t.pre:
+            change[p] = change.get(p, 0) - w
+        for p, w in t.post:
+            change[p] = change.get(p, 0) + w
+        self.delta = tuple((p, d) for p, d in change.items() if d)
         atoms = list(t.guard.atoms())
         self.guard = t.guard if atoms else None
         self.check = t.guard.compile()
