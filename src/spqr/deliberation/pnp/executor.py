@@ -99,19 +99,31 @@ class Executor:
                 self._events.clear()
             return self.status
         # (2) guards, all sampled before anything fires
-        ready = []
-        for t, kind, arg in checks:
+        if len(checks) == 1:          # the usual case: no list of the ready ones
+            t, kind, arg = checks[0]
             if kind is _ALWAYS:
-                ready.append(t)
+                ready = t.alone
             elif kind is _GUARD:
-                if arg(self._sample):
-                    ready.append(t)
+                ready = t.alone if arg(self._sample) else ()
             else:
                 value = arg.finished if kind is _FINISHED else arg.failed
                 if log is not None:
                     cache[t.flag[2]] = bool(value)
-                if value:
+                ready = t.alone if value else ()
+        else:
+            ready = []
+            for t, kind, arg in checks:
+                if kind is _ALWAYS:
                     ready.append(t)
+                elif kind is _GUARD:
+                    if arg(self._sample):
+                        ready.append(t)
+                else:
+                    value = arg.finished if kind is _FINISHED else arg.failed
+                    if log is not None:
+                        cache[t.flag[2]] = bool(value)
+                    if value:
+                        ready.append(t)
         if not ready:
             if log is not None:
                 self.log.tick(self, (), cache)
@@ -119,17 +131,10 @@ class Executor:
             return self.status
         # (3) fire in priority order; the first ready one is enabled (the view says so),
         # later ones only if the earlier firings of this tick left them enabled
-        m, fired = self.marking, []
-        for t in ready:
-            if fired:
-                blocked = False
-                for p, w in t.pre:
-                    if m[p] < w:
-                        blocked = True
-                        break
-                if blocked:
-                    continue
-            fired.append(t)
+        m = self.marking
+        if len(ready) == 1:
+            fired = ready
+            t = ready[0]
             for p, d in t.delta:
                 m[p] += d
             effects = t.effects
@@ -137,9 +142,29 @@ class Executor:
                 effects = self._bind(t)
             for effect in effects:
                 effect()
+            key = t.index
+        else:
+            fired = []
+            for t in ready:
+                if fired:
+                    blocked = False
+                    for p, w in t.pre:
+                        if m[p] < w:
+                            blocked = True
+                            break
+                    if blocked:
+                        continue
+                fired.append(t)
+                for p, d in t.delta:
+                    m[p] += d
+                effects = t.effects
+                if effects is None:
+                    effects = self._bind(t)
+                for effect in effects:
+                    effect()
+            key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
         self._fired = fired
         # (4) the view of the new marking: memoised after this view and this firing
-        key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
         following = view.following
         nxt = following.get(key) if following is not None else None
         if nxt is None:
@@ -385,7 +410,7 @@ class _Ready:
     is its net change of the marking, (place, tokens) for each place it changes."""
 
     __slots__ = ("index", "id", "pre", "post", "delta", "calls", "guard", "check", "flag",
-                 "effects")
+                 "effects", "alone")
 
     def __init__(self, t: CompiledTransition, actions: frozenset[str]) -> None:
         self.index, self.id, self.pre, self.post, self.calls = t.index, t.id, t.pre, t.post, t.calls
@@ -395,6 +420,7 @@ class _Ready:
         for p, w in t.post:
             change[p] = change.get(p, 0) + w
         self.delta = tuple((p, d) for p, d in change.items() if d)
+        self.alone = (self,)          # what is ready when it is the only one
         atoms = list(t.guard.atoms())
         self.guard = t.guard if atoms else None
         self.check = t.guard.compile()
