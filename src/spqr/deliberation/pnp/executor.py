@@ -80,7 +80,8 @@ class Executor:
 
         The hot path, one method: the current `_View` (memoised per marking) holds the bound
         steps and the enabled transitions with their guards pre-classified, and its successor
-        after a given firing, so a firing tick allocates only the list of what fired."""
+        after a given firing; a view with one enabled transition (the usual case) evaluates
+        and fires it without building any list."""
         self._fired = ()
         if self.status is not _RUNNING:
             return self.status
@@ -92,27 +93,34 @@ class Executor:
         if cache:
             cache.clear()
         log = self.log
-        checks = view.checks
-        if not checks:
-            if log is not None:
-                self.log.tick(self, (), cache)
-                self._events.clear()
-            return self.status
-        # (2) guards, all sampled before anything fires
-        if len(checks) == 1:          # the usual case: no list of the ready ones
-            t, kind, arg = checks[0]
+        lone = view.lone
+        if lone is not None:
+            # (2) its guard; (3) fire it: it is enabled, the view says so
+            t, kind, arg = lone
             if kind is _ALWAYS:
-                ready = t.alone
+                ready = True
             elif kind is _GUARD:
-                ready = t.alone if arg(self._sample) else ()
+                ready = arg(self._sample)
             else:
-                value = arg.finished if kind is _FINISHED else arg.failed
+                ready = arg.finished if kind is _FINISHED else arg.failed
                 if log is not None:
-                    cache[t.flag[2]] = bool(value)
-                ready = t.alone if value else ()
-        else:
+                    cache[t.flag[2]] = bool(ready)
+            if ready:
+                m = self.marking
+                for p, d in t.delta:
+                    m[p] += d
+                effects = t.effects
+                if effects is None:
+                    effects = self._bind(t)
+                for effect in effects:
+                    effect()
+                fired, key = t.alone, t.index
+            else:
+                fired = ()
+        elif view.checks:
+            # (2) every guard evaluated before anything fires; (3) fire those that hold
             ready = []
-            for t, kind, arg in checks:
+            for t, kind, arg in view.checks:
                 if kind is _ALWAYS:
                     ready.append(t)
                 elif kind is _GUARD:
@@ -124,17 +132,43 @@ class Executor:
                         cache[t.flag[2]] = bool(value)
                     if value:
                         ready.append(t)
-        if not ready:
-            if log is not None:
-                self.log.tick(self, (), cache)
-                self._events.clear()
-            return self.status
-        # (3) fire in priority order; the first ready one is enabled (the view says so),
-        # later ones only if the earlier firings of this tick left them enabled
-        m = self.marking
-        if len(ready) == 1:
-            fired = ready
-            t = ready[0]
+            fired = self._fire_all(ready) if ready else ()
+            if fired:
+                key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
+        else:
+            fired = ()
+        if fired:
+            self._fired = fired
+            # (4) the view of the new marking: memoised after this view and this firing
+            following = view.following
+            nxt = following.get(key) if following is not None else None
+            if nxt is None:
+                nxt = self._refresh(fired)
+                if following is not None and nxt.following is not None and len(following) < 64:
+                    following[key] = nxt
+            else:
+                self._view = nxt
+            if nxt.terminal:
+                self._settle()
+        if log is not None:
+            log.tick(self, fired, cache)
+            self._events.clear()
+        return self.status
+
+    def _fire_all(self, ready: list[_Ready]) -> list[_Ready]:
+        """(3) with several ready: fire in priority order, each only if the earlier firings of
+        this tick left it enabled (the first is: the view says so); returns the fired ones."""
+        m, fired = self.marking, []
+        for t in ready:
+            if fired:
+                blocked = False
+                for p, w in t.pre:
+                    if m[p] < w:
+                        blocked = True
+                        break
+                if blocked:
+                    continue
+            fired.append(t)
             for p, d in t.delta:
                 m[p] += d
             effects = t.effects
@@ -142,43 +176,7 @@ class Executor:
                 effects = self._bind(t)
             for effect in effects:
                 effect()
-            key = t.index
-        else:
-            fired = []
-            for t in ready:
-                if fired:
-                    blocked = False
-                    for p, w in t.pre:
-                        if m[p] < w:
-                            blocked = True
-                            break
-                    if blocked:
-                        continue
-                fired.append(t)
-                for p, d in t.delta:
-                    m[p] += d
-                effects = t.effects
-                if effects is None:
-                    effects = self._bind(t)
-                for effect in effects:
-                    effect()
-            key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
-        self._fired = fired
-        # (4) the view of the new marking: memoised after this view and this firing
-        following = view.following
-        nxt = following.get(key) if following is not None else None
-        if nxt is None:
-            nxt = self._refresh(fired)
-            if following is not None and nxt.following is not None and len(following) < 64:
-                following[key] = nxt
-        else:
-            self._view = nxt
-        if nxt.terminal:
-            self._settle()
-        if log is not None:
-            self.log.tick(self, fired, cache)
-            self._events.clear()
-        return self.status
+        return fired
 
     def run(self, max_ticks: int = 10_000) -> Status:
         while self.status is Status.RUNNING and self.ticks < max_ticks:
@@ -393,11 +391,12 @@ class _View:
     the whole guard) or `_GUARD` (arg: the compiled guard) - whether the marking is terminal,
     and the views after the firings seen from it (None when not memoised)."""
 
-    __slots__ = ("marked", "names", "steps", "checks", "terminal", "following")
+    __slots__ = ("marked", "names", "steps", "checks", "lone", "terminal", "following")
 
     def __init__(self, marked: tuple[int, ...], names: list[str], steps: list, checks: list,
                  terminal: bool, following: dict | None) -> None:
         self.marked, self.names, self.steps, self.checks = marked, names, steps, checks
+        self.lone = checks[0] if len(checks) == 1 else None      # the only check, if one
         self.terminal, self.following = terminal, following
 
     def stopped(self) -> _View:
