@@ -14,6 +14,7 @@ import re
 import time
 from collections.abc import Callable, Mapping
 from enum import StrEnum
+from functools import partial
 from typing import TYPE_CHECKING
 
 from .action import Action
@@ -97,12 +98,18 @@ class Executor:
         if lone is not None:
             # (2) its guard; (3) fire it: it is enabled, the view says so
             t, kind, arg = lone
-            if kind is _ALWAYS:
+            if kind is _FINISHED:
+                ready = arg.finished
+                if log is not None:
+                    cache[t.flag[2]] = bool(ready)
+            elif kind is _ALWAYS:
                 ready = True
+            elif kind is _ATOM:
+                ready = self._sample(arg)
             elif kind is _GUARD:
                 ready = arg(self._sample)
             else:
-                ready = arg.finished if kind is _FINISHED else arg.failed
+                ready = arg.failed
                 if log is not None:
                     cache[t.flag[2]] = bool(ready)
             if ready:
@@ -121,17 +128,19 @@ class Executor:
             # (2) every guard evaluated before anything fires; (3) fire those that hold
             ready = []
             for t, kind, arg in view.checks:
-                if kind is _ALWAYS:
-                    ready.append(t)
-                elif kind is _GUARD:
-                    if arg(self._sample):
-                        ready.append(t)
-                else:
+                if kind is _FINISHED or kind is _FAILED:
                     value = arg.finished if kind is _FINISHED else arg.failed
                     if log is not None:
                         cache[t.flag[2]] = bool(value)
                     if value:
                         ready.append(t)
+                elif kind is _ALWAYS:
+                    ready.append(t)
+                elif kind is _ATOM:
+                    if self._sample(arg):
+                        ready.append(t)
+                elif arg(self._sample):
+                    ready.append(t)
             fired = self._fire_all(ready) if ready else ()
             if fired:
                 key = fired[0].index if len(fired) == 1 else tuple([t.index for t in fired])
@@ -218,6 +227,8 @@ class Executor:
                 checks.append((t, _FINISHED if t.flag[1] == "finished" else _FAILED, inst))
             elif t.guard is None:
                 checks.append((t, _ALWAYS, None))
+            elif isinstance(t.guard, Atom):
+                checks.append((t, _ATOM, t.guard.name))
             else:
                 checks.append((t, _GUARD, t.check))
         terminal = bool((plan.goal and _covers(m, plan.goal)) or
@@ -307,13 +318,13 @@ class Executor:
         head, dot, _ = atom.rpartition(".")
         pnpgen_timeout = _PNPGEN_TIMEOUT.match(atom)
         if dot and head in self._plan_actions:
-            resolve = lambda: self._atom(atom)  # noqa: E731
+            resolve = partial(self._atom, atom)
         elif pnpgen_timeout and self._matching(pnpgen_timeout[1]):
             names, seconds = self._matching(pnpgen_timeout[1]), pnpgen_timeout[2]
             resolve = lambda: any(self._atom(f"{a}.timeout_{seconds}")  # noqa: E731
                                   for a in names)
         else:
-            resolve = lambda: self.external(atom)  # noqa: E731
+            resolve = partial(self.external, atom)
         self._resolvers[atom] = resolve
         return resolve
 
@@ -381,14 +392,15 @@ def _covers(marking: list[int], target: tuple[tuple[int, int], ...]) -> bool:
 
 
 _RUNNING = Status.RUNNING
-_ALWAYS, _FINISHED, _FAILED, _GUARD = "always", "finished", "failed", "guard"   # check kinds
+_ALWAYS, _FINISHED, _FAILED, _ATOM, _GUARD = "always", "finished", "failed", "atom", "guard"
 
 
 class _View:
     """What the tick needs in one marking: the sorted marked places, the running actions and
     their bound steps, the enabled transitions in priority order as (transition, kind, arg)
     checks - kind `_ALWAYS` (no guard), `_FINISHED`/`_FAILED` (arg: the action whose flag is
-    the whole guard) or `_GUARD` (arg: the compiled guard) - whether the marking is terminal,
+    the whole guard), `_ATOM` (arg: the one atom to sample) or `_GUARD` (arg: the compiled
+    guard) - whether the marking is terminal,
     and the views after the firings seen from it (None when not memoised)."""
 
     __slots__ = ("marked", "names", "steps", "checks", "lone", "terminal", "following")
