@@ -65,7 +65,7 @@ class Executor:
         self.started_at: dict[str, float] = {}
         self.ticks = 0
         self.status = Status.RUNNING
-        self._fired: list[_Ready] | tuple[()] = ()
+        self._fired: list[_Ready] | tuple[_Ready, ...] = ()
         self._events: list[tuple[str, str]] = []
         self._view = self._refresh()
         for name in self._view.names:
@@ -398,10 +398,10 @@ _ALWAYS, _FINISHED, _FAILED, _ATOM, _GUARD = "always", "finished", "failed", "at
 class _View:
     """What the tick needs in one marking: the sorted marked places, the running actions and
     their bound steps, the enabled transitions in priority order as (transition, kind, arg)
-    checks - kind `_ALWAYS` (no guard), `_FINISHED`/`_FAILED` (arg: the action whose flag is
-    the whole guard), `_ATOM` (arg: the one atom to sample) or `_GUARD` (arg: the compiled
-    guard) - whether the marking is terminal,
-    and the views after the firings seen from it (None when not memoised)."""
+    checks, whether the marking is terminal, and the views after the firings seen from it
+    (`following`, keyed by the fired indices; None when not memoised). Check kinds:
+    `_ALWAYS` (no guard), `_FINISHED`/`_FAILED` (arg: the action whose flag is the whole
+    guard), `_ATOM` (arg: the one atom to sample), `_GUARD` (arg: the compiled guard)."""
 
     __slots__ = ("marked", "names", "steps", "checks", "lone", "terminal", "following")
 
