@@ -20,22 +20,23 @@ from spqr.viewer.browser import CHROMIUM, launch
 
 PNP_DATA = Path(__file__).parents[1] / "data" / "pnp"
 WAIT_MS = 15_000     # bound of every wait for a DOM condition
-SEEDS = 12           # matches tried for a replay with a goal and a penalty
+SEEDS = 30           # matches tried for a replay with a goal and a penalty
+HALF = 90            # s of play in each of them
 
 
 @pytest.fixture(scope="session")
 def replay_path(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A real match of one 45-second half with its pre-game phases (about 2500 frames): the
+    """A real match of one 90-second half with its pre-game phases (about 3400 frames): the
     first seed whose match has a goal and a penalty, so that both are drawn and marked. (The
     seed is searched, not fixed: the simulator and the baseline team keep being tuned.)"""
     folder = tmp_path_factory.mktemp("replay")
     for seed in range(1, SEEDS + 1):
         out = folder / f"match-{seed}.jsonl.gz"
-        Match(MatchConfig(seed=seed, half_duration=45, halves=1, out=out)).run()
+        Match(MatchConfig(seed=seed, half_duration=HALF, halves=1, out=out)).run()
         kinds = {e["kind"] for e in ReplayFrames(out).events}
         if {"goal", "penalty"} <= kinds:
             return out
-    raise AssertionError(f"no match of seeds 1-{SEEDS} (45 s) had both a goal and a penalty")
+    raise AssertionError(f"no match of seeds 1-{SEEDS} ({HALF} s) had both a goal and a penalty")
 
 
 def run_plan(plan: Path, script: dict, log: Path) -> Path:
