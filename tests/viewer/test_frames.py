@@ -49,11 +49,11 @@ def test_a_replay_cut_off_mid_write_opens_with_its_complete_frames(replay_path, 
 
 @pytest.mark.parametrize("content, message", [
     (b"not gzip at all", "not a gzip file"),
-    (gzip.compress(b'{"type":"frame"}\n'), "not a replay header"),
-    (gzip.compress(b'{"type":"header","format":99}\n'), "replay format 99"),
-    (gzip.compress(b'{"type":"header","format":1}\n'), "no complete frame"),
-    (gzip.compress(b""), "empty or cut-off"),
-])
+    (gzip.compress(b'{"type":"frame"}\n', mtime=0), "not a replay header"),
+    (gzip.compress(b'{"type":"header","format":99}\n', mtime=0), "replay format 99"),
+    (gzip.compress(b'{"type":"header","format":1}\n', mtime=0), "no complete frame"),
+    (gzip.compress(b"", mtime=0), "empty or cut-off"),
+], ids=["not-gzip", "not-a-header", "format-99", "no-frame", "empty"])
 def test_unusable_files_are_refused_with_the_reason(tmp_path, content, message):
     path = tmp_path / "bad.jsonl.gz"
     path.write_bytes(content)
