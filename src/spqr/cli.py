@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import sys
 from datetime import datetime
 from pathlib import Path
@@ -19,6 +20,15 @@ app = typer.Typer(help="spqr: cognitive soccer robots (RoboCup 2005 four-legged)
                   no_args_is_help=True, pretty_exceptions_enable=False)
 console = Console()
 err_console = Console(stderr=True)
+
+
+def spqr_command() -> str:
+    """How to call spqr again from here: `spqr` if it is on PATH, else the path it ran from
+    (`make match` runs .venv/bin/spqr, which a fresh shell does not find)."""
+    if shutil.which("spqr"):
+        return "spqr"
+    script = Path(sys.argv[0])
+    return str(script) if script.name == "spqr" else "python -m spqr.cli"
 
 
 def default_replay_path(seed: int) -> Path:
@@ -117,7 +127,7 @@ def print_summary(summary: dict[str, Any]) -> None:
     console.print(f"{summary['sim_seconds']:.0f} s simulated in {summary['wall_seconds']:.1f} s "
                   f"({summary['real_time_factor']:.0f}x real time)")
     console.print(f"replay: [bold]{summary['replay']}[/bold]")
-    console.print(f"watch it: spqr view {summary['replay']} --open")
+    console.print(f"watch it: {spqr_command()} view {summary['replay']} --open")
     console.print(f"read it back: python -c \"from spqr.replay import read_replay; "
                   f"r = read_replay('{summary['replay']}'); print(len(r.frames), 'frames')\"")
 
