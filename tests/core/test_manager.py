@@ -50,6 +50,9 @@ class LoopA(Module):
     requires = (Decision,)
     provides = (Image,)
 
+    def update(self, bb: Blackboard) -> None:
+        bb[Image] = Image(int(bb[Decision].kick))
+
 
 def test_modules_run_in_topological_order_whatever_the_config_order():
     manager = ModuleManager.from_selection({"behaviour": "test_decider",

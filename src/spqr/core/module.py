@@ -13,6 +13,7 @@ Reading the class header tells what the module reads, writes and is tuned by (`P
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from typing import Any, ClassVar
 
 from spqr.core.blackboard import Blackboard
@@ -22,7 +23,7 @@ from spqr.core.representation import Representation
 MODULES: dict[str, type[Module]] = {}
 
 
-class Module:
+class Module(ABC):
     """One solution of one problem: reads `requires`, writes every representation in `provides`."""
 
     name: ClassVar[str] = ""
@@ -32,9 +33,9 @@ class Module:
     def __init__(self, **params: Any) -> None:
         self.params = params
 
+    @abstractmethod
     def update(self, bb: Blackboard) -> None:
         """Compute this frame's provided representations from the required ones."""
-        raise NotImplementedError(f"module {self.name} has no update")
 
 
 def register(name: str):

@@ -3,6 +3,7 @@ start the server, print its URL, serve until Ctrl-C."""
 
 from __future__ import annotations
 
+import contextlib
 import webbrowser
 from collections.abc import Callable
 from pathlib import Path
@@ -48,9 +49,8 @@ def serve(server: ViewerServer, open_browser: bool, say: Say) -> None:
     if open_browser:
         webbrowser.open(server.url)
     try:
-        server.serve_forever()
-    except KeyboardInterrupt:
-        pass
+        with contextlib.suppress(KeyboardInterrupt):  # Ctrl-C is how the user stops it
+            server.serve_forever()
     finally:
         server.server_close()
 
@@ -79,8 +79,7 @@ def hold(server: ViewerServer, say: Say) -> None:
     """After a live match: keep the page up (seek, replay) until Ctrl-C."""
     say(f"match over; the viewer stays at {server.url} (Ctrl-C to stop)")
     try:
-        server.closing.wait()
-    except KeyboardInterrupt:
-        pass
+        with contextlib.suppress(KeyboardInterrupt):
+            server.closing.wait()
     finally:
         server.stop()

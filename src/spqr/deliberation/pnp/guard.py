@@ -15,6 +15,7 @@ the last dot; an atom without a dot is an external condition (world knowledge).
 from __future__ import annotations
 
 import re
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import ClassVar
@@ -28,18 +29,22 @@ KEYWORDS = frozenset({"and", "or", "not"})
 Sample = Callable[[str], bool]
 
 
-class Guard:
+class Guard(ABC):
     """A boolean condition over atoms; immutable and comparable."""
 
+    __slots__ = ()
+
+    @abstractmethod
     def evaluate(self, sample: Sample) -> bool:
-        raise NotImplementedError
+        """The guard's value with each atom's value taken from `sample`."""
 
+    @abstractmethod
     def atoms(self) -> Iterator[str]:
-        raise NotImplementedError
+        """The condition names the guard reads, in order of appearance."""
 
+    @abstractmethod
     def compile(self) -> Callable[[Sample], bool]:
         """A closure equivalent to `evaluate`, faster in the executor's tick."""
-        raise NotImplementedError
 
     def __str__(self) -> str:
         return format_guard(self)

@@ -105,7 +105,7 @@ class _Parser:
         steps: list[Step] = []
         while True:
             while self.s.accept(";") or self.s.accept("\n"):
-                pass
+                continue  # separators between items carry nothing
             if self.s.peek() == "" or any(self.s.peek(len(x)) == x for x in stops):
                 return seq(*steps)
             steps.append(self.item())

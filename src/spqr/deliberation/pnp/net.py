@@ -32,7 +32,8 @@ class Node:
     kind: ClassVar[str] = "node"
 
     def _parse(self):
-        raise NotImplementedError
+        """The label parsed for this kind of node (places and transitions differ)."""
+        raise TypeError(f"a bare {type(self).__name__} has no label grammar: use Place or Transition")
 
     @cached_property
     def parsed(self):
