@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from spqr.core.representation import Representation
 from spqr.representations.game import TeamColor
@@ -38,6 +40,24 @@ class RobotPose(Representation):
     theta: float = 0.0
     deviation: float = 0.0
     valid: bool = True
+
+
+@dataclass(slots=True)
+class ParticleCloud(Representation):
+    """What the localization believes beyond its estimate, for viewers and replays (team frame).
+
+    `particles`: (N, 3) rows x, y (mm), theta (rad), a subsample of at most 50 particles;
+    `covariance`: 3x3 of the estimate over (x, y, theta) in mm^2, mm rad, rad^2;
+    `cluster_weight`: share of the weight in the cluster the estimate comes from (0..1);
+    `quality`: this frame's mean per-observation likelihood (0..1, 1 with nothing seen);
+    `resets`: particles sensor resetting replaced this frame.
+    """
+
+    particles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    covariance: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+    cluster_weight: float = 0.0
+    quality: float = 1.0
+    resets: int = 0
 
 
 @dataclass(slots=True)

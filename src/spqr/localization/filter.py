@@ -1,0 +1,126 @@
+"""Monte Carlo localization (Fox, Burgard, Dellaert, Thrun 1999) with sensor resetting.
+
+One frame: predict with the odometry (`motion`), weigh by the percepts (`observation`),
+re-seed part of the set from the percepts when they are poorly explained (`resetting`),
+resample when the weights have degenerated (`resampling`), estimate (`estimate`).
+Constructor takes the parameters and the random generator, methods take data.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from spqr.localization import observation, resetting
+from spqr.localization.estimate import PoseEstimate, best_cluster
+from spqr.localization.field_map import FieldMap
+from spqr.localization.motion import predict
+from spqr.localization.params import MclParams
+from spqr.localization.particles import ParticleSet
+from spqr.localization.percepts import Observations
+from spqr.localization.resampling import resample
+
+RESAMPLE_BELOW = 0.5  # resample when the effective sample size falls below this fraction of N
+
+
+@dataclass(frozen=True, slots=True)
+class Correction:
+    """What one weighing step saw: the mean per-observation likelihood, how many particles
+    sensor resetting replaced."""
+
+    quality: float
+    replaced: int
+
+
+class MonteCarloFilter:
+    """A particle filter over (x, y, theta) in one team frame."""
+
+    def __init__(self, params: MclParams, rng: np.random.Generator) -> None:
+        self.params = params
+        self.rng = rng
+        self.particles = ParticleSet.from_poses(np.zeros((params.particles, 3)))
+        self._model = np.array([params.line_theta_sigma, params.line_rho_sigma,
+                                params.line_gate, params.outlier])
+        self._likelihood = np.empty(params.particles)
+        self.w_slow = self.w_fast = 0.0
+
+    def reset(self, poses: np.ndarray) -> None:
+        """Start again from these (N, 3) poses, equally weighted, likelihood averages cleared."""
+        self.particles = ParticleSet.from_poses(poses)
+        self.w_slow = self.w_fast = 0.0
+
+    def predict(self, delta: tuple[float, float, float]) -> None:
+        predict(self.particles, delta, self.params, self.rng)
+
+    def likelihood(self, obs: Observations, field: FieldMap,
+                   poses: ParticleSet | None = None) -> np.ndarray:
+        """Per-particle likelihood of the observations (of `poses`, default the set)."""
+        p = self.particles if poses is None else poses
+        out = self._likelihood if len(p) == len(self._likelihood) else np.empty(len(p))
+        observation.likelihoods(p.x, p.y, p.theta, obs.marks, obs.lines, field.lines,
+                                self._model, out)
+        return out
+
+    def correct(self, obs: Observations, field: FieldMap) -> Correction:
+        """Weigh by this frame's observations, reset from the percepts if they are poorly
+        explained, resample if needed. No observations: nothing happens."""
+        k = obs.count
+        if k == 0:
+            return Correction(1.0, 0)
+        p, params = self.particles, self.params
+        likely = self.likelihood(obs, field)
+        likely *= self._on_carpet(p, field)
+        evidence = float(np.dot(p.weight, likely))
+        quality = evidence ** (1.0 / k)
+        if self.w_slow == 0.0:
+            self.w_slow = self.w_fast = quality
+        self.w_slow += params.alpha_slow * (quality - self.w_slow)
+        self.w_fast += params.alpha_fast * (quality - self.w_fast)
+        p.weight *= likely
+        p.normalize()
+        replaced = self._reset(obs, field, quality, evidence)
+        if replaced or p.effective_size() < RESAMPLE_BELOW * len(p):
+            resample(p, self.rng)
+        return Correction(quality, replaced)
+
+    def reset_fraction(self, quality: float) -> float:
+        """The fraction of particles sensor resetting replaces at this likelihood: a fixed
+        share below the threshold, and the augmented-MCL share when the fast average of the
+        likelihood drops well below the slow one."""
+        params = self.params
+        fraction = params.reset_fraction if quality < params.reset_threshold else 0.0
+        if self.w_slow > 0.0:
+            fraction = max(fraction, 1.0 - self.w_fast / (params.reset_ratio * self.w_slow))
+        return min(fraction, params.max_reset_fraction)
+
+    def _reset(self, obs: Observations, field: FieldMap, quality: float, evidence: float) -> int:
+        """Replace the lightest particles with samples from the percepts. Unnormalised, a
+        kept particle weighs prior weight x likelihood (= posterior x `evidence`), a new one
+        prior weight 1/N x its likelihood."""
+        p, params = self.particles, self.params
+        n = int(round(self.reset_fraction(quality) * len(p)))
+        if n == 0 or len(obs.anchors) == 0:
+            return 0
+        anchors = obs.anchors.copy()
+        anchors[:, 4:] *= params.reset_spread
+        samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
+                                                 params.reset_theta_sigma,
+                                                 (field.carpet_x, field.carpet_y))
+        fresh = ParticleSet.from_poses(samples)
+        fresh_likely = self.likelihood(obs, field, fresh) * self._on_carpet(fresh, field)
+        lightest = np.argsort(p.weight, kind="stable")[:n]
+        p.replace(lightest, samples)
+        p.weight *= evidence
+        p.weight[lightest] = fresh_likely / len(p)
+        p.normalize()
+        return n
+
+    def estimate(self) -> PoseEstimate:
+        return best_cluster(self.particles, self.params.cluster_radius)
+
+    @staticmethod
+    def _on_carpet(p: ParticleSet, field: FieldMap) -> np.ndarray:
+        """1 on the carpet, a small factor beyond it (the robot is never far off it)."""
+        out = (np.abs(p.x) > field.carpet_x) | (np.abs(p.y) > field.carpet_y)
+        return np.where(out, 0.01, 1.0)

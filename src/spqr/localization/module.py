@@ -1,0 +1,109 @@
+"""The `monte_carlo` module: Monte Carlo localization on the percepts, providing `RobotPose`.
+
+The game shapes the filter: before a half (INITIAL) and after a penalty the rules put the
+robot on a side line of its own half, so the set is re-seeded there; a penalized robot is
+off the field and sees nothing, so it keeps its last estimate, marked invalid; when the team
+changes sides the team frame turns, so the set is re-seeded too. Everything else (a manual
+kick-off placement, a push) is found by sensor resetting.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from spqr.core import Blackboard, Module, register
+from spqr.localization import priors
+from spqr.localization.field_map import FieldMap, field_map
+from spqr.localization.filter import MonteCarloFilter
+from spqr.localization.motion import odometry_delta
+from spqr.localization.params import MclParams
+from spqr.localization.percepts import observations
+from spqr.representations.game import GamePhase, GameState, Penalty, TeamColor
+from spqr.representations.modeling import FrameInfo, ParticleCloud, PlayerIdentity, RobotPose
+from spqr.representations.motion import OdometryData
+from spqr.representations.percepts import LandmarkPercept, LinePercept
+
+TEAM_CODE = {TeamColor.RED: 0, TeamColor.BLUE: 1}
+
+
+@register("monte_carlo")
+class MonteCarloLocalization(Module):
+    """Particle filter localization with sensor resetting (seed report §4). Parameters:
+    `spqr.localization.params.MclParams`, from `[params.monte_carlo]`."""
+
+    requires = (OdometryData, LandmarkPercept, LinePercept, GameState, PlayerIdentity, FrameInfo)
+    provides = (RobotPose, ParticleCloud)
+
+    def __init__(self, **params: Any) -> None:
+        super().__init__(**params)
+        self.config = MclParams.from_table(params)
+        self.filter: MonteCarloFilter | None = None  # built once the robot's identity is known
+        self.last_odometry: OdometryData | None = None
+        self.flipped: bool | None = None
+        self.phase: GamePhase | None = None
+        self.penalized = False
+        self.pose = RobotPose(valid=False)
+        k = min(self.config.cloud_size, self.config.particles)
+        self._cloud_pick = np.linspace(0, self.config.particles - 1, k).astype(np.int64)
+
+    def update(self, bb: Blackboard) -> None:
+        me, game = bb[PlayerIdentity], bb[GameState]
+        if self.filter is None:
+            rng = np.random.default_rng([self.config.seed, TEAM_CODE[me.team], me.number])
+            self.filter = MonteCarloFilter(self.config, rng)
+        flipped, penalized = _side_and_penalty(game, me)
+        field = field_map(flipped)
+        delta = self._odometry(bb[OdometryData])
+        self._follow_game(game.phase, flipped, penalized, field)
+        if penalized:
+            self.pose = RobotPose(self.pose.x, self.pose.y, self.pose.theta, self.pose.deviation,
+                                  False)
+            bb[RobotPose] = self.pose
+            bb[ParticleCloud] = self._cloud(0.0, 1.0, 0)
+            return
+        self.filter.predict(delta)
+        seen = observations(bb[LandmarkPercept], bb[LinePercept], field, self.config)
+        correction = self.filter.correct(seen, field)
+        estimate = self.filter.estimate()
+        valid = estimate.deviation <= self.config.valid_deviation and estimate.weight >= 0.5
+        self.pose = RobotPose(estimate.x, estimate.y, estimate.theta, estimate.deviation, valid)
+        bb[RobotPose] = self.pose
+        bb[ParticleCloud] = self._cloud(estimate.weight, correction.quality, correction.replaced,
+                                        estimate.covariance)
+
+    def _odometry(self, odometry: OdometryData) -> tuple[float, float, float]:
+        last, self.last_odometry = self.last_odometry, odometry
+        return (0.0, 0.0, 0.0) if last is None else odometry_delta(last, odometry)
+
+    def _follow_game(self, phase: GamePhase, flipped: bool, penalized: bool,
+                     field: FieldMap) -> None:
+        """Re-seed where the rules put the robot: a new half (or a new team frame), a return."""
+        first = self.phase is None
+        cfg, rng = self.config, self.filter.rng
+        n = cfg.particles
+        if (phase is GamePhase.INITIAL and self.phase is not GamePhase.INITIAL) or (
+                not first and flipped != self.flipped):
+            self.filter.reset(priors.side_lines(n, rng, -cfg.initial_depth, 0.0, field.half_width))
+        elif first:
+            self.filter.reset(priors.uniform(n, rng, field.half_length, field.half_width))
+        elif self.penalized and not penalized:
+            self.filter.reset(priors.side_lines(n, rng, -cfg.return_depth, 0.0, field.half_width))
+        self.phase, self.flipped, self.penalized = phase, flipped, penalized
+
+    def _cloud(self, weight: float, quality: float, resets: int,
+               covariance: np.ndarray | None = None) -> ParticleCloud:
+        p, pick = self.filter.particles, self._cloud_pick
+        poses = np.column_stack((p.x[pick], p.y[pick], p.theta[pick]))
+        return ParticleCloud(np.round(poses, 3), np.zeros((3, 3)) if covariance is None
+                             else covariance, weight, quality, resets)
+
+
+def _side_and_penalty(game: GameState, me: PlayerIdentity) -> tuple[bool, bool]:
+    """Whether my team defends the goal at +x (its frame is turned), whether I am penalized."""
+    team = next((t for t in game.teams if t.color == me.team), None)
+    if team is None:
+        return False, False
+    player = team.players[me.number - 1] if len(team.players) >= me.number else None
+    return team.defends_positive_x, player is not None and player.penalty is not Penalty.NONE

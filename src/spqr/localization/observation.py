@@ -1,0 +1,132 @@
+"""Observation models: how likely this frame's percepts are from each particle's pose.
+
+Markers (beacons, goal posts, whole goals) compare bearing and, when given, log-distance:
+    l = exp(-db^2 / 2 sb^2) * exp(-log(d_meas / d_exp)^2 / 2 sd^2)
+(the seed's eq. 1 and 2, with the distance error relative to the distance). Lines compare the
+observed (theta, rho) with each field line seen from the particle (eq. 3), the best matching
+line whose extent the observed segment lies on. Each observation's likelihood is floored at
+`outlier` (a misread must not kill the right particles) and all are multiplied (eq. 4).
+
+Percept arrays (built by `spqr.localization.percepts`):
+  marks (K, 7): group, landmark x, y (team frame), distance (0: none), bearing, bearing
+      sigma, distance sigma (0: no distance term). Consecutive rows of one group are
+      alternatives (a post whose side is unknown): the best of them counts.
+  lines (S, 4): theta, rho of the observed line and its segment's midpoint x, y (robot frame).
+  field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
+  model (4,): line theta sigma, line rho sigma, line gate (mm), outlier floor.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+M_THETA, M_RHO, M_GATE, M_OUTLIER = range(4)
+
+
+TWO_PI = 2.0 * math.pi
+
+
+@njit(cache=True, inline="always")
+def _wrap(a: float) -> float:
+    """To [-pi, pi): cheaper than atan2(sin, cos), and exact enough for a squared error."""
+    return a - TWO_PI * math.floor((a + math.pi) / TWO_PI)
+
+
+@njit(cache=True)
+def _mark_cost(x: float, y: float, th: float, row: np.ndarray) -> float:
+    """Half the squared normalised error of one marker row from pose (x, y, th)."""
+    dx, dy = row[1] - x, row[2] - y
+    db = _wrap(row[4] - (math.atan2(dy, dx) - th)) / row[5]
+    cost = 0.5 * db * db
+    if row[6] > 0.0 and row[3] > 0.0:
+        expected = max(math.hypot(dx, dy), 1.0)
+        dd = math.log(row[3] / expected) / row[6]
+        cost += 0.5 * dd * dd
+    return cost
+
+
+@njit(cache=True)
+def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarray,
+               field: np.ndarray, field_angle: np.ndarray, model: np.ndarray) -> float:
+    """Smallest half squared error of one observed line over the field lines it may be."""
+    best = math.inf
+    mx = x + c * obs[2] - s * obs[3]  # observed midpoint in the team frame
+    my = y + s * obs[2] + c * obs[3]
+    for j in range(field.shape[0]):
+        nx, ny, cst, ax, ay, bx, by = field[j]
+        ux, uy = bx - ax, by - ay
+        length = math.hypot(ux, uy)
+        t = ((mx - ax) * ux + (my - ay) * uy) / length
+        if t < -model[M_GATE] or t > length + model[M_GATE]:
+            continue
+        # the field line in the robot frame: normal R^T n (angle turned by -th), c - n.t
+        theta = field_angle[j] - th
+        rho = cst - (nx * x + ny * y)
+        for sign in (1.0, -1.0):  # (theta, rho) and (theta + pi, -rho) are one line
+            dt = _wrap(obs[0] - theta - (0.0 if sign > 0.0 else math.pi)) / model[M_THETA]
+            dr = (obs[1] - sign * rho) / model[M_RHO]
+            cost = 0.5 * (dt * dt + dr * dr)
+            if cost < best:
+                best = cost
+    return best
+
+
+@njit(cache=True)
+def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarray,
+                lines: np.ndarray, field: np.ndarray, model: np.ndarray,
+                out: np.ndarray) -> None:
+    """out[i] = likelihood of all the percepts from particle i (product of floored terms)."""
+    floor = model[M_OUTLIER]
+    field_angle = np.arctan2(field[:, 1], field[:, 0])
+    for i in range(px.shape[0]):
+        x, y, th = px[i], py[i], pth[i]
+        c, s = math.cos(th), math.sin(th)
+        total = 1.0
+        k = 0
+        while k < marks.shape[0]:
+            group, best = marks[k, 0], math.inf
+            while k < marks.shape[0] and marks[k, 0] == group:
+                best = min(best, _mark_cost(x, y, th, marks[k]))
+                k += 1
+            total *= floor + (1.0 - floor) * math.exp(-best)
+        for m in range(lines.shape[0]):
+            total *= floor + (1.0 - floor) * math.exp(-_line_cost(x, y, th, c, s, lines[m], field,
+                                                                 field_angle, model))
+        out[i] = total
+
+
+def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarray,
+                          lines: np.ndarray, field: np.ndarray, model: np.ndarray) -> np.ndarray:
+    """The same model in plain numpy, vectorised over particles: the kernel's reference."""
+    floor = model[M_OUTLIER]
+    total = np.ones(len(px))
+    for group in np.unique(marks[:, 0]) if len(marks) else ():
+        best = np.full(len(px), np.inf)
+        for row in marks[marks[:, 0] == group]:
+            dx, dy = row[1] - px, row[2] - py
+            db = np.angle(np.exp(1j * (row[4] - (np.arctan2(dy, dx) - pth)))) / row[5]
+            cost = 0.5 * db**2
+            if row[6] > 0.0 and row[3] > 0.0:
+                cost = cost + 0.5 * (np.log(row[3] / np.maximum(np.hypot(dx, dy), 1.0)) / row[6])**2
+            best = np.minimum(best, cost)
+        total *= floor + (1.0 - floor) * np.exp(-best)
+    c, s = np.cos(pth), np.sin(pth)
+    for obs in lines:
+        mx, my = px + c * obs[2] - s * obs[3], py + s * obs[2] + c * obs[3]
+        best = np.full(len(px), np.inf)
+        for nx, ny, cst, ax, ay, bx, by in field:
+            ux, uy = bx - ax, by - ay
+            length = np.hypot(ux, uy)
+            t = ((mx - ax) * ux + (my - ay) * uy) / length
+            gated = (t >= -model[M_GATE]) & (t <= length + model[M_GATE])
+            theta = np.arctan2(-s * nx + c * ny, c * nx + s * ny)
+            rho = cst - (nx * px + ny * py)
+            for sign, turn in ((1.0, 0.0), (-1.0, np.pi)):
+                dt = np.angle(np.exp(1j * (obs[0] - theta - turn))) / model[M_THETA]
+                cost = 0.5 * (dt**2 + ((obs[1] - sign * rho) / model[M_RHO])**2)
+                best = np.where(gated, np.minimum(best, cost), best)
+        total *= floor + (1.0 - floor) * np.exp(-best)
+    return total

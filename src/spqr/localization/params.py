@@ -1,0 +1,81 @@
+"""What Monte Carlo localization is tuned by, bound from a team's `[params.monte_carlo]` table."""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+from typing import Any
+
+from spqr.core.config import bind
+from spqr.core.errors import ConfigError
+
+
+@dataclass(frozen=True, slots=True)
+class MclParams:
+    """Particle count, motion noise, observation sigmas and sensor-resetting thresholds.
+
+    Lengths in mm, angles in rad. Distance sigmas are of log(measured / expected): a relative
+    error, as the percepts' distance noise is (the seed's "sigma_linear * measuredDistance").
+    """
+
+    particles: int = 150
+    seed: int = 0  # mixed with the robot's team and number: each robot its own stream
+    # motion model: odometry displacement as the proposal, noise proportional to it
+    odometry_trans_ratio: float = 0.10  # translation sigma per mm moved
+    odometry_rot_ratio: float = 0.10  # rotation sigma per rad turned
+    odometry_drift: float = 0.0005  # extra rotation sigma per mm moved (rad/mm)
+    jitter_xy: float = 4.0  # constant sigma per frame (mm): keeps the cloud from collapsing
+    jitter_theta: float = 0.006  # constant sigma per frame (rad)
+    # observation models: sigmas are wider than the oracle's noise (particles are few)
+    beacon_bearing_sigma: float = 0.08
+    beacon_distance_sigma: float = 0.20
+    post_bearing_sigma: float = 0.10
+    post_distance_sigma: float = 0.35  # 0 turns the (loose) post distance term off
+    line_theta_sigma: float = 0.12
+    line_rho_sigma: float = 120.0
+    line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
+    outlier: float = 0.05  # likelihood floor of one observation (misreads, occlusions)
+    # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
+    reset_threshold: float = 0.08  # below this mean likelihood the cloud is re-seeded...
+    reset_fraction: float = 0.2  # ...replacing this fraction of it with percept samples
+    alpha_slow: float = 0.02  # averages of the likelihood (augmented MCL): the fast one
+    alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
+    reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow)
+    max_reset_fraction: float = 0.5
+    reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
+    reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)
+    reset_theta_sigma: float = 0.08
+    # priors: where the rules put the robot (team frame, on either side line, facing in)
+    initial_depth: float = 2700.0  # before a half: x in [-initial_depth, 0]
+    return_depth: float = 1500.0  # back from a penalty: x in [-return_depth, 0]
+    # estimate
+    cluster_radius: float = 400.0  # particles within this of the best cell make the cluster
+    valid_deviation: float = 500.0  # RobotPose.valid needs a smaller 1-sigma spread (mm)
+    cloud_size: int = 50  # particles published in ParticleCloud (at most `particles`)
+
+    def __post_init__(self) -> None:
+        where = "[params.monte_carlo]"
+        if not 10 <= self.particles <= 100_000:
+            raise ConfigError(f"{where} particles: expected 10..100000, got {self.particles}")
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, float) and value < 0.0:
+                raise ConfigError(f"{where} {f.name}: must be >= 0, got {value}")
+        for name in ("beacon_bearing_sigma", "beacon_distance_sigma", "post_bearing_sigma",
+                     "line_theta_sigma", "line_rho_sigma"):
+            if getattr(self, name) <= 0.0:
+                raise ConfigError(f"{where} {name}: must be > 0, got {getattr(self, name)}")
+        for name in ("outlier", "reset_threshold", "reset_fraction", "max_reset_fraction",
+                     "alpha_slow", "alpha_fast", "reset_ratio"):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
+        if self.alpha_slow >= self.alpha_fast:
+            raise ConfigError(f"{where} alpha_slow ({self.alpha_slow}) must be smaller than "
+                              f"alpha_fast ({self.alpha_fast})")
+        if not 0 <= self.cloud_size <= 1000:
+            raise ConfigError(f"{where} cloud_size: expected 0..1000, got {self.cloud_size}")
+
+    @classmethod
+    def from_table(cls, table: dict[str, Any], where: str = "[params.monte_carlo]") -> MclParams:
+        """From a TOML table: unknown keys and wrong types are `ConfigError`s."""
+        return bind(cls, table, where)

@@ -1,0 +1,99 @@
+"""Observation models: the likelihood of exact percepts peaks at the pose they were taken from."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from conftest import perceive
+from spqr.localization.field_map import field_map
+from spqr.localization.filter import MonteCarloFilter
+from spqr.localization.observation import likelihoods, likelihoods_reference
+from spqr.localization.params import MclParams
+from spqr.localization.particles import ParticleSet
+from spqr.localization.percepts import NO_LINES, NO_MARKS, Observations
+from spqr.sim.oracle import Oracle
+
+FIELD = field_map(False)
+NOISY = Oracle()  # module level: hypothesis runs a test many times with one set of fixtures
+# poses with a rich view: towards a beacon, a goal, along lines
+VIEWS = [(0.0, 0.0, 0.0), (-1200.0, 600.0, 1.68), (1500.0, -900.0, -1.71), (-2000.0, -1200.0, 2.1)]
+
+
+def likelihood_at(obs: Observations, poses: np.ndarray) -> np.ndarray:
+    f = MonteCarloFilter(MclParams(), np.random.default_rng(0))
+    return f.likelihood(obs, FIELD, ParticleSet.from_poses(poses)).copy()
+
+
+def around(pose, dxy: float, dth: float) -> np.ndarray:
+    """The pose and its 26 neighbours at +-dxy, +-dth."""
+    x, y, th = pose
+    return np.array([(x + i * dxy, y + j * dxy, th + k * dth)
+                     for i in (0, -1, 1) for j in (0, -1, 1) for k in (0, -1, 1)])
+
+
+def only(obs: Observations, marks: bool = True, lines: bool = True) -> Observations:
+    return Observations(obs.marks if marks else NO_MARKS, obs.lines if lines else NO_LINES,
+                        obs.anchors)
+
+
+@pytest.mark.parametrize("pose", VIEWS)
+def test_the_likelihood_of_exact_percepts_peaks_at_the_true_pose(pose, exact_oracle):
+    obs = perceive(pose, exact_oracle, np.random.default_rng(1))
+    assert obs.count >= 2
+    values = likelihood_at(obs, around(pose, 150.0, 0.15))
+    assert np.argmax(values) == 0 and values[0] > 2.0 * np.max(values[1:])
+
+
+@pytest.mark.parametrize("pose", VIEWS)
+def test_landmarks_alone_peak_at_the_true_pose(pose, exact_oracle):
+    obs = only(perceive(pose, exact_oracle, np.random.default_rng(1)), lines=False)
+    if obs.count == 0:
+        pytest.skip("no landmark in view")
+    values = likelihood_at(obs, around(pose, 200.0, 0.2))
+    assert np.argmax(values) == 0
+
+
+def test_lines_alone_peak_at_the_true_pose(exact_oracle):
+    pose = (-1800.0, 300.0, math.pi)  # facing the own goal line and penalty area
+    obs = only(perceive(pose, exact_oracle, np.random.default_rng(1), head=(-0.6, 0.0, 0.0)),
+               marks=False)
+    assert len(obs.lines) >= 1
+    values = likelihood_at(obs, around(pose, 100.0, 0.1))
+    assert np.argmax(values) == 0
+
+
+def test_a_beacon_seen_from_the_wrong_side_of_the_field_is_unlikely(exact_oracle):
+    pose = (1000.0, 800.0, 1.2)
+    obs = only(perceive(pose, exact_oracle, np.random.default_rng(1)), lines=False)
+    assert len(obs.marks)
+    mirrored = (-pose[0], -pose[1], pose[2] + math.pi)
+    right, wrong = likelihood_at(obs, np.array([pose, mirrored]))
+    assert right > 10.0 * wrong
+
+
+def test_a_line_through_the_robot_matches_whichever_way_its_normal_points():
+    # the halfway line (x = 0) under a robot facing along it (+y): the robot's own x axis
+    pose = np.array([(0.0, 0.0, math.pi / 2)])
+    for theta, rho in ((math.pi / 2, 0.0), (-math.pi / 2, 0.0), (math.pi / 2, 1.0),
+                       (-math.pi / 2, 1.0)):
+        obs = Observations(NO_MARKS, np.array([(theta, rho, 300.0, 0.0)]), np.zeros((0, 6)))
+        assert likelihood_at(obs, pose)[0] > 0.99
+
+
+@given(st.lists(st.tuples(st.floats(-3000, 3000), st.floats(-2000, 2000), st.floats(-4, 4)),
+                min_size=1, max_size=40),
+       st.sampled_from(VIEWS))
+def test_the_compiled_kernel_computes_the_numpy_reference(poses, view):
+    obs = perceive(view, NOISY, np.random.default_rng(3))
+    p = np.array(poses)
+    model = np.array([0.12, 120.0, 250.0, 0.05])
+    out = np.empty(len(p))
+    likelihoods(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines, FIELD.lines, model, out)
+    expected = likelihoods_reference(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines,
+                                     FIELD.lines, model)
+    np.testing.assert_allclose(out, expected, rtol=1e-9, atol=1e-300)

@@ -1,0 +1,91 @@
+"""Sensor resetting: poses sampled from the percepts are where the percepts say."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from hypothesis import given
+from hypothesis import strategies as st
+
+from conftest import perceive
+from spqr.localization.field_map import field_map
+from spqr.localization.particles import wrap
+from spqr.localization.resetting import donut, sample_from_percepts, triangulate, triangulated
+
+FIELD = field_map(False)
+BEACONS = list(FIELD.beacons.values())
+
+
+def sighting(pose, landmark):
+    """(x, y, distance, bearing) of a landmark seen exactly from pose."""
+    x, y, th = pose
+    dx, dy = landmark[0] - x, landmark[1] - y
+    return np.array([landmark[0], landmark[1], math.hypot(dx, dy),
+                     math.atan2(dy, dx) - th])
+
+
+poses = st.tuples(st.floats(-2700, 2700), st.floats(-1800, 1800), st.floats(-math.pi, math.pi))
+
+
+@given(poses, st.sampled_from([(0, 1), (0, 2), (1, 3), (2, 3), (0, 3), (1, 2)]))
+def test_two_beacons_triangulate_the_pose(pose, pair):
+    a, b = (sighting(pose, BEACONS[k]) for k in pair)
+    x, y, th = triangulate(a, b)
+    assert math.hypot(x - pose[0], y - pose[1]) < 1e-6 * 1e3
+    assert abs(wrap(np.array(th - pose[2]))) < 1e-6
+
+
+def test_a_beacon_and_a_goal_post_triangulate_the_pose():
+    pose = (900.0, -300.0, 0.4)
+    post = FIELD.posts[next(k for k in FIELD.posts if k[0].value == "skyblue")]
+    found = triangulate(sighting(pose, BEACONS[0]), sighting(pose, post))
+    np.testing.assert_allclose(found, pose, atol=1e-6)
+
+
+def test_noisy_triangulation_scatters_around_the_pose():
+    pose = (-500.0, 700.0, 2.0)
+    rows = [np.concatenate((sighting(pose, BEACONS[k]), (0.05, 0.02))) for k in (0, 2, 3)]
+    samples = triangulated(np.array(rows), 400, np.random.default_rng(4))
+    assert np.hypot(*(np.median(samples[:, :2], axis=0) - pose[:2])) < 100.0
+    assert abs(wrap(np.median(samples[:, 2]) - pose[2])) < 0.05
+
+
+def test_donut_samples_lie_on_the_ring_and_face_the_landmark():
+    anchor = np.array([1350.0, 1950.0, 1500.0, 0.3, 0.0, 0.0])  # exact distance and bearing
+    samples = donut(anchor, 300, np.random.default_rng(5))
+    distance = np.hypot(samples[:, 0] - 1350.0, samples[:, 1] - 1950.0)
+    np.testing.assert_allclose(distance, 1500.0, rtol=1e-9)
+    bearing = np.arctan2(1950.0 - samples[:, 1], 1350.0 - samples[:, 0]) - samples[:, 2]
+    np.testing.assert_allclose(wrap(bearing - 0.3), 0.0, atol=1e-9)
+    # all around the beacon, not one side only
+    phi = np.arctan2(samples[:, 1] - 1950.0, samples[:, 0] - 1350.0)
+    assert np.ptp(phi) > 5.0
+
+
+def test_donut_samples_stay_on_the_carpet_when_they_can():
+    anchor = np.array([1350.0, 1950.0, 1500.0, 0.3, 0.1, 0.02])
+    samples = donut(anchor, 300, np.random.default_rng(6), bounds=(FIELD.carpet_x, FIELD.carpet_y))
+    off = (np.abs(samples[:, 0]) > FIELD.carpet_x + 300) | (np.abs(samples[:, 1]) > FIELD.carpet_y + 300)
+    assert off.mean() < 0.05
+
+
+def test_percepts_with_one_landmark_give_a_donut_with_two_a_triangulation(exact_oracle):
+    rng = np.random.default_rng(7)
+    one = perceive((1000.0, 800.0, 1.2), exact_oracle, rng)
+    assert len(one.anchors) == 1
+    ring = sample_from_percepts(one.anchors, 200, rng, 0.0, 0.0, (3000.0, 2000.0))
+    spread = np.hypot(ring[:, 0] - 1000.0, ring[:, 1] - 800.0)
+    assert spread.max() > 1000.0  # a ring, not a point
+    pose = (0.0, 0.0, 0.0)  # both posts of the skyblue goal in view
+    two = perceive(pose, exact_oracle, rng)
+    assert len(two.anchors) >= 2
+    exact = two.anchors.copy()
+    exact[:, 4:] = 0.0  # no distance and bearing noise on the samples
+    fix = sample_from_percepts(exact, 50, rng, 0.0, 0.0, (3000.0, 2000.0))
+    np.testing.assert_allclose(fix[:, :2], 0.0, atol=1e-6)
+
+
+def test_no_landmark_no_samples():
+    assert sample_from_percepts(np.zeros((0, 6)), 10, np.random.default_rng(0), 1.0, 1.0,
+                                (3000.0, 2000.0)).shape == (0, 3)
