@@ -2,7 +2,8 @@
 
 A weighted mean of a multi-modal cloud lies between the modes, where the robot is not; so
 the estimate is the weighted mean of the particles near the particle with the heaviest
-neighbourhood (within `radius` mm and one radian of heading), circular in theta.
+neighbourhood (within `radius` mm and one radian of heading), circular in theta. While the
+previous estimate's neighbourhood stays nearly as heavy, the estimate stays with it.
 """
 
 from __future__ import annotations
@@ -39,25 +40,47 @@ class PoseEstimate:
 
 
 @njit(cache=True)
+def _neighbourhood(x: np.ndarray, y: np.ndarray, c: np.ndarray, s: np.ndarray, w: np.ndarray,
+                   cx: float, cy: float, cc: float, cs: float, r2: float, cos_limit: float,
+                   member: np.ndarray | None) -> float:
+    """Weight of the particles within sqrt(r2) and acos(cos_limit) of pose (cx, cy, heading
+    with cosine cc and sine cs); marks them in `member` if given."""
+    total = 0.0
+    for j in range(x.shape[0]):
+        dx, dy = x[j] - cx, y[j] - cy
+        inside = dx * dx + dy * dy <= r2 and cc * c[j] + cs * s[j] > cos_limit
+        if inside:
+            total += w[j]
+        if member is not None:
+            member[j] = inside
+    return total
+
+
+@njit(cache=True)
 def heaviest_neighbourhood(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
-                           radius: float, member: np.ndarray) -> None:
+                           radius: float, previous: np.ndarray, keep: float,
+                           member: np.ndarray) -> None:
     """member[j] = particle j is within `radius` and HEADING_RADIUS of the particle whose
-    such neighbourhood weighs the most."""
+    such neighbourhood weighs the most, or of `previous` (x, y, theta; NaN x: none) while
+    that one's neighbourhood keeps at least `keep` times the most."""
     n = x.shape[0]
     c, s = np.cos(theta), np.sin(theta)
     r2, cos_limit = radius * radius, math.cos(HEADING_RADIUS)
     best, best_i = -1.0, 0
     for i in range(n):
-        total = 0.0
-        for j in range(n):
-            dx, dy = x[j] - x[i], y[j] - y[i]
-            if dx * dx + dy * dy <= r2 and c[i] * c[j] + s[i] * s[j] > cos_limit:
-                total += w[j]
+        total = _neighbourhood(x, y, c, s, w, x[i], y[i], c[i], s[i], r2, cos_limit, None)
         if total > best:
             best, best_i = total, i
-    for j in range(n):
-        dx, dy = x[j] - x[best_i], y[j] - y[best_i]
-        member[j] = dx * dx + dy * dy <= r2 and c[best_i] * c[j] + s[best_i] * s[j] > cos_limit
+    if not math.isnan(previous[0]):
+        pc, ps = math.cos(previous[2]), math.sin(previous[2])
+        held = _neighbourhood(x, y, c, s, w, previous[0], previous[1], pc, ps, r2, cos_limit,
+                              None)
+        if held > 0.0 and held >= keep * best:
+            _neighbourhood(x, y, c, s, w, previous[0], previous[1], pc, ps, r2, cos_limit,
+                           member)
+            return
+    _neighbourhood(x, y, c, s, w, x[best_i], y[best_i], c[best_i], s[best_i], r2, cos_limit,
+                   member)
 
 
 @njit(cache=True)
@@ -85,12 +108,18 @@ def _moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
     return mx, my, mth, total
 
 
-def best_cluster(particles: ParticleSet, radius: float) -> PoseEstimate:
-    """The estimate from the heaviest cluster (see the module docstring); weights must be
-    normalised and positive."""
+NO_PREVIOUS = np.array([np.nan, 0.0, 0.0])
+
+
+def best_cluster(particles: ParticleSet, radius: float, previous: PoseEstimate | None = None,
+                 keep: float = 0.5) -> PoseEstimate:
+    """The estimate from the heaviest cluster (see the module docstring), or from the cluster
+    around the `previous` estimate while it keeps `keep` of the heaviest one's weight (the
+    estimate does not jump between near-equal hypotheses). Weights normalised, positive."""
     x, y, th, w = particles.x, particles.y, particles.theta, particles.weight
     member = np.empty(len(x), np.bool_)
-    heaviest_neighbourhood(x, y, th, w, radius, member)
+    prev = NO_PREVIOUS if previous is None else np.array([previous.x, previous.y, previous.theta])
+    heaviest_neighbourhood(x, y, th, w, radius, prev, keep, member)
     cov = np.empty((3, 3))
     mx, my, mth, total = _moments(x, y, th, w, member, cov)
     return PoseEstimate(mx, my, mth, cov, total)

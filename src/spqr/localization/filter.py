@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spqr.localization import observation, resetting
+from spqr.localization import observation, priors, resetting
 from spqr.localization.estimate import PoseEstimate, best_cluster
 from spqr.localization.field_map import FieldMap
 from spqr.localization.motion import predict
@@ -34,21 +34,29 @@ class Correction:
 
 
 class MonteCarloFilter:
-    """A particle filter over (x, y, theta) in one team frame."""
+    """A particle filter over (x, y, theta) in one team frame.
 
-    def __init__(self, params: MclParams, rng: np.random.Generator) -> None:
+    `reference` weighs with the plain-numpy observation model instead of the compiled kernel
+    (same numbers, for benchmarks and tests).
+    """
+
+    def __init__(self, params: MclParams, rng: np.random.Generator,
+                 reference: bool = False) -> None:
         self.params = params
         self.rng = rng
+        self.reference = reference
         self.particles = ParticleSet.from_poses(np.zeros((params.particles, 3)))
         self._model = np.array([params.line_theta_sigma, params.line_rho_sigma,
                                 params.line_gate, params.outlier])
         self._likelihood = np.empty(params.particles)
         self.w_slow = self.w_fast = 0.0
+        self.last_estimate: PoseEstimate | None = None
 
     def reset(self, poses: np.ndarray) -> None:
         """Start again from these (N, 3) poses, equally weighted, likelihood averages cleared."""
         self.particles = ParticleSet.from_poses(poses)
         self.w_slow = self.w_fast = 0.0
+        self.last_estimate = None
 
     def predict(self, delta: tuple[float, float, float]) -> None:
         predict(self.particles, delta, self.params, self.rng)
@@ -57,6 +65,9 @@ class MonteCarloFilter:
                    poses: ParticleSet | None = None) -> np.ndarray:
         """Per-particle likelihood of the observations (of `poses`, default the set)."""
         p = self.particles if poses is None else poses
+        if self.reference:
+            return observation.likelihoods_reference(p.x, p.y, p.theta, obs.marks, obs.lines,
+                                                     field.lines, self._model)
         out = self._likelihood if len(p) == len(self._likelihood) else np.empty(len(p))
         observation.likelihoods(p.x, p.y, p.theta, obs.marks, obs.lines, field.lines,
                                 self._model, out)
@@ -90,23 +101,30 @@ class MonteCarloFilter:
         likelihood drops well below the slow one."""
         params = self.params
         fraction = params.reset_fraction if quality < params.reset_threshold else 0.0
-        if self.w_slow > 0.0:
+        if self.w_slow > 0.0 and params.reset_ratio > 0.0:
             fraction = max(fraction, 1.0 - self.w_fast / (params.reset_ratio * self.w_slow))
         return min(fraction, params.max_reset_fraction)
 
     def _reset(self, obs: Observations, field: FieldMap, quality: float, evidence: float) -> int:
-        """Replace the lightest particles with samples from the percepts. Unnormalised, a
-        kept particle weighs prior weight x likelihood (= posterior x `evidence`), a new one
+        """Replace the lightest particles with samples from the percepts, or (no landmark to
+        sample from) a smaller share with poses anywhere on the field. Unnormalised, a kept
+        particle weighs prior weight x likelihood (= posterior x `evidence`), a new one
         prior weight 1/N x its likelihood."""
         p, params = self.particles, self.params
-        n = int(round(self.reset_fraction(quality) * len(p)))
-        if n == 0 or len(obs.anchors) == 0:
+        fraction = self.reset_fraction(quality)
+        if len(obs.anchors) == 0:
+            fraction *= params.random_fraction
+        n = int(round(fraction * len(p)))
+        if n == 0:
             return 0
-        anchors = obs.anchors.copy()
-        anchors[:, 4:] *= params.reset_spread
-        samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
-                                                 params.reset_theta_sigma,
-                                                 (field.carpet_x, field.carpet_y))
+        if len(obs.anchors):
+            anchors = obs.anchors.copy()
+            anchors[:, 4:] *= params.reset_spread
+            samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
+                                                     params.reset_theta_sigma,
+                                                     (field.carpet_x, field.carpet_y))
+        else:
+            samples = priors.uniform(n, self.rng, field.half_length, field.half_width)
         fresh = ParticleSet.from_poses(samples)
         fresh_likely = self.likelihood(obs, field, fresh) * self._on_carpet(fresh, field)
         lightest = np.argsort(p.weight, kind="stable")[:n]
@@ -116,8 +134,18 @@ class MonteCarloFilter:
         p.normalize()
         return n
 
+    @property
+    def lost(self) -> bool:
+        """The percepts have been poorly explained for a while (the fast likelihood average
+        is low): the estimate, however tight, is not to be trusted."""
+        return self.w_slow > 0.0 and self.w_fast < self.params.lost_quality
+
     def estimate(self) -> PoseEstimate:
-        return best_cluster(self.particles, self.params.cluster_radius)
+        """The best cluster's mean and covariance (sticking to the previous one's cluster
+        while it keeps `cluster_keep` of the heaviest one's weight)."""
+        self.last_estimate = best_cluster(self.particles, self.params.cluster_radius,
+                                          self.last_estimate, self.params.cluster_keep)
+        return self.last_estimate
 
     @staticmethod
     def _on_carpet(p: ParticleSet, field: FieldMap) -> np.ndarray:

@@ -67,7 +67,8 @@ class MonteCarloLocalization(Module):
         seen = observations(bb[LandmarkPercept], bb[LinePercept], field, self.config)
         correction = self.filter.correct(seen, field)
         estimate = self.filter.estimate()
-        valid = estimate.deviation <= self.config.valid_deviation and estimate.weight >= 0.5
+        valid = (estimate.deviation <= self.config.valid_deviation and estimate.weight >= 0.5
+                 and not self.filter.lost)
         self.pose = RobotPose(estimate.x, estimate.y, estimate.theta, estimate.deviation, valid)
         bb[RobotPose] = self.pose
         bb[ParticleCloud] = self._cloud(estimate.weight, correction.quality, correction.replaced,

@@ -38,10 +38,12 @@ class MclParams:
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
     reset_threshold: float = 0.08  # below this mean likelihood the cloud is re-seeded...
     reset_fraction: float = 0.2  # ...replacing this fraction of it with percept samples
-    alpha_slow: float = 0.02  # averages of the likelihood (augmented MCL): the fast one
+    alpha_slow: float = 0.005  # averages of the likelihood (augmented MCL): the fast one
     alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
-    reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow)
+    reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow); 0 turns it off
     max_reset_fraction: float = 0.5
+    random_fraction: float = 0.3  # no landmark seen: this share of it, uniform on the field
+    lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
     reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
     reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)
     reset_theta_sigma: float = 0.08
@@ -49,7 +51,8 @@ class MclParams:
     initial_depth: float = 2700.0  # before a half: x in [-initial_depth, 0]
     return_depth: float = 1500.0  # back from a penalty: x in [-return_depth, 0]
     # estimate
-    cluster_radius: float = 400.0  # particles within this of the best cell make the cluster
+    cluster_radius: float = 400.0  # particles within this of the best one make the cluster
+    cluster_keep: float = 0.5  # stay with the previous cluster while it has this x the best
     valid_deviation: float = 500.0  # RobotPose.valid needs a smaller 1-sigma spread (mm)
     cloud_size: int = 50  # particles published in ParticleCloud (at most `particles`)
 
@@ -66,7 +69,8 @@ class MclParams:
             if getattr(self, name) <= 0.0:
                 raise ConfigError(f"{where} {name}: must be > 0, got {getattr(self, name)}")
         for name in ("outlier", "reset_threshold", "reset_fraction", "max_reset_fraction",
-                     "alpha_slow", "alpha_fast", "reset_ratio"):
+                     "alpha_slow", "alpha_fast", "reset_ratio", "cluster_keep", "random_fraction",
+                     "lost_quality"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
         if self.alpha_slow >= self.alpha_fast:
