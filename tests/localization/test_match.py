@@ -74,7 +74,9 @@ def test_a_kidnapped_robot_finds_itself_again_within_a_few_seconds():
     play(match, 5.0)
     i = 2
     x, y, theta = match.world.robots[i, [S.X, S.Y, S.TH]]
-    match.world.place_robot(i, -x + 400.0, -y, theta + 2.0)  # odometry does not see it
+    far = max(((1500.0, 900.0), (-1500.0, -900.0), (1500.0, -900.0), (-1500.0, 900.0)),
+              key=lambda p: math.hypot(p[0] - x, p[1] - y))
+    match.world.place_robot(i, *far, theta + 2.0)  # odometry does not see it
     match.step(record=False)
     assert error(match, i) > 500.0  # it was really lost
     seconds = recovery_time(match, i, limit=6.0)
@@ -107,3 +109,13 @@ def recovery_time(match: Match, i: int, limit: float) -> float:
         if good >= 30:
             return (k + 1 - 30) / 30
     return math.inf
+
+
+def test_after_half_time_the_robots_localize_in_their_turned_team_frame():
+    match = Match(MatchConfig(seed=6, half_duration=15.0, halves=2,
+                              teams=("baseline_mcl", "baseline")))
+    while match.referee.state.first_half:
+        match.step(record=False)
+    until_playing(match)
+    errors = np.concatenate(play(match, 10.0))
+    assert errors.mean() < BOUND

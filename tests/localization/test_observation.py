@@ -45,8 +45,8 @@ def only(obs: Observations, marks: bool = True, lines: bool = True) -> Observati
 def test_the_likelihood_of_exact_percepts_peaks_at_the_true_pose(pose, exact_oracle):
     obs = perceive(pose, exact_oracle, np.random.default_rng(1))
     assert obs.count >= 2
-    values = likelihood_at(obs, around(pose, 150.0, 0.15))
-    assert np.argmax(values) == 0 and values[0] > 2.0 * np.max(values[1:])
+    values = likelihood_at(obs, around(pose, 250.0, 0.25))
+    assert np.argmax(values) == 0 and values[0] > 1.5 * np.max(values[1:])
 
 
 @pytest.mark.parametrize("pose", VIEWS)
@@ -81,7 +81,7 @@ def test_a_line_through_the_robot_matches_whichever_way_its_normal_points():
     pose = np.array([(0.0, 0.0, math.pi / 2)])
     for theta, rho in ((math.pi / 2, 0.0), (-math.pi / 2, 0.0), (math.pi / 2, 1.0),
                        (-math.pi / 2, 1.0)):
-        obs = Observations(NO_MARKS, np.array([(theta, rho, 300.0, 0.0)]), np.zeros((0, 6)))
+        obs = Observations(NO_MARKS, np.array([(theta, rho, 300.0, 0.0, 0.12, 120.0)]), np.zeros((0, 6)))
         assert likelihood_at(obs, pose)[0] > 0.99
 
 

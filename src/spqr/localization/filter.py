@@ -107,13 +107,13 @@ class MonteCarloFilter:
 
     def _reset(self, obs: Observations, field: FieldMap, quality: float, evidence: float) -> int:
         """Replace the lightest particles with samples from the percepts, or (no landmark to
-        sample from) a smaller share with poses anywhere on the field. Unnormalised, a kept
+        sample from, and lost) a smaller share with poses anywhere on the field. Unnormalised, a kept
         particle weighs prior weight x likelihood (= posterior x `evidence`), a new one
         prior weight 1/N x its likelihood."""
         p, params = self.particles, self.params
         fraction = self.reset_fraction(quality)
-        if len(obs.anchors) == 0:
-            fraction *= params.random_fraction
+        if len(obs.anchors) == 0:  # poses from nowhere only once lost, not on one bad frame
+            fraction *= params.random_fraction if self.lost else 0.0
         n = int(round(fraction * len(p)))
         if n == 0:
             return 0

@@ -11,9 +11,10 @@ Percept arrays (built by `spqr.localization.percepts`):
   marks (K, 7): group, landmark x, y (team frame), distance (0: none), bearing, bearing
       sigma, distance sigma (0: no distance term). Consecutive rows of one group are
       alternatives (a post whose side is unknown): the best of them counts.
-  lines (S, 4): theta, rho of the observed line and its segment's midpoint x, y (robot frame).
+  lines (S, 6): theta, rho of the observed line, its segment's midpoint x, y (robot frame),
+      and the theta and rho sigmas of this line (a short or far segment is less certain).
   field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
-  model (4,): line theta sigma, line rho sigma, line gate (mm), outlier floor.
+  model (4,): (unused), (unused), line gate (mm), outlier floor.
 """
 
 from __future__ import annotations
@@ -66,8 +67,8 @@ def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarra
         theta = field_angle[j] - th
         rho = cst - (nx * x + ny * y)
         for sign in (1.0, -1.0):  # (theta, rho) and (theta + pi, -rho) are one line
-            dt = _wrap(obs[0] - theta - (0.0 if sign > 0.0 else math.pi)) / model[M_THETA]
-            dr = (obs[1] - sign * rho) / model[M_RHO]
+            dt = _wrap(obs[0] - theta - (0.0 if sign > 0.0 else math.pi)) / obs[4]
+            dr = (obs[1] - sign * rho) / obs[5]
             cost = 0.5 * (dt * dt + dr * dr)
             if cost < best:
                 best = cost
@@ -125,8 +126,8 @@ def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks
             theta = np.arctan2(-s * nx + c * ny, c * nx + s * ny)
             rho = cst - (nx * px + ny * py)
             for sign, turn in ((1.0, 0.0), (-1.0, np.pi)):
-                dt = np.angle(np.exp(1j * (obs[0] - theta - turn))) / model[M_THETA]
-                cost = 0.5 * (dt**2 + ((obs[1] - sign * rho) / model[M_RHO])**2)
+                dt = np.angle(np.exp(1j * (obs[0] - theta - turn))) / obs[4]
+                cost = 0.5 * (dt**2 + ((obs[1] - sign * rho) / obs[5])**2)
                 best = np.where(gated, np.minimum(best, cost), best)
         total *= floor + (1.0 - floor) * np.exp(-best)
     return total

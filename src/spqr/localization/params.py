@@ -33,6 +33,7 @@ class MclParams:
     post_distance_sigma: float = 0.35  # 0 turns the (loose) post distance term off
     line_theta_sigma: float = 0.12
     line_rho_sigma: float = 120.0
+    line_endpoint_ratio: float = 0.05  # end point error / distance: widens short, far lines
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
     outlier: float = 0.05  # likelihood floor of one observation (misreads, occlusions)
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
@@ -42,7 +43,7 @@ class MclParams:
     alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
     reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow); 0 turns it off
     max_reset_fraction: float = 0.5
-    random_fraction: float = 0.3  # no landmark seen: this share of it, uniform on the field
+    random_fraction: float = 0.3  # lost, no landmark seen: this share of it, uniform
     lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
     reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
     reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)

@@ -2,16 +2,22 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from spqr.localization.field_map import FieldMap
 from spqr.localization.params import MclParams
-from spqr.representations.percepts import LandmarkPercept, LinePercept, PostSide
+from spqr.representations.percepts import (
+    LandmarkPercept,
+    LinePercept,
+    LineSegmentPercept,
+    PostSide,
+)
 
 NO_MARKS = np.zeros((0, 7))
-NO_LINES = np.zeros((0, 4))
+NO_LINES = np.zeros((0, 6))
 
 
 @dataclass(frozen=True, slots=True)
@@ -65,7 +71,18 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
             marks.append((group, x, y, g.distance, g.bearing, params.post_bearing_sigma,
                           params.post_distance_sigma))
             group += 1
-    line_rows = [(s.theta, s.rho, 0.5 * (s.x1 + s.x2), 0.5 * (s.y1 + s.y2)) for s in lines.segments]
+    line_rows = [_line_row(s, params) for s in lines.segments]
     return Observations(np.array(marks) if marks else NO_MARKS,
                         np.array(line_rows) if line_rows else NO_LINES,
                         np.array(anchors) if anchors else np.zeros((0, 6)))
+
+
+def _line_row(s: LineSegmentPercept, params: MclParams) -> tuple[float, ...]:
+    """theta, rho, midpoint and sigmas of one segment: its end points are off by about
+    `line_endpoint_ratio` of their distance, which turns a short segment's direction by up
+    to 2 x that error / its length and shifts its rho by about that error."""
+    mx, my = 0.5 * (s.x1 + s.x2), 0.5 * (s.y1 + s.y2)
+    error = params.line_endpoint_ratio * math.hypot(mx, my)
+    length = max(math.hypot(s.x2 - s.x1, s.y2 - s.y1), 1.0)
+    return (s.theta, s.rho, mx, my, math.hypot(params.line_theta_sigma, 2.0 * error / length),
+            math.hypot(params.line_rho_sigma, error))
