@@ -31,6 +31,7 @@ import numpy as np  # noqa: E402
 
 from benchmarks.common import Figure, measure, report  # noqa: E402
 from spqr.experiments.match import Match, MatchConfig  # noqa: E402
+from spqr.field import FIELD  # noqa: E402
 from spqr.localization.field_map import field_map  # noqa: E402
 from spqr.localization.filter import MonteCarloFilter  # noqa: E402
 from spqr.localization.motion import odometry_delta  # noqa: E402
@@ -43,7 +44,7 @@ from spqr.representations.motion import OdometryData  # noqa: E402
 from spqr.representations.percepts import LandmarkPercept, LinePercept  # noqa: E402
 from spqr.sim import state as S  # noqa: E402
 
-SEEDS = (11, 12, 13, 14, 15, 16)
+SEEDS = (11, 12, 13, 14, 15, 16, 17, 18)
 HALF = 90.0  # s of PLAYING per match
 RED = range(4)
 TELEPORT = 150.0  # mm the truth moves in one frame beyond what any walk does: a placement
@@ -84,7 +85,9 @@ def match_errors(seed: int, team: str = "baseline_mcl", half: float = HALF
         for i in RED:
             bb = match.agents[i].blackboard
             truth, odometry = bb[GroundTruthPose], bb[OdometryData]
-            off = match.world.robots[i, S.POSTURE] == S.POSTURE_PENALIZED
+            # off: penalized now, or was when it thought (the frame of its return)
+            off = (match.world.robots[i, S.POSTURE] == S.POSTURE_PENALIZED
+                   or not FIELD.on_carpet(truth.x, truth.y))
             jumped = math.dist(last_truth.get(i, (1e9, 1e9)), (truth.x, truth.y)) > TELEPORT
             last_truth[i] = (truth.x, truth.y)
             if i not in reckon or jumped or off:

@@ -21,11 +21,11 @@ class MclParams:
     particles: int = 150
     seed: int = 0  # mixed with the robot's team and number: each robot its own stream
     # motion model: odometry displacement as the proposal, noise proportional to it
-    odometry_trans_ratio: float = 0.10  # translation sigma per mm moved
+    odometry_trans_ratio: float = 0.08  # translation sigma per mm moved
     odometry_rot_ratio: float = 0.10  # rotation sigma per rad turned
     odometry_drift: float = 0.0005  # extra rotation sigma per mm moved (rad/mm)
-    jitter_xy: float = 4.0  # constant sigma per frame (mm): keeps the cloud from collapsing
-    jitter_theta: float = 0.006  # constant sigma per frame (rad)
+    jitter_xy: float = 1.0  # constant sigma per frame (mm): keeps the cloud from collapsing
+    jitter_theta: float = 0.002  # constant sigma per frame (rad)
     # observation models: sigmas are wider than the oracle's noise (particles are few)
     beacon_bearing_sigma: float = 0.08
     beacon_distance_sigma: float = 0.20
@@ -37,8 +37,8 @@ class MclParams:
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
     outlier: float = 0.05  # likelihood floor of one observation (misreads, occlusions)
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
-    reset_threshold: float = 0.08  # below this mean likelihood the cloud is re-seeded...
-    reset_fraction: float = 0.2  # ...replacing this fraction of it with percept samples
+    reset_threshold: float = 0.12  # below this mean likelihood the cloud is re-seeded...
+    reset_fraction: float = 0.3  # ...replacing this fraction of it with percept samples
     alpha_slow: float = 0.005  # averages of the likelihood (augmented MCL): the fast one
     alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
     reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow); 0 turns it off
