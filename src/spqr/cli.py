@@ -31,6 +31,12 @@ def spqr_command() -> str:
     return str(script) if script.name == "spqr" else "python -m spqr.cli"
 
 
+def plan_log_folder(replay: Path) -> Path:
+    """`replays/match-x.jsonl.gz` -> `replays/match-x.plans`."""
+    name = replay.name.removesuffix(".gz").removesuffix(".jsonl")
+    return replay.with_name(f"{name}.plans")
+
+
 def default_replay_path(seed: int) -> Path:
     stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
     return Path("replays") / f"match-{stamp}-seed{seed}.jsonl.gz"
@@ -59,6 +65,9 @@ def match(
     camera_every: Annotated[int, typer.Option(
         help="With --record-camera: store every k-th frame.")] = 1,
     out: Annotated[Path | None, typer.Option(help="Replay path (.jsonl.gz).")] = None,
+    plan_logs: Annotated[Path | None, typer.Option(
+        help="Folder for the plan logs of robots that play Petri Net Plans "
+             "(default: beside the replay, <replay>.plans/).")] = None,
     sim_params: Annotated[Path | None, typer.Option(
         help="TOML overriding the simulator's motion, kick and ball model.")] = None,
     gamecontroller: Annotated[int | None, typer.Option(
@@ -71,9 +80,10 @@ def match(
     """Play one match (4 v 4) and write its replay."""
     from spqr.experiments.match import Match, MatchConfig
 
+    out = out or default_replay_path(seed)
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
                          perception="camera" if record_camera is not None else perception,
-                         out=out or default_replay_path(seed),
+                         out=out, plan_logs=plan_logs or plan_log_folder(out),
                          sim_params=sim_params, gamecontroller_port=gamecontroller,
                          lighting=lighting, radio=radio, record_camera=record_camera,
                          camera_every=camera_every)
@@ -105,6 +115,8 @@ def match(
         "score": result.score, "replay": str(result.replay), "frames": result.frames,
         "sim_seconds": round(result.sim_seconds, 1), "wall_seconds": round(result.wall_seconds, 2),
         "real_time_factor": round(result.real_time_factor, 1), "robots": result.stats.rows(),
+        "plan_logs": sorted(str(p) for p in config.plan_logs.glob("*.pnp.jsonl"))
+        if config.plan_logs.is_dir() else [],
     }
     if as_json:
         print(json.dumps(summary))
@@ -128,6 +140,9 @@ def print_summary(summary: dict[str, Any]) -> None:
                   f"({summary['real_time_factor']:.0f}x real time)")
     console.print(f"replay: [bold]{summary['replay']}[/bold]")
     console.print(f"watch it: {spqr_command()} view {summary['replay']} --open")
+    if summary["plan_logs"]:
+        console.print(f"plan logs: {Path(summary['plan_logs'][0]).parent}/  debug one: "
+                      f"{spqr_command()} view {summary['plan_logs'][0]} --open")
     console.print(f"read it back: python -c \"from spqr.replay import read_replay; "
                   f"r = read_replay('{summary['replay']}'); print(len(r.frames), 'frames')\"")
 

@@ -130,3 +130,18 @@ def test_spqr_view_prints_its_url_serves_the_page_and_stops_on_ctrl_c(replay_pat
         proc.send_signal(signal.SIGINT)
         out, _ = proc.communicate(timeout=30)
     assert proc.returncode == 0, out
+
+
+def test_a_match_plan_log_opens_on_the_teams_plans_without_plan_options(tmp_path):
+    from spqr.experiments.match import Match, MatchConfig
+    from spqr.viewer.app import open_viewer
+
+    logs = tmp_path / "plans"
+    Match(MatchConfig(seed=2, half_duration=5.0, halves=1, teams=("spqr", "baseline"),
+                      plan_logs=logs)).run()
+    server = open_viewer(logs / "red2.pnp.jsonl", [], 0, print)
+    try:
+        assert {p["plan"] for p in server.plan["plans"]} <= {"striker", "supporter", "goalkeeper"}
+        assert server.plan["plans"] and not server.plan["without_pnml"]
+    finally:
+        server.server_close()

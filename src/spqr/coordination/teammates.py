@@ -34,13 +34,13 @@ class BidHistory:
             self.bids.popleft()
 
     def at(self, time: float) -> Bid:
-        """The newest bid announced at or before `time`, else the oldest one known."""
-        chosen = self.bids[0][1]
-        for stamp, bid in self.bids:
-            if stamp > time + 1e-6:
-                break
-            chosen = bid
-        return chosen
+        """The newest bid announced at or before `time`, else the oldest one known. Searched
+        from the newest end: stamps only grow (the receiver refuses replayed sequence numbers)
+        and `time` is a fraction of a second back, so few bids are looked at."""
+        for stamp, bid in reversed(self.bids):
+            if stamp <= time + 1e-6:
+                return bid
+        return self.bids[0][1]
 
 
 @dataclass(slots=True)

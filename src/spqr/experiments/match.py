@@ -22,22 +22,21 @@ from spqr.coordination.config import load_channel
 from spqr.coordination.match_wiring import NetworkedTeams
 from spqr.coordination.network import TeamNetwork
 from spqr.core import ConfigError
+from spqr.experiments.robot_view import robot_view
 from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
 from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, normalize_angle
 from spqr.gamecontroller import GameControlSender
 from spqr.replay import ReplayWriter
 from spqr.representations.camera import CameraImage
-from spqr.representations.coordination import RoleAssignment, TeamMessages
-from spqr.representations.game import GameState, TeamColor
+from spqr.representations.coordination import TeamMessages
+from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
+from spqr.representations.game import GamePhase, GameState, TeamColor
 from spqr.representations.modeling import (
-    BallModel,
     FrameInfo,
     GroundTruthPose,
     PlayerIdentity,
-    RobotPose,
 )
-from spqr.representations.motion import MotionRequest
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
 from spqr.sim import state as S
@@ -73,6 +72,7 @@ class MatchConfig:
     radio: Path | None = None  # team network: a coordination TOML's [channel] (loss, delay...)
     record_camera: int | None = None  # robot index whose camera frames go into the replay
     camera_every: int = 1  # record every k-th frame of that robot's camera
+    plan_logs: Path | None = None  # folder for each robot's plan log (<team><number>.pnp.jsonl)
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -144,13 +144,26 @@ class Match:
 
             self.recorder = CameraRecorder(config.record_camera, config.camera_every)
         self.agents = [Agent(config.teams[colors.index(c)], PlayerIdentity(c, n)) for c, n in roster]
+        if config.plan_logs is not None:
+            self.open_plan_logs(config.plan_logs, roster)
         self.network = self.team_network(config, root)
         if self.network is not None:
             self.agents = self.network.wrap(self.agents)
         self.stats = MatchStats(self.world)
+        self.roles: list[str | None] = [None] * len(self.agents)  # last real role of each robot
         self.frame = 0
         self.gamecontroller = (GameControlSender(port=config.gamecontroller_port)
                                if config.gamecontroller_port else None)
+
+    def open_plan_logs(self, folder: Path, roster: list[tuple[TeamColor, int]]) -> None:
+        """Tell every robot that plays plans where its log goes."""
+        planners = [(c, n, a) for (c, n), a in zip(roster, self.agents, strict=True)
+                    if any(ActivePlan in m.provides for m in a.manager.modules)]
+        if planners:
+            folder.mkdir(parents=True, exist_ok=True)
+        for color, number, agent in planners:
+            agent.blackboard[PlanLogDirectory] = PlanLogDirectory(
+                str(folder / f"{color.value}{number}.pnp.jsonl"))
 
     def team_network(self, config: MatchConfig, root: np.random.Generator) -> NetworkedTeams | None:
         """The simulated radio, when some robot's modules read team messages."""
@@ -240,7 +253,7 @@ class Match:
             ))
             world.command(i, request, dt)
             if record:
-                views.append(self.view(agent, flip, request, i not in percepts_of))
+                views.append(robot_view(agent.blackboard, flip, request, i not in percepts_of, now))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)
@@ -251,12 +264,29 @@ class Match:
         out = {
             "frame": self.frame - 1, "tick": world.tick, "time": round(world.tick * TICK, 3),
             "game": game_record(game), "truth": self.truth(), "robots": views,
-            "events": [e.to_dict() for e in self.referee.events[n_before:]],
+            "events": [e.to_dict() for e in self.referee.events[n_before:]]
+            + self.role_changes(views, now, game.phase is not GamePhase.INITIAL),
         }
         if self.recorder is not None and self.recorder.wants(self.frame - 1):
             out["camera"] = self.camera_record(on_field, rendered if images else [],
                                                bodies, heads, percepts_of)
         return out
+
+    def role_changes(self, views: list[dict[str, Any]], now: float, report: bool
+                     ) -> list[dict[str, Any]]:
+        """Timeline events for robots that changed between two real roles this frame (a
+        role of `none` comes with a penalty or a fall, which have their own events); not
+        `report`ed while the team first agrees on its roles (INITIAL)."""
+        changes = []
+        for i, view in enumerate(views):
+            role, before = view.get("role"), self.roles[i]
+            if role is not None and role != "none":
+                if report and before is not None and before != role:
+                    slot = self.world.slots[i]
+                    changes.append({"time": round(now, 3), "kind": "role", "team": slot.team.value,
+                                    "player": slot.number, "detail": f"{before} → {role}"})
+                self.roles[i] = role
+        return changes
 
     def camera_record(self, on_field: np.ndarray, rendered: list, bodies: np.ndarray,
                       heads: np.ndarray, percepts_of: dict[int, Percepts]) -> dict[str, Any]:
@@ -270,25 +300,6 @@ class Match:
         image, truth = rendered[row]
         return self.recorder.record(image, truth, percepts_of[i], tuple(bodies[row]),
                                     self.camera.camera(bodies[row], heads[row]))
-
-    @staticmethod
-    def view(agent: Agent, flip: bool, request: MotionRequest, penalized: bool) -> dict[str, Any]:
-        """What the robot believes, in the global frame for viewers."""
-        bb = agent.blackboard
-        pose, ball = bb.get(RobotPose), bb.get(BallModel)
-        sign = -1.0 if flip else 1.0
-        out: dict[str, Any] = {"motion": request.motion.value,
-                               "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
-                               "penalized": penalized}
-        if pose is not None:
-            theta = normalize_angle(pose.theta + math.pi) if flip else pose.theta
-            out["pose"] = [int(sign * pose.x), int(sign * pose.y), round(theta, 3), int(pose.deviation)]
-        if ball is not None and ball.known:
-            out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
-        roles = bb.get(RoleAssignment)
-        if roles is not None:
-            out["role"] = roles.role.value
-        return out
 
     def truth(self) -> dict[str, Any]:
         """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""

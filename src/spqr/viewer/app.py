@@ -9,6 +9,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from spqr.deliberation.soccer.library import PLANS_DIR
 from spqr.viewer.errors import ViewerError
 from spqr.viewer.frames import ReplayFrames
 from spqr.viewer.live import LiveFrames
@@ -28,15 +29,17 @@ def _starts_with(path: Path, prefix: bytes) -> bool:
 
 
 def open_viewer(path: Path, plans: list[Path], port: int, say: Say) -> ViewerServer:
-    """A server for a replay, or for a plan log when its PNML files are given."""
+    """A server for a replay, or for a plan log: on the PNML files given, else on the team's
+    plans (`deliberation/plans/`, what a match's plan logs were written by)."""
     if plans:
         return ViewerServer(plan=plan_debug(path, plans), port=port)
-    try:
-        frames = ReplayFrames(path)
-    except ViewerError:
-        if _starts_with(path, _PLAN_LOG):
-            raise ViewerError(f"{path} is a plan log: give its net with --plan FILE.pnml") from None
-        raise
+    if _starts_with(path, _PLAN_LOG):
+        debug = plan_debug(path, sorted(PLANS_DIR.glob("*.pnml")))
+        if not debug["plans"]:
+            raise ViewerError(f"{path}: its plans ({', '.join(debug['without_pnml'])}) are not the "
+                              "team's: give their nets with --plan FILE.pnml")
+        return ViewerServer(plan=debug, port=port)
+    frames = ReplayFrames(path)
     if frames.truncated:
         say(f"warning: {path} is truncated ({frames.problem}); showing its "
             f"{frames.count()} complete frames")

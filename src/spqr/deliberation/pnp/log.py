@@ -32,7 +32,8 @@ class ExecutionLog:
 
     @classmethod
     def open(cls, path: str | Path) -> ExecutionLog:
-        return cls(open(path, "w", encoding="utf-8"))  # noqa: SIM115 - closed by close()
+        # line-buffered: a crash loses no finished record; closed by close()
+        return cls(open(path, "w", encoding="utf-8", buffering=1))  # noqa: SIM115
 
     def close(self) -> None:
         self.stream.close()

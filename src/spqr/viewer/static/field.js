@@ -171,3 +171,44 @@ export function drawTrail(view, points) {
   ctx.stroke();
   ctx.restore();
 }
+
+// The selected robot's particle subsample: a dot per particle and a short heading tick.
+export const PARTICLE_COLOR = "#c040ff";
+export function drawParticles(view, particles) {
+  const { ctx } = view;
+  ctx.save();
+  ctx.strokeStyle = PARTICLE_COLOR; ctx.fillStyle = PARTICLE_COLOR; ctx.lineWidth = 1.5;
+  const tick = view.len(90);
+  for (const [x, y, theta] of particles) {
+    const [u, v] = view.px(x, y);
+    ctx.beginPath(); ctx.arc(u, v, 2.5, 0, 2 * Math.PI); ctx.fill();
+    ctx.beginPath(); ctx.moveTo(u, v); ctx.lineTo(u + tick * Math.cos(theta), v - tick * Math.sin(theta)); ctx.stroke();
+  }
+  ctx.restore();
+}
+
+// Team messages the selected robot heard this frame: a line from each sender to it.
+export const RADIO_COLOR = "#7fffd4";
+export function drawRadio(view, receiver, senders) {
+  const { ctx } = view;
+  ctx.save();
+  ctx.strokeStyle = RADIO_COLOR; ctx.lineWidth = 2; ctx.setLineDash([6, 4]);
+  for (const s of senders) {
+    ctx.beginPath(); ctx.moveTo(...view.px(s[0], s[1])); ctx.lineTo(...view.px(receiver[0], receiver[1])); ctx.stroke();
+  }
+  ctx.restore();
+}
+
+// The 2-sigma ellipse of a position covariance [xx, xy, yy] (mm^2) around (x, y).
+export function drawCovariance(view, x, y, [xx, xy, yy]) {
+  const { ctx } = view;
+  const mean = (xx + yy) / 2, diff = Math.sqrt(((xx - yy) / 2) ** 2 + xy * xy);
+  const major = 2 * Math.sqrt(Math.max(0, mean + diff)), minor = 2 * Math.sqrt(Math.max(0, mean - diff));
+  const angle = 0.5 * Math.atan2(2 * xy, xx - yy);
+  ctx.save();
+  ctx.strokeStyle = PARTICLE_COLOR; ctx.lineWidth = 1.5;
+  ctx.beginPath();
+  ctx.ellipse(...view.px(x, y), Math.max(2, view.len(major)), Math.max(2, view.len(minor)), -angle, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.restore();
+}

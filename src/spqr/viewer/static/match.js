@@ -1,6 +1,6 @@
 // The match view: one frame of a replay (or of a live match) drawn on the field, a timeline,
 // playback controls and keyboard shortcuts, and the selected robot's view of the world.
-import { View, drawField, drawRobot, drawBelief, drawBallBelief, drawFieldOfView, drawBall, drawTrail } from "./field.js";
+import { View, drawField, drawRobot, drawBelief, drawBallBelief, drawFieldOfView, drawBall, drawTrail, drawParticles, drawRadio, drawCovariance } from "./field.js";
 import { FrameStore } from "./frames.js";
 import { CameraPanel } from "./camera.js";
 import { Timeline } from "./timeline.js";
@@ -9,7 +9,7 @@ const FPS = 30;
 const TRAIL = 60;            // frames of ball trail (2 s)
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
 const CAMERA_KEEP = 8;       // chunks kept when frames carry camera images (about 2 MB each)
-const SHOWN_EVENTS = new Set(["goal", "penalty", "return", "half_time", "phase", "ball_out"]);
+const SHOWN_EVENTS = new Set(["goal", "penalty", "return", "half_time", "phase", "ball_out", "role"]);
 const $ = (id) => document.getElementById(id);
 
 const state = { index: 0, position: 0, playing: false, speed: 1, selected: null, follow: false, drawn: -1 };
@@ -167,6 +167,9 @@ function draw(frame) {
   drawBall(view, frame.truth.ball);
   if (sel !== null && frame.robots[sel]) {
     const mine = frame.robots[sel];
+    if (mine.messages && mine.messages.heard) drawRadio(view, robots[sel], senders(frame, sel, mine.messages.heard));
+    if (mine.particles) drawParticles(view, mine.particles);
+    if (mine.covariance && mine.pose) drawCovariance(view, mine.pose[0], mine.pose[1], mine.covariance);
     if (mine.pose) drawBelief(view, robots[sel], mine.pose);
     if (mine.ball) drawBallBelief(view, frame.truth.ball, mine.ball);
   }
@@ -225,18 +228,34 @@ function showHud(frame) {
   $("frame").textContent = `frame ${state.index + 1} / ${store.count} · t = ${frame.time.toFixed(2)} s`;
 }
 
-const KNOWN = new Set(["motion", "walk", "penalized", "pose", "ball"]);
+const KNOWN = new Set(["motion", "walk", "penalized", "pose", "ball", "plan", "messages", "particles", "covariance"]);
+
+// True poses of the teammates whose messages robot `i` heard (same team, by player number).
+function senders(frame, i, heard) {
+  const team = meta.header.robots[i].team;
+  const at = [];
+  for (const m of heard) {
+    const k = meta.header.robots.findIndex((r) => r.team === team && r.number === m.player);
+    if (k >= 0) at.push(frame.truth.robots[k]);
+  }
+  return at;
+}
 
 function showRobot(frame) {
   const box = $("robot-info");
   const i = state.selected;
-  if (i === null) { box.textContent = "click a robot (or press 1–8) to see what it believes"; return; }
+  if (i === null) {
+    box.textContent = "click a robot (or press 1–8) to see what it believes";
+    showPlan(null); showMessages(null);
+    return;
+  }
   const truth = frame.truth.robots[i];
   const mine = frame.robots[i] || {};
   const rows = [["robot", robotName(i)],
     ["true pose", pose(truth)], ["posture", truth[3]],
     ["believed pose", mine.pose ? pose(mine.pose) : "none"]];
   if (mine.pose) rows.push(["pose error", `${Math.hypot(mine.pose[0] - truth[0], mine.pose[1] - truth[1]).toFixed(0)} mm, deviation ${mine.pose[3]} mm`]);
+  if (mine.particles) rows.push(["particles", `${mine.particles.length} shown`]);
   const b = frame.truth.ball;
   rows.push(["believed ball", mine.ball ? `(${mine.ball[0]}, ${mine.ball[1]}) age ${mine.ball[2]} s, error ${Math.hypot(mine.ball[0] - b[0], mine.ball[1] - b[1]).toFixed(0)} mm` : "unknown"]);
   rows.push(["motion", `${mine.motion || "?"} ${mine.walk ? "(" + mine.walk.join(", ") + ")" : ""}`]);
@@ -250,6 +269,48 @@ function showRobot(frame) {
     tr.dataset.key = k;
   }
   box.replaceChildren(table);
+  showPlan(mine.plan);
+  showMessages(mine.messages);
+}
+
+// The selected robot's active plan: running actions, marked places, transitions just fired.
+function showPlan(plan) {
+  const box = $("plan-info");
+  box.hidden = !plan;
+  if (!plan) return;
+  box.dataset.plan = plan.name;
+  const places = Object.entries(plan.marking).map(([p, n]) => (n > 1 ? `${p} ×${n}` : p));
+  fill(box, `plan ${plan.name} · tick ${plan.tick}`, [
+    ["actions", plan.actions.join(", ") || "none"],
+    ["marking", places.join(", ")],
+    ["fired", plan.fired.join(", ") || "—"],
+  ]);
+}
+
+// The team messages the selected robot sent and heard this frame.
+function showMessages(messages) {
+  const box = $("messages-info");
+  box.hidden = !messages;
+  if (!messages) return;
+  const say = (m) => `#${m.player} ${m.role} seq ${m.seq}${m.ball ? ` ball (${m.ball[0]}, ${m.ball[1]})` : ""} · ${m.age} ms`;
+  const rows = [["sent", messages.sent ? say(messages.sent) : "—"]];
+  for (const m of messages.heard || []) rows.push(["heard", say(m)]);
+  if (messages.bad) rows.push(["refused", `${messages.bad} packet(s)`]);
+  box.dataset.heard = String((messages.heard || []).length);
+  fill(box, "team messages", rows);
+}
+
+function fill(box, title, rows) {
+  const h = document.createElement("h3");
+  h.textContent = title;
+  const table = document.createElement("table");
+  for (const [k, v] of rows) {
+    const tr = table.insertRow();
+    tr.insertCell().textContent = k;
+    tr.insertCell().textContent = v;
+    tr.dataset.key = k;
+  }
+  box.replaceChildren(h, table);
 }
 
 function pose(p) { return `(${Math.round(p[0])}, ${Math.round(p[1])}) ${(p[2] * 180 / Math.PI).toFixed(0)}°`; }

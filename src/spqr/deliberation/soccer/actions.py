@@ -1,0 +1,235 @@
+"""The soccer actions of the plans: each runs while its exec place is marked, commanding the
+legs or the head through the robot's `SoccerWorld`.
+
+Legs actions reuse the baseline's motion primitives (walking to a point, the approach behind
+the ball, the goalkeeper's arc), so the plan team and the baseline differ in how they decide,
+not in how they move. Head actions follow the legs: they end when no legs action runs, which
+is what lets a fork of one legs and one head action join.
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from functools import partial
+from typing import ClassVar
+
+from spqr.deliberation.pnp import Action, Registry
+from spqr.deliberation.soccer.conditions import ball_dangerous, ball_in_zone, kickable
+from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.representations.motion import BlockType, KickType, MotionRequest, MotionType
+from spqr.robot.baseline.behavior import (
+    OWN_GOAL,
+    approach_point,
+    guard_position,
+    home_position,
+    legal_target,
+    search,
+)
+from spqr.robot.baseline.head import look_at
+from spqr.robot.baseline.walk import walk_to
+
+LEGS, HEAD = frozenset({"legs"}), frozenset({"head"})
+
+
+class SoccerAction(Action):
+    """An action bound to its robot's world."""
+
+    def __init__(self, world: SoccerWorld, *params: str) -> None:
+        super().__init__(*params)
+        self.world = world
+
+
+class LegsAction(SoccerAction, ABC):
+    """Holds the legs while it runs; `walk` is this frame's command, `done` its end."""
+
+    resources: ClassVar[frozenset[str]] = LEGS
+
+    def start(self) -> None:
+        self.world.legs_busy = True
+
+    def step(self) -> None:
+        if self.done():
+            self.finished = True
+            return
+        self.world.legs = self.walk()
+
+    def end(self) -> None:
+        self.world.legs_busy = False
+
+    interrupt = fail = end
+
+    def resume(self) -> None:
+        self.world.legs_busy = True
+
+    def done(self) -> bool:
+        return False
+
+    @abstractmethod
+    def walk(self) -> MotionRequest:
+        """This frame's command for the legs."""
+
+
+class TurnSearch(LegsAction):
+    """Lost ball: the baseline's search (look, turn a circle, go where it was last seen)."""
+
+    def done(self) -> bool:
+        return self.world.ball.known
+
+    def walk(self) -> MotionRequest:
+        return search(self.world.pose, self.world.ball)
+
+
+class ApproachBall(LegsAction):
+    """To the point behind the ball on the line of the aim, then slowly into the kick window."""
+
+    def done(self) -> bool:
+        return kickable(self.world)
+
+    def walk(self) -> MotionRequest:
+        w, p = self.world, self.world.params
+        lx, ly, heading_error = w.kick_offset()
+        if w.ball.age > p.kick_memory and math.hypot(lx, ly) < 300.0:
+            # remembered at the feet, where the camera cannot see it: step back until it can
+            return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0, gait=w.gait)
+        lined_up = abs(heading_error) < p.kick_alignment and abs(ly) < p.kick_lateral
+        if lined_up and 0.0 < lx < p.approach_distance + 60.0:   # final approach, slowly
+            return MotionRequest(MotionType.WALK, 160.0, 2.0 * ly, 1.5 * heading_error, gait=w.gait)
+        aim = w.aim()
+        x, y = approach_point(w.pose, w.ball, aim, p)
+        if w.gait == "goalkeeper":
+            return walk_to(w.pose, x, y, heading=aim, gait=w.gait)
+        return walk_to(w.pose, *legal_target(x, y, p, may_defend=w.may_defend), heading=aim)
+
+
+class ClearBall(ApproachBall):
+    """The keeper's approach: ends in the kick window, or when the ball is no longer near."""
+
+    def done(self) -> bool:
+        return kickable(self.world) or not ball_dangerous(self.world)
+
+
+class GoToHome(LegsAction):
+    """The defender's or supporter's position for this ball, facing the ball."""
+
+    NUMBER: ClassVar[dict[str, int]] = {"defender": 3, "supporter": 4}
+
+    def done(self) -> bool:
+        return ball_in_zone(self.world)
+
+    def walk(self) -> MotionRequest:
+        w = self.world
+        number = self.NUMBER.get(w.role.value, w.number)
+        x, y = legal_target(*home_position(number, w.ball), w.params)
+        return walk_to(w.pose, x, y, heading=math.atan2(w.ball.y - y, w.ball.x - x))
+
+
+class GuardGoal(LegsAction):
+    """The keeper on its arc between the ball and the goal centre, facing the ball."""
+
+    def done(self) -> bool:
+        return ball_dangerous(self.world)
+
+    def walk(self) -> MotionRequest:
+        w = self.world
+        if not w.ball.known:
+            x, y, heading = OWN_GOAL[0] + w.params.keeper_radius, 0.0, 0.0
+        else:
+            x, y = guard_position(w.ball, w.params)
+            heading = math.atan2(w.ball.y - w.pose.y, w.ball.x - w.pose.x)
+        if math.hypot(x - w.pose.x, y - w.pose.y) < 80.0 and not w.ball.known:
+            return MotionRequest(MotionType.STAND, gait=w.gait)
+        return walk_to(w.pose, x, y, heading=heading, gait=w.gait)
+
+
+class StaticAction(LegsAction, ABC):
+    """A kick or a block: asked once, then the action lasts as long as the motion runs."""
+
+    def start(self) -> None:
+        super().start()
+        self.asked = False
+
+    def done(self) -> bool:
+        return self.asked and not self.world.motion.busy
+
+    def walk(self) -> MotionRequest:
+        if self.asked:
+            return MotionRequest(MotionType.STAND, gait=self.world.gait)
+        self.asked = True
+        return self.request()
+
+    @abstractmethod
+    def request(self) -> MotionRequest:
+        """The kick or block to start."""
+
+
+class Kick(StaticAction):
+    """The precise short kick near the opponent goal, the power kick elsewhere."""
+
+    def request(self) -> MotionRequest:
+        kick = KickType.SHORT if self.world.near_opponent_goal() else KickType.FORWARD
+        return MotionRequest(MotionType.KICK, kick=kick, gait=self.world.gait)
+
+
+class Block(StaticAction):
+    """A goalkeeper block to the side where the ball will cross the goal line."""
+
+    def request(self) -> MotionRequest:
+        w = self.world
+        cross_y = w.ball.y + w.ball.vy * (OWN_GOAL[0] - w.ball.x) / min(w.ball.vx, -1.0)
+        block = BlockType.LEFT if cross_y - w.pose.y > 120 else (
+            BlockType.RIGHT if cross_y - w.pose.y < -120 else BlockType.CENTER)
+        return MotionRequest(MotionType.BLOCK, block=block, gait=w.gait)
+
+
+class HeadAction(SoccerAction, ABC):
+    """Moves the head while a legs action runs; ends with it."""
+
+    resources: ClassVar[frozenset[str]] = HEAD
+
+    def step(self) -> None:
+        if not self.world.legs_busy:
+            self.finished = True
+            return
+        self.world.head = self.angles()
+
+    @abstractmethod
+    def angles(self) -> tuple[float, float, float]:
+        """Head tilt, pan, nod for this frame."""
+
+
+class ScanHead(HeadAction):
+    """Sweep side to side, alternating far and near."""
+
+    def angles(self) -> tuple[float, float, float]:
+        t = self.world.time
+        tilt, nod = (0.0, 0.15) if math.sin(t) > 0 else (-0.5, 0.0)
+        return tilt, 1.4 * math.sin(2.0 * t), nod
+
+
+class TrackBall(ScanHead):
+    """Look at the ball while it is known; scan when it is lost."""
+
+    def angles(self) -> tuple[float, float, float]:
+        w = self.world
+        return look_at(*w.ball_local()) if w.ball.known else super().angles()
+
+
+class Sensing(SoccerAction):
+    """A sensing action (`checkball`): ends at once; the guards on its ends decide."""
+
+
+ACTIONS: dict[str, type[SoccerAction]] = {
+    "turnsearch": TurnSearch, "approachball": ApproachBall, "clearball": ClearBall,
+    "gotohome": GoToHome, "guardgoal": GuardGoal, "kick": Kick, "block": Block,
+    "scanhead": ScanHead, "trackball": TrackBall,
+}
+
+
+def register_actions(registry: Registry, world: SoccerWorld) -> None:
+    """Every soccer action bound to `world`; any other name (`check...`) is a sensing action."""
+    for name, cls in ACTIONS.items():
+        factory = partial(cls, world)
+        factory.resources = cls.resources     # what verification and the registry read
+        registry.action(name, factory)
+    registry.default = lambda *params: Sensing(world, *params)

@@ -1,0 +1,64 @@
+"""The conditions the soccer plans sense, as functions of the robot's `SoccerWorld`.
+
+They are the external conditions of the plans (`ball_known`, `kickable`, ...): the executor
+samples each at most once per tick and logs its value, so the plan debugger shows why every
+transition fired.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from spqr.deliberation.pnp import Registry
+from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.representations.coordination import Role
+from spqr.robot.baseline.behavior import OWN_GOAL
+
+DANGER_DISTANCE = 900.0  # mm from the own goal centre where the keeper goes out to clear
+
+
+def ball_known(w: SoccerWorld) -> bool:
+    return w.ball.known
+
+
+def kickable(w: SoccerWorld) -> bool:
+    """A fresh ball in the kick window, lined up with the kicking line and the aim."""
+    p = w.params
+    lx, ly, heading_error = w.kick_offset()
+    return (w.ball.age < p.kick_memory and abs(heading_error) < p.kick_alignment
+            and abs(ly) < p.kick_lateral and p.kick_x_min < lx < p.kick_x_max)
+
+
+def ball_in_zone(w: SoccerWorld) -> bool:
+    """The striker chases everywhere, the defender in its own half, the supporter in the
+    opponent half (the baseline's split of the field)."""
+    if w.role is Role.DEFENDER:
+        return w.ball.known and w.ball.x < 0.0
+    if w.role is Role.SUPPORTER:
+        return w.ball.known and w.ball.x > 0.0
+    return w.ball.known
+
+
+def shot_coming(w: SoccerWorld) -> bool:
+    """A fast ball towards the own goal, close and in front of the keeper."""
+    p = w.params
+    lx, ly = w.ball_local()
+    return (w.ball.known and w.ball.vx < -p.block_speed and lx > 0.0
+            and math.hypot(lx, ly) < p.block_distance)
+
+
+def ball_dangerous(w: SoccerWorld) -> bool:
+    """A ball near the own goal and in front of the keeper: go out and clear it."""
+    return (w.ball.known and w.ball.x > w.pose.x
+            and math.hypot(w.ball.x - OWN_GOAL[0], w.ball.y - OWN_GOAL[1]) < DANGER_DISTANCE)
+
+
+CONDITIONS: dict[str, Callable[[SoccerWorld], bool]] = {
+    f.__name__: f for f in (ball_known, kickable, ball_in_zone, shot_coming, ball_dangerous)
+}
+
+
+def register_conditions(registry: Registry, world: SoccerWorld) -> None:
+    for name, fn in CONDITIONS.items():
+        registry.condition(name, lambda fn=fn: fn(world))

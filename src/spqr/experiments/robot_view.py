@@ -1,0 +1,99 @@
+"""What one robot believes, plans and says in a cognition frame: its record in the replay.
+
+Everything is turned into the simulator's global frame (+x towards the skyblue goal) so
+that viewers draw beliefs and truth on one field. The record's keys are documented in
+docs/replay.md.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+from typing import Any
+
+from spqr.coordination.message import TAG_BYTES, TeamMessage, parse
+from spqr.coordination.modules import TEAM_NUMBER
+from spqr.core import Blackboard
+from spqr.field import normalize_angle
+from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
+from spqr.representations.deliberation import ActivePlan
+from spqr.representations.modeling import BallModel, ParticleCloud, PlayerIdentity, RobotPose
+from spqr.representations.motion import MotionRequest
+
+
+def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bool,
+               now: float) -> dict[str, Any]:
+    """The replay record of one robot (`flip`: its team frame is the global one turned)."""
+    pose, ball = bb.get(RobotPose), bb.get(BallModel)
+    sign = -1.0 if flip else 1.0
+    out: dict[str, Any] = {"motion": request.motion.value,
+                           "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
+                           "penalized": penalized}
+    if pose is not None:
+        theta = normalize_angle(pose.theta + math.pi) if flip else pose.theta
+        out["pose"] = [int(sign * pose.x), int(sign * pose.y), round(theta, 3), int(pose.deviation)]
+    if ball is not None and ball.known:
+        out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
+    cloud = bb.get(ParticleCloud)
+    if cloud is not None and len(cloud.particles):
+        out.update(cloud_view(cloud, flip))
+    roles = bb.get(RoleAssignment)
+    if roles is not None:
+        out["role"] = roles.role.value
+    plan = bb.get(ActivePlan)
+    if plan is not None and plan.name:
+        out["plan"] = {"name": plan.name, "tick": plan.tick, "marking": plan.marking,
+                       "actions": plan.actions, "fired": plan.fired}
+    messages = message_view(bb, now, sign)
+    if messages:
+        out["messages"] = messages
+    return out
+
+
+def cloud_view(cloud: ParticleCloud, flip: bool) -> dict[str, Any]:
+    """The particle subsample `[[x, y, theta], ...]` and the position covariance
+    `[xx, xy, yy]` (mm^2; turning the frame by pi leaves it as it is)."""
+    sign, turn = (-1.0, math.pi) if flip else (1.0, 0.0)
+    particles = [[int(sign * x), int(sign * y), round(normalize_angle(theta + turn), 2)]
+                 for x, y, theta in cloud.particles.tolist()]
+    c = cloud.covariance
+    return {"particles": particles,
+            "covariance": [round(float(c[0, 0])), round(float(c[0, 1])), round(float(c[1, 1]))]}
+
+
+def message_view(bb: Blackboard, now: float, sign: float) -> dict[str, Any]:
+    """The team packets sent and received (from teammates) this frame, decoded: `sent` and `heard` entries
+    are {player, seq, role, ball: [x, y] (global, or null when unknown), age: ms since sent};
+    a packet that does not decode is counted in `bad` (the coordination refused it too)."""
+    out: dict[str, Any] = {}
+    sent = bb.get(OutgoingTeamMessage)
+    if sent is None:
+        return out                  # this robot takes no part in team talk
+    if sent.data is not None:
+        message = _decode(sent.data)
+        if message is not None:
+            out["sent"] = _message(message, now, sign)
+    received = bb.get(TeamMessages)
+    if received is not None and received.packets:
+        team = TEAM_NUMBER[bb[PlayerIdentity].team]
+        decoded = [_decode(p) for p in received.packets]
+        heard = [_message(m, now, sign) for m in decoded if m is not None and m.team == team]
+        if heard:
+            out["heard"] = heard
+        bad = sum(m is None for m in decoded)
+        if bad:
+            out["bad"] = bad
+    return out
+
+
+def _decode(data: bytes) -> TeamMessage | None:
+    try:
+        return parse(data[:-TAG_BYTES])
+    except (ValueError, struct.error):
+        return None
+
+
+def _message(m: TeamMessage, now: float, sign: float) -> dict[str, Any]:
+    ball = [int(sign * m.ball_x), int(sign * m.ball_y)] if m.ball_age < 4.0 else None
+    return {"player": m.player, "seq": m.seq, "role": m.role.value, "ball": ball,
+            "age": max(0, round((now - m.time) * 1000.0))}

@@ -1,0 +1,115 @@
+"""The plan-driven team (`spqr` team config) in real matches: it plays (walks, kicks), writes
+a plan log per robot that the debugger reads against the package's plans, and puts its
+active plan and its team messages into the replay."""
+
+import math
+
+import pytest
+
+from spqr.deliberation.pnp import load, read_log
+from spqr.deliberation.soccer.actions import Kick
+from spqr.deliberation.soccer.conditions import kickable
+from spqr.deliberation.soccer.library import PLANS_DIR
+from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.experiments.match import Match, MatchConfig
+from spqr.field import Pose2D
+from spqr.replay import read_replay
+from spqr.representations.coordination import Role
+from spqr.representations.modeling import BallModel
+from spqr.representations.motion import MotionInfo, MotionType
+from spqr.viewer.plan import plan_debug
+
+
+@pytest.fixture(scope="module")
+def played(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("spqr-team")
+    out, logs = folder / "match.jsonl.gz", folder / "plans"
+    match = Match(MatchConfig(seed=3, half_duration=90.0, halves=1, teams=("spqr", "baseline"),
+                              out=out, plan_logs=logs))
+    result = match.run()
+    return result, read_replay(out), logs
+
+
+def test_the_plan_team_walks_and_kicks(played):
+    result, _, _ = played
+    red = [r for r in result.stats.rows() if r["robot"].startswith("red")]
+    assert sum(r["kicks"] for r in red) >= 2
+    assert all(r["distance_m"] > 2.0 for r in red)
+
+
+def test_every_red_robot_logs_its_plans_and_the_debugger_reads_them(played):
+    _, _, logs = played
+    names = sorted(p.name for p in logs.glob("*.pnp.jsonl"))
+    assert names == [f"red{n}.pnp.jsonl" for n in (1, 2, 3, 4)]    # the baseline plays no plan
+    for log in logs.glob("*.pnp.jsonl"):
+        records = read_log(log)
+        assert sum(r["type"] == "tick" for r in records) > 500
+        shown = plan_debug(log, sorted(PLANS_DIR.glob("*.pnml")))
+        assert shown["plans"] and not shown["without_pnml"]
+    keeper = {r["plan"] for r in read_log(logs / "red1.pnp.jsonl") if r["type"] == "header"}
+    assert keeper == {"goalkeeper"}
+
+
+def test_the_replay_holds_each_plan_robots_marking_and_team_messages(played):
+    _, replay, _ = played
+    labels = {}
+    for name in ("goalkeeper", "striker", "supporter"):
+        net = load(PLANS_DIR / f"{name}.pnml")
+        labels[name] = {p.label or p.id for p in net.places.values()}
+    # robots think before the referee moves the game on: skip each first frame of PLAYING
+    playing = [f for f, before in zip(replay.frames[1:], replay.frames, strict=False)
+               if f["game"]["phase"] == before["game"]["phase"] == "playing"]
+    red = [i for i, r in enumerate(replay.header["robots"]) if r["team"] == "red"]
+    heard = 0
+    for frame in playing[::30]:
+        for i in red:
+            view = frame["robots"][i]
+            if view["penalized"]:
+                assert "plan" not in view
+                continue
+            plan = view["plan"]
+            assert plan["marking"] and set(plan["marking"]) <= labels[plan["name"]]
+            heard += len(view.get("messages", {}).get("heard", []))
+            for m in view.get("messages", {}).get("heard", []):
+                assert m["player"] != replay.header["robots"][i]["number"] and m["age"] >= 0
+        for view in (frame["robots"][i] for i, r in enumerate(replay.header["robots"])
+                     if r["team"] == "blue"):
+            assert "plan" not in view and "messages" not in view
+    assert heard > 0
+
+
+def world_with_ball(ahead: float, beside: float) -> SoccerWorld:
+    """A striker at the centre facing the opponent goal, the ball seen just now."""
+    w = SoccerWorld()
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), BallModel(ahead, beside, 0.0, 0.0, 0.0), MotionInfo(),
+                0.0, Role.STRIKER)
+    return w
+
+
+def test_kickable_only_inside_the_kick_window_and_lined_up():
+    p = SoccerWorld().params
+    middle = (p.kick_x_min + p.kick_x_max) / 2
+    assert kickable(world_with_ball(middle, p.kick_y))
+    assert not kickable(world_with_ball(p.kick_x_max + 20.0, p.kick_y))
+    assert not kickable(world_with_ball(middle, p.kick_y + p.kick_lateral + 10.0))
+    turned = world_with_ball(middle, p.kick_y)
+    turned.pose = Pose2D(0.0, 0.0, p.kick_alignment + 0.1)
+    lx, ly = turned.ball_local()
+    assert not kickable(turned) or math.hypot(lx, ly) > p.kick_x_max
+
+
+def test_a_kick_is_asked_once_and_lasts_while_the_motion_runs():
+    w = world_with_ball(150.0, 0.0)
+    kick = Kick(w)
+    kick.start()
+    kick.step()
+    assert w.legs.motion is MotionType.KICK and w.legs_busy
+    for busy in (True, True):
+        w.new_frame(w.pose, w.ball, MotionInfo(busy=busy), 0.1, Role.STRIKER)
+        kick.step()
+        assert w.legs.motion is MotionType.STAND and not kick.finished
+    w.new_frame(w.pose, w.ball, MotionInfo(busy=False), 0.2, Role.STRIKER)
+    kick.step()
+    assert kick.finished
+    kick.end()
+    assert not w.legs_busy
