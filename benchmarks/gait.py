@@ -28,6 +28,7 @@ from spqr.control.mujoco.trials import (  # noqa: E402
     stance_coverage,
 )
 from spqr.control.walk import WalkRequest  # noqa: E402
+from spqr.representations.motion import KickType  # noqa: E402
 
 KOHL_STONE_2004 = 291.0  # mm/s, ERS-210, learned walk (cited; cannot be run here)
 FRICTIONS = (0.8, 1.0, 1.2)
@@ -71,7 +72,7 @@ def main() -> None:
     width = {n: stance_coverage(g) for n, g in (("normal", normal), ("goalkeeper", keeper))}
     actions = load_actions()
     blocks = {b: block_coverage(actions["block", b], keeper) for b in ("center", "left")}
-    kicks = {k: kick_effect(actions["kick", k], normal) for k in ("forward", "short", "side_left")}
+    kicks = {k.value: kick_effect(actions["kick", k.value], normal) for k in KickType}
     gaze = {n: gaze_while_walking(g, WalkRequest(slow, 0, 0)) for n, g in (
         ("normal", normal), ("goalkeeper", keeper), ("handset", handset))}
     tours = {n: [request_tour(g, np.random.default_rng(seed)) for seed in range(3)]
@@ -144,7 +145,10 @@ def main() -> None:
         f.append(Figure(f"kick {k} ball speed", e.speed_mean, "mm/s",
                         "sim hand-set forward kick (pre-calibration)", SIM_DEFAULT_KICK,
                         {"std": e.speed_std, "direction_deg": e.direction_mean,
-                         "direction_std_deg": e.direction_std, "hit_rate": e.hit_rate}))
+                         "direction_std_deg": e.direction_std, "hit_rate": e.hit_rate,
+                         "falls": float(e.falls), "max_tilt_deg": e.max_tilt,
+                         "window_x": list(actions["kick", k].window.x),
+                         "window_y": list(actions["kick", k].window.y)}))
     f.append(Figure("MuJoCo walk, wall time per simulated s", realtime.median / 10.0, "s",
                     "real time", 1.0, {"min": realtime.min / 10, "max": realtime.max / 10}))
     extra = {

@@ -4,7 +4,9 @@ import math
 
 import pytest
 
-from spqr.control.calibration import CALIBRATION_CONFIG, sim_params, to_toml
+from spqr.control.calibration import CALIBRATION_CONFIG, MEASURED_CONFIG, sim_params, to_toml
+from spqr.core import load_toml
+from spqr.representations.motion import KickType
 
 MEASURED = {
     "gait.normal": {"max_forward": 480.0, "max_backward": 150.0, "max_side": 140.0,
@@ -32,4 +34,15 @@ def test_committed_calibration_loads_into_the_simulator_params():
     sim = pytest.importorskip("spqr.sim.params")
     params = sim.SimParams.load(CALIBRATION_CONFIG)
     assert params.gaits["normal"].max_forward > 0
-    assert set(params.kicks) >= {"forward", "short", "side_left", "side_right"}
+    assert set(params.kicks) >= {k.value for k in KickType}
+
+
+def test_each_kick_window_lies_inside_the_window_its_scan_measured():
+    """The configured window (the kick's precondition, the simulator's) is no wider than
+    where the kick was measured to connect fast and in one direction."""
+    for kick in KickType:
+        table = load_toml(MEASURED_CONFIG)["kick"][kick.value]
+        (x0, x1), (y0, y1) = table["scan_x"], table["scan_y"]
+        assert x0 - 1e-6 <= table["ball_x"][0] <= table["ball_x"][1] <= x1 + 1e-6, kick
+        assert y0 - 1e-6 <= table["ball_y"][0] <= table["ball_y"][1] <= y1 + 1e-6, kick
+        assert table["hit_rate"] == 1.0 and table["falls"] == 0.0

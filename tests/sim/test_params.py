@@ -3,17 +3,23 @@
 import pytest
 
 from spqr.core import ConfigError, load_toml
+from spqr.representations.motion import KickType
 from spqr.sim.params import CALIBRATION, SimParams
 
 
-def test_matches_walk_and_block_as_measured_in_mujoco_but_kick_as_hand_set():
+def test_matches_walk_kick_and_block_as_measured_in_mujoco():
     measured = load_toml(CALIBRATION)
-    params, handset = SimParams.calibrated(), SimParams()
-    for gait, table in measured["gaits"].items():
-        for key, value in table.items():
-            assert getattr(params.gaits[gait], key) == pytest.approx(value)
+    params = SimParams.calibrated()
+    for section in ("gaits", "kicks"):
+        for name, table in measured[section].items():
+            for key, value in table.items():
+                assert getattr(getattr(params, section)[name], key) == pytest.approx(value)
     assert params.body.block_half_width == pytest.approx(measured["body"]["block_half_width"])
-    assert params.kicks == handset.kicks  # the MuJoCo kicks are not a model of 2005 kicks yet
+    assert set(measured["kicks"]) == {k.value for k in KickType}
+
+
+def test_every_kick_type_has_a_hand_set_model_too():
+    assert set(SimParams().kicks) == {k.value for k in KickType}
 
 
 def test_an_override_file_goes_on_top_of_the_calibration(tmp_path):

@@ -5,7 +5,9 @@ The middle keyframes of a kick (all but the first, which settles into the kick s
 the last, which returns) are the search space: each named angle within ±40° of its start
 (and its joint range), each duration in 0.08..0.5 s, and the ball window's x shifted by up
 to ±20 mm. A shot that tips the trunk past `tilt_limit` is penalised: the seed wants kicks
-that keep the robot safe. Blocks search the twelve leg angles of their posture.
+that keep the robot safe. A `symmetric` search ties each right leg to its left twin (and
+leaves pans alone), so a centred kick stays left-right symmetric and aims straight. Blocks
+search the twelve leg angles of their posture.
 """
 
 from __future__ import annotations
@@ -42,34 +44,44 @@ class KickObjective:
     """Score = speed x hit rate - aim x direction std (deg) - falls - tilt beyond the limit.
 
     With a target speed (a precise kick) the speed term becomes (target - |speed - target|
-    - speed std) x hit rate: the ball should go as fast as asked, every time.
+    - speed std) x hit rate: the ball should go as fast as asked, every time. With a target
+    direction (deg, robot frame) the aim term also counts the mean's miss of it.
     """
 
     tilt_limit: float = 25.0  # deg
     tilt_weight: float = 20.0  # score per degree beyond the limit
     aim_weight: float = 3.0
     target_speed: float | None = None  # mm/s
+    target_direction: float | None = None  # deg
 
     def score(self, e: KickEffect) -> float:
         if self.target_speed is None:
             speed = e.speed_mean
         else:
             speed = self.target_speed - abs(e.speed_mean - self.target_speed) - e.speed_std
-        return (speed * e.hit_rate - self.aim_weight * e.direction_std
+        aim = e.direction_std
+        if self.target_direction is not None:
+            aim += abs(e.direction_mean - self.target_direction)
+        return (speed * e.hit_rate - self.aim_weight * aim
                 - FALL_PENALTY * e.falls / e.shots
                 - self.tilt_weight * max(0.0, e.max_tilt - self.tilt_limit))
 
 
 @dataclass(slots=True)
 class KickSpace:
-    """Unit cube ↔ the middle keyframes of a kick (angles, durations) and its window shift."""
+    """Unit cube ↔ the middle keyframes of a kick (angles, durations) and its window shift;
+    `symmetric`: only the left legs (and the head's tilt and nod) are searched, each right
+    leg copies its left twin."""
 
     base: Action
+    symmetric: bool = False
+    shift: float = SHIFT  # mm the window's x may move; 0 keeps the window where it is
     slots: list[tuple[int, str]] = field(init=False)
 
     def __post_init__(self) -> None:
         middle = range(1, len(self.base.motion.frames) - 1)
-        self.slots = [(i, n) for i in middle for n in self.base.motion.frames[i].joints]
+        self.slots = [(i, n) for i in middle for n in self.base.motion.frames[i].joints
+                      if not self.symmetric or not _tied(n)]
 
     def _bounds(self, i: int, name: str) -> tuple[float, float]:
         start = self.base.motion.frames[i].joints[name]
@@ -93,6 +105,8 @@ class KickSpace:
         for k, (i, name) in enumerate(self.slots):
             lo, hi = self._bounds(i, name)
             frames[i][name] = lo + float(x[k]) * (hi - lo)
+            if self.symmetric and name[:1] == "l" and name[2:3] == "_":
+                frames[i]["r" + name[1:]] = frames[i][name]
         n = len(self.slots)
         durations = [f.duration for f in self.base.motion.frames]
         for k in range(1, len(durations) - 1):
@@ -101,9 +115,14 @@ class KickSpace:
             Keyframe(d, j) for d, j in zip(durations, frames, strict=True)))
         window = self.base.window
         if window is not None:
-            shift = (float(x[-1]) - 0.5) * 2 * SHIFT
+            shift = (float(x[-1]) - 0.5) * 2 * self.shift
             window = BallWindow((window.x[0] + shift, window.x[1] + shift), window.y)
         return dataclasses.replace(self.base, motion=motion, window=window)
+
+
+def _tied(name: str) -> bool:
+    """Joints a symmetric kick does not search: right legs (they copy the left) and pans."""
+    return (name[:1] == "r" and name[2:3] == "_") or name in ("head_pan", "tail_pan")
 
 
 @dataclass(slots=True)
@@ -125,9 +144,10 @@ def evaluate_kick(action: Action, gait: GaitParameters, objective: KickObjective
 def optimize_kick(action: Action, gait: GaitParameters, generations: int = 15,
                   population: int = 10, sigma: float = 0.2, seed: int = 1,
                   objective: KickObjective = KickObjective(), mapper: Mapper | None = None,
-                  progress: Callable[[int, float], None] | None = None) -> KickResult:
+                  progress: Callable[[int, float], None] | None = None,
+                  symmetric: bool = False, shift: float = SHIFT) -> KickResult:
     """CMA-ES from `action`'s keyframes; returns the best kick and its measured effect."""
-    space = KickSpace(action)
+    space = KickSpace(action, symmetric, shift)
     start_score, start = evaluate_kick(action, gait, objective)
     found = cma_search(space.encode(), space.decode,
                        functools.partial(evaluate_kick, gait=gait, objective=objective),

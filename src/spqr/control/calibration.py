@@ -17,7 +17,7 @@ import spqr
 from spqr.control.actions import Action, load_actions
 from spqr.control.gait import CONFIG_DIR, GaitParameters, load_gaits
 from spqr.control.mujoco.harness import WalkTrace, metrics, walk_trace
-from spqr.control.mujoco.trials import block_coverage, kick_effect, stance_coverage
+from spqr.control.mujoco.trials import block_coverage, kick_effect, stance_coverage, window_scan
 from spqr.control.walk import WalkRequest
 
 CALIBRATION_CONFIG = CONFIG_DIR / "motion_calibration.toml"  # the simulator's SimParams schema
@@ -25,6 +25,9 @@ MEASURED_CONFIG = CONFIG_DIR / "motion_measured.toml"  # every figure, for peopl
 ODOMETRY_WINDOW = 1.0  # s over which odometry noise is the relative std of displacement
 TRIAL_SECONDS = 10.0
 WARMUP = 2.0
+SCAN_REACH = (50.0, 60.0)  # mm around a kick window's centre (x, y) that the scan shoots at
+SCAN_STEP = (10.0, 5.0)  # mm along x, y
+SCAN_SPEED, SCAN_SPREAD = 0.6, 40.0  # a connecting shot: >= 60 % of the top speed; deg
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,14 +106,27 @@ def calibrate_gait(gait: GaitParameters) -> dict[str, float]:
 
 
 def calibrate_kick(action: Action, gait: GaitParameters) -> dict[str, float | list[float]]:
+    """The kick's effect over its configured window (3 x 3 grid), and the window a scan
+    around it measures: the largest rectangle covering the configured window where every
+    shot reaches 60 % of the top speed, directions within 40 deg (`scan_x`, `scan_y`; []
+    if even the configured window does not qualify)."""
     e = kick_effect(action, gait)
     assert action.window is not None
+    scan = window_scan(action, gait, *(_scan_grid(*a) for a in
+                                       zip(action.window.centre, SCAN_REACH, SCAN_STEP, strict=True)))
+    measured = scan.window(SCAN_SPEED, SCAN_SPREAD, containing=action.window) or ([], [])
     return {"speed_mean": e.speed_mean, "speed_std": e.speed_std,
             "direction_mean": e.direction_mean, "direction_std": e.direction_std,
             "distance_mean": e.distance_mean, "hit_rate": e.hit_rate, "duration": e.duration,
             "contact_time": e.contact_time,
-            "falls": float(e.falls), "ball_x": list(action.window.x),
-            "ball_y": list(action.window.y)}
+            "falls": float(e.falls), "max_tilt": e.max_tilt, "ball_x": list(action.window.x),
+            "ball_y": list(action.window.y), "scan_x": list(measured[0]),
+            "scan_y": list(measured[1])}
+
+
+def _scan_grid(centre: float, reach: float, step: float) -> np.ndarray:
+    """Placements on multiples of `step` (mm) within `reach` of `centre`."""
+    return np.arange(math.ceil((centre - reach) / step), math.floor((centre + reach) / step) + 1) * step
 
 
 def calibrate_block(action: Action, gait: GaitParameters) -> dict[str, float]:

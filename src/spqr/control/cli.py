@@ -118,6 +118,16 @@ def optimize_kick(
     target_speed: Annotated[float | None, typer.Option(
         help="Ball speed (mm/s) a precise kick aims for; default: as fast as possible.")] = None,
     aim_weight: Annotated[float, typer.Option(help="Score per degree of direction std.")] = 3.0,
+    target_direction: Annotated[float | None, typer.Option(
+        help="Ball direction (deg, robot frame) the kick aims for; its miss costs as much "
+             "as the spread.")] = None,
+    shift: Annotated[float, typer.Option(
+        min=0.0, help="How far (mm) the search may move the window's x; 0 keeps it.")] = 20.0,
+    symmetric: Annotated[bool, typer.Option(
+        help="Tie the right legs to the left ones: a centred, straight kick.")] = False,
+    start: Annotated[Path | None, typer.Option(
+        help="Motion-actions TOML with the starting kick (default configs/motion_actions.toml).")
+                     ] = None,
     workers: Annotated[int, typer.Option(min=1)] = 1,
     ray: Annotated[str | None, typer.Option("--ray", help="Ray cluster address.")] = None,
     seed: int = 1,
@@ -128,13 +138,15 @@ def optimize_kick(
     """CMA-ES over a kick's keyframes in MuJoCo, for ball speed and aim, safely."""
     from spqr.control import action_search
 
-    action = _action("kick", kick)
+    action = _action("kick", kick, start)
     objective = action_search.KickObjective(tilt_limit=tilt_limit, aim_weight=aim_weight,
-                                          target_speed=target_speed)
+                                          target_speed=target_speed,
+                                          target_direction=target_direction)
     result = _search(f"optimising kick {kick}", generations, workers, ray, False,
                      lambda mapper, progress: action_search.optimize_kick(
                          action, load_gait(gait), generations, population,
-                         seed=seed, objective=objective, mapper=mapper, progress=progress))
+                         seed=seed, objective=objective, mapper=mapper, progress=progress,
+                         symmetric=symmetric, shift=shift))
     _write_action(out, result.best, "optimize-kick")
     figure = plot or IMG_DIR / f"gait_learning_kick_{kick}.png"
     start_score = objective.score(result.start)
@@ -187,10 +199,10 @@ def optimize_block(
     console.print(f"best block written to {out}; learning curve {figure}")
 
 
-def _action(kind: str, name: str) -> Action:
-    from spqr.control.actions import load_actions
+def _action(kind: str, name: str, path: Path | None = None) -> Action:
+    from spqr.control.actions import ACTIONS_CONFIG, load_actions
 
-    actions = load_actions()
+    actions = load_actions(path or ACTIONS_CONFIG)
     if (kind, name) not in actions:
         known = ", ".join(n for k, n in sorted(actions) if k == kind)
         raise ControlError(f"no {kind} {name!r} (known: {known})")

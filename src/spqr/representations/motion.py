@@ -16,12 +16,18 @@ class MotionType(str, Enum):
 
 
 class KickType(str, Enum):
-    """The seed's small set of kicks: power, precision, and a side (heading) kick each way."""
+    """The seed's small set of kicks: power, precision, and a side (heading) kick each way.
+
+    The ERS-7's paws meet the ball one at a time: FORWARD and SHORT kick with the left front
+    paw, FORWARD_RIGHT and SHORT_RIGHT are their mirror images with the right one.
+    """
 
     FORWARD = "forward"
     SHORT = "short"
     SIDE_LEFT = "side_left"
     SIDE_RIGHT = "side_right"
+    FORWARD_RIGHT = "forward_right"
+    SHORT_RIGHT = "short_right"
 
 
 class BlockType(str, Enum):

@@ -1,8 +1,9 @@
 """Motion-model, kick and ball parameters of the simulator, with defaults and TOML loading.
 
 The dataclass defaults are hand-set from the 2005 literature (FIELD.md: ERS-7 forward walks
-of 300-450 mm/s); `SimParams.calibrated()`, what matches use, replaces the walk and the blocks
-with the values measured in MuJoCo (`configs/motion_calibration.toml`).
+of 300-450 mm/s, power kicks of ~2 m/s); `SimParams.calibrated()`, what matches use,
+replaces the walk, the kicks and the blocks with the values measured in MuJoCo
+(`configs/motion_calibration.toml`, written by `spqr gait calibrate`).
 """
 
 from __future__ import annotations
@@ -48,10 +49,14 @@ class KickModel:
 
 
 def _kicks() -> dict[str, KickModel]:
+    """Hand-set kicks (centred windows); the *_right kicks equal their left twins here."""
+    short = KickModel(duration=0.4, contact_time=0.18, speed=900.0, speed_std=90.0,
+                      direction_std=0.05)
     return {
         "forward": KickModel(),
-        "short": KickModel(duration=0.4, contact_time=0.18, speed=900.0, speed_std=90.0,
-                           direction_std=0.05),
+        "forward_right": KickModel(),
+        "short": short,
+        "short_right": short,
         "side_left": KickModel(duration=0.5, contact_time=0.22, y_min=-40.0, y_max=80.0,
                                speed=1300.0, speed_std=200.0, direction=math.pi / 2,
                                direction_std=0.25),
@@ -95,16 +100,14 @@ class SimParams:
 
     @classmethod
     def calibrated(cls) -> SimParams:
-        """The hand-set model with the walk and the blocks measured in MuJoCo (the control
-        issue's `configs/motion_calibration.toml`). Its kicks are not taken: the MuJoCo kicks
-        meet the ball with one paw in a 20 mm window and send it at under 1 m/s, which no
-        2005 power kick resembles; they stay hand-set until the kicks are better."""
+        """The hand-set model with the walk, the kicks and the blocks measured in MuJoCo
+        (`configs/motion_calibration.toml`: gaits, each kick's window, timing, ball speed
+        and direction with their spreads, the centre block); ball rolling stays hand-set.
+        Without the file, the hand-set model."""
         params = cls()
         if not CALIBRATION.exists():
             return params
-        measured = load_toml(CALIBRATION)
-        walk_and_blocks = {k: v for k, v in measured.items() if k in ("gaits", "body")}
-        return params.merged(walk_and_blocks, str(CALIBRATION))
+        return params.merged(load_toml(CALIBRATION), str(CALIBRATION))
 
     @classmethod
     def load(cls, path: str | Path | None) -> SimParams:

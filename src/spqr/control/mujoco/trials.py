@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from spqr.control.actions import Action
+from spqr.control.actions import Action, BallWindow
 from spqr.control.gait import GaitParameters
 from spqr.control.joint import FRAME, RateLimiter
 from spqr.control.mujoco.model import BALL_RADIUS
@@ -103,6 +103,63 @@ def kick_effect(action: Action, gait: GaitParameters, grid: int = 3) -> KickEffe
         float(np.nanmean([s.contact_time for s in hits])) if any(s.hit for s in shots) else 0.0,
         sum(s.hit for s in shots) / len(shots), sum(s.fell for s in shots),
         max(s.max_tilt for s in shots), action.motion.duration, len(shots))
+
+
+@dataclass(frozen=True, slots=True)
+class WindowScan:
+    """A kick shot at every ball placement of a grid (mm, robot frame): where it connects."""
+
+    xs: np.ndarray
+    ys: np.ndarray
+    speed: np.ndarray  # (len(xs), len(ys)) ball peak speed, mm/s
+    direction: np.ndarray  # deg
+    fell: np.ndarray
+
+    def window(self, speed_fraction: float = 0.6, spread: float = 30.0,
+               containing: BallWindow | None = None
+               ) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """The largest rectangle of placements where every shot reaches `speed_fraction` of
+        the kick's top speed (90th percentile: one freak shot does not set it) without a
+        fall, its directions within `spread` deg of each other, and (if given) covering
+        the window `containing`; ((x_min, x_max), (y_min, y_max)) or None if there is none."""
+        top = float(np.percentile(self.speed, 90))
+        good = (self.speed >= speed_fraction * top) & (self.speed > 0) & ~self.fell
+        best, found = -1.0, None
+        for i0, i1, j0, j1 in self._rectangles(containing):
+            if not good[i0:i1 + 1, j0:j1 + 1].all():
+                continue
+            d = self.direction[i0:i1 + 1, j0:j1 + 1]
+            area = (self.xs[i1] - self.xs[i0] + 1) * (self.ys[j1] - self.ys[j0] + 1)
+            if d.max() - d.min() <= spread and area > best:
+                best = area
+                found = ((float(self.xs[i0]), float(self.xs[i1])),
+                         (float(self.ys[j0]), float(self.ys[j1])))
+        return found
+
+    def _rectangles(self, containing: BallWindow | None):
+        """Index ranges (i0, i1, j0, j1) of the grid's rectangles covering `containing`."""
+        eps = 1e-6
+        x0, x1 = containing.x if containing else (math.inf, -math.inf)
+        y0, y1 = containing.y if containing else (math.inf, -math.inf)
+        nx, ny = len(self.xs), len(self.ys)
+        for i0 in np.nonzero(self.xs <= x0 + eps)[0] if containing else range(nx):
+            for i1 in range(i0, nx):
+                if self.xs[i1] < x1 - eps:
+                    continue
+                for j0 in np.nonzero(self.ys <= y0 + eps)[0] if containing else range(ny):
+                    for j1 in range(j0, ny):
+                        if self.ys[j1] >= y1 - eps:
+                            yield int(i0), i1, int(j0), j1
+
+
+def window_scan(action: Action, gait: GaitParameters, xs: np.ndarray, ys: np.ndarray
+                ) -> WindowScan:
+    """Shoot `action` at every (x, y) of the grid: the measured extent of its ball window."""
+    shots = [[kick_shot(action, (float(x), float(y)), gait) for y in ys] for x in xs]
+    return WindowScan(np.asarray(xs, float), np.asarray(ys, float),
+                      np.array([[s.speed if s.hit else 0.0 for s in row] for row in shots]),
+                      np.degrees(np.array([[s.direction for s in row] for row in shots])),
+                      np.array([[s.fell for s in row] for row in shots]))
 
 
 @dataclass(frozen=True, slots=True)

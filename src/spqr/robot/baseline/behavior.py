@@ -22,12 +22,17 @@ class BaselineParams:
     """Distances in mm, angles in rad."""
 
     approach_distance: float = 260.0  # ball centre to robot centre where the final approach starts
-    kick_x_min: float = 115.0  # kick when the ball centre is this far ahead (mm, robot frame)
-    kick_x_max: float = 190.0
+    # Kick windows as measured in MuJoCo (configs/motion_calibration.toml): the power kick
+    # connects at x 110-160, y 50-80 (left paw; mirrored for the right), the short kick at
+    # x 110-150, y 55-75. Kick inside both, with room for the body's drift until contact.
+    kick_x_min: float = 120.0  # kick when the ball centre is this far ahead (mm, robot frame)
+    kick_x_max: float = 145.0
     kick_memory: float = 1.5  # s: kick only at a ball seen this recently
     kick_alignment: float = 0.25  # heading error to the goal accepted for a kick
-    kick_lateral: float = 35.0  # ball offset from the kicking line accepted for a kick
-    kick_y: float = 0.0  # the kicking line: ball offset to the left of the robot's axis (mm)
+    kick_lateral: float = 8.0  # ball offset from the kicking line accepted for a kick
+    approach_lateral: float = 60.0  # ball offset from the kicking line the final approach fixes
+    kick_y: float = 65.0  # the kicking line: ball offset from the robot's axis (mm) in front of
+    # the kicking paw; the nearer paw kicks (left of the axis the left one, else the right)
     keeper_radius: float = 350.0  # goalkeeper's arc around its goal centre
     keeper_clear_distance: float = 400.0  # ball this close to the keeper: clear it
     block_distance: float = 700.0  # a fast ball this close: block
@@ -66,7 +71,7 @@ def walk_to_position(pose: Pose2D, x: float, y: float, heading: float, gait: str
 def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselineParams
                  ) -> MotionRequest:
     if not ball.known:
-        return search(pose, ball)
+        return back_off(pose, ball) or search(pose, ball)
     if not chases(number, ball):
         x, y = legal_target(*home_position(number, ball), params)
         return walk_to(pose, x, y, heading=math.atan2(ball.y - y, ball.x - x))
@@ -76,16 +81,36 @@ def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselinePar
         # remembered at the feet, where the camera cannot see it: step back until it can
         return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0)
     heading_error = normalize_angle(aim - pose.theta)
-    ly -= params.kick_y  # line the ball up with the kicking paw
-    lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
+    paw = kicking_paw(ly, params)
+    ly -= paw  # line the ball up with the kicking paw
+    aimed = abs(heading_error) < params.kick_alignment
+    lined_up = aimed and abs(ly) < params.kick_lateral
     fresh = ball.age < params.kick_memory
     if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
         near_goal = math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
-        return MotionRequest(MotionType.KICK, kick=KickType.SHORT if near_goal else KickType.FORWARD)
-    if lined_up and 0.0 < lx < params.approach_distance + 60.0:  # final approach, slowly
-        return MotionRequest(MotionType.WALK, 160.0, 2.0 * ly, 1.5 * heading_error)
-    x, y = approach_point(pose, ball, aim, params)
+        return MotionRequest(MotionType.KICK, kick=kick_type(paw, near_goal))
+    if aimed and abs(ly) < params.approach_lateral and 0.0 < lx < params.approach_distance + 60.0:
+        # final approach: sidestep the ball onto the kicking line before it is in reach (the
+        # body pushes a ball it meets), then close in, slowing down into the window's middle
+        middle = (params.kick_x_min + params.kick_x_max) / 2
+        forward = max(-60.0, min(160.0, 2.5 * (lx - middle)))
+        if not lined_up and lx < params.kick_x_max + 40.0:
+            forward = min(forward, 0.0)
+        return MotionRequest(MotionType.WALK, forward, 3.0 * ly, 1.5 * heading_error)
+    x, y = approach_point(pose, ball, aim, params, lateral=paw)
     return walk_to(pose, *legal_target(x, y, params, may_defend=number == 2), heading=aim)
+
+
+def kicking_paw(ly: float, params: BaselineParams) -> float:
+    """The kicking line (mm left of the robot's axis) of the paw nearer a ball at `ly`."""
+    return params.kick_y if ly >= 0.0 else -params.kick_y
+
+
+def kick_type(paw: float, near_goal: bool) -> KickType:
+    """The short kick near the opponent goal, else the power kick, with the paw at `paw`."""
+    if paw >= 0.0:
+        return KickType.SHORT if near_goal else KickType.FORWARD
+    return KickType.SHORT_RIGHT if near_goal else KickType.FORWARD_RIGHT
 
 
 def kick_aim(ball: BallModel, params: BaselineParams, may_defend: bool) -> float:
@@ -98,6 +123,15 @@ def kick_aim(ball: BallModel, params: BaselineParams, may_defend: bool) -> float
     if math.hypot(lx - bx, ly - by) < 50.0:
         return goal_dir
     return math.atan2(-ball.y, -ball.x)
+
+
+def back_off(pose: Pose2D, ball: BallModel, gait: str = "normal") -> MotionRequest | None:
+    """A ball lost at the robot's feet is under the camera, where no head angle sees it: step
+    back until it is in view (None when it was last seen farther away)."""
+    lx, ly = pose.to_local(ball.x, ball.y)
+    if math.hypot(lx, ly) < 250.0 and abs(ly) < 150.0 and lx > -50.0:
+        return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0, gait=gait)
+    return None
 
 
 def search(pose: Pose2D, ball: BallModel) -> MotionRequest:
@@ -129,11 +163,13 @@ def home_position(number: int, ball: BallModel) -> tuple[float, float]:
     return max(-600.0, ball.x - 800.0), (-700.0 if ball.y > 0 else 700.0)  # supporter
 
 
-def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float,
-                   params: BaselineParams) -> tuple[float, float]:
-    """A point behind the ball on the goal line of fire; swing wide when on the wrong side."""
-    behind_x = ball.x - math.cos(goal_dir) * params.approach_distance
-    behind_y = ball.y - math.sin(goal_dir) * params.approach_distance
+def approach_point(pose: Pose2D, ball: BallModel, goal_dir: float, params: BaselineParams,
+                   lateral: float = 0.0) -> tuple[float, float]:
+    """A point behind the ball on the goal line of fire, `lateral` mm to its right so that
+    the ball lies that far left of the robot's axis (in front of a paw); swing wide when on
+    the wrong side."""
+    behind_x = ball.x - math.cos(goal_dir) * params.approach_distance + math.sin(goal_dir) * lateral
+    behind_y = ball.y - math.sin(goal_dir) * params.approach_distance - math.cos(goal_dir) * lateral
     ahead = (pose.x - ball.x) * math.cos(goal_dir) + (pose.y - ball.y) * math.sin(goal_dir)
     if ahead > -120.0:  # robot level with or in front of the ball: go around it
         across = (pose.y - ball.y) * math.cos(goal_dir) - (pose.x - ball.x) * math.sin(goal_dir)
@@ -159,19 +195,23 @@ def legal_target(x: float, y: float, params: BaselineParams, may_defend: bool = 
 def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionRequest:
     gx, gy = OWN_GOAL
     if not ball.known:
-        return walk_to_position(pose, gx + params.keeper_radius, 0.0, 0.0, "goalkeeper")
+        if ball.age > 10.0:  # long lost: it may be behind the keeper, in its own goal area
+            return MotionRequest(MotionType.WALK, 0.0, 0.0, 0.8, gait="goalkeeper")
+        return (back_off(pose, ball, "goalkeeper")
+                or walk_to_position(pose, gx + params.keeper_radius, 0.0, 0.0, "goalkeeper"))
     lx, ly = pose.to_local(ball.x, ball.y)
     if ball.vx < -params.block_speed and math.hypot(lx, ly) < params.block_distance and lx > 0:
         cross_y = ball.y + ball.vy * (gx - ball.x) / ball.vx
         block = BlockType.LEFT if cross_y - pose.y > 120 else (
             BlockType.RIGHT if cross_y - pose.y < -120 else BlockType.CENTER)
         return MotionRequest(MotionType.BLOCK, block=block, gait="goalkeeper")
+    paw = kicking_paw(ly, params)
     if (math.hypot(lx, ly) < params.keeper_clear_distance
-            and params.kick_x_min < lx < params.kick_x_max and abs(ly) < 50.0):
-        return MotionRequest(MotionType.KICK, kick=KickType.FORWARD, gait="goalkeeper")
+            and params.kick_x_min < lx < params.kick_x_max and abs(ly - paw) < params.kick_lateral):
+        return MotionRequest(MotionType.KICK, kick=kick_type(paw, False), gait="goalkeeper")
     x, y = guard_position(ball, params)
     if math.hypot(ball.x - gx, ball.y - gy) < 900.0 and ball.x > pose.x:  # go out and clear
-        x, y = approach_point(pose, ball, 0.0, params)
+        x, y = approach_point(pose, ball, 0.0, params, lateral=paw)
     return walk_to(pose, x, y, heading=math.atan2(ball.y - pose.y, ball.x - pose.x),
                    gait="goalkeeper")
 
@@ -184,11 +224,14 @@ def guard_position(ball: BallModel, params: BaselineParams) -> tuple[float, floa
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:
-    """Look at the ball when it is known; else sweep side to side, alternating far and near."""
+    """Look at the ball when it is known; else sweep side to side, far, near, then at the
+    feet (a ball under the chin, common in a crowd, is below the near view)."""
     if ball.known:
         request.head_tilt, request.head_pan, request.head_nod = look_at(*pose.to_local(ball.x, ball.y))
     else:
-        far = math.sin(time) > 0
         request.head_pan = 1.4 * math.sin(2.0 * time)
-        request.head_tilt, request.head_nod = (0.0, 0.15) if far else (-0.5, 0.0)
+        request.head_tilt, request.head_nod = SCAN_VIEWS[int(time / math.pi) % len(SCAN_VIEWS)]
     return request
+
+
+SCAN_VIEWS = ((0.0, 0.15), (-0.5, 0.0), (-1.1, 0.0))  # (tilt, nod) rad: far, near, feet
