@@ -17,12 +17,14 @@ from typing import ClassVar
 from spqr.deliberation.pnp import Action, Registry
 from spqr.deliberation.soccer.conditions import ball_dangerous, ball_in_zone, kickable
 from spqr.deliberation.soccer.world import SoccerWorld
-from spqr.representations.motion import BlockType, KickType, MotionRequest, MotionType
+from spqr.representations.motion import BlockType, MotionRequest, MotionType
 from spqr.robot.baseline.behavior import (
     OWN_GOAL,
     approach_point,
+    final_approach,
     guard_position,
     home_position,
+    kick_type,
     legal_target,
     search,
 )
@@ -92,11 +94,10 @@ class ApproachBall(LegsAction):
         if w.ball.age > p.kick_memory and math.hypot(lx, ly) < 300.0:
             # remembered at the feet, where the camera cannot see it: step back until it can
             return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0, gait=w.gait)
-        lined_up = abs(heading_error) < p.kick_alignment and abs(ly) < p.kick_lateral
-        if lined_up and 0.0 < lx < p.approach_distance + 60.0:   # final approach, slowly
-            return MotionRequest(MotionType.WALK, 160.0, 2.0 * ly, 1.5 * heading_error, gait=w.gait)
+        if (request := final_approach(lx, ly, heading_error, p, w.gait)) is not None:
+            return request
         aim = w.aim()
-        x, y = approach_point(w.pose, w.ball, aim, p)
+        x, y = approach_point(w.pose, w.ball, aim, p, lateral=w.paw())
         if w.gait == "goalkeeper":
             return walk_to(w.pose, x, y, heading=aim, gait=w.gait)
         return walk_to(w.pose, *legal_target(x, y, p, may_defend=w.may_defend), heading=aim)
@@ -164,10 +165,11 @@ class StaticAction(LegsAction, ABC):
 
 
 class Kick(StaticAction):
-    """The precise short kick near the opponent goal, the power kick elsewhere."""
+    """The precise short kick near the opponent goal, the power kick elsewhere, with the
+    paw nearer the ball."""
 
     def request(self) -> MotionRequest:
-        kick = KickType.SHORT if self.world.near_opponent_goal() else KickType.FORWARD
+        kick = kick_type(self.world.paw(), self.world.near_opponent_goal())
         return MotionRequest(MotionType.KICK, kick=kick, gait=self.world.gait)
 
 

@@ -83,22 +83,30 @@ def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselinePar
     heading_error = normalize_angle(aim - pose.theta)
     paw = kicking_paw(ly, params)
     ly -= paw  # line the ball up with the kicking paw
-    aimed = abs(heading_error) < params.kick_alignment
-    lined_up = aimed and abs(ly) < params.kick_lateral
+    lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
     fresh = ball.age < params.kick_memory
     if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
         near_goal = math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
         return MotionRequest(MotionType.KICK, kick=kick_type(paw, near_goal))
-    if aimed and abs(ly) < params.approach_lateral and 0.0 < lx < params.approach_distance + 60.0:
-        # final approach: sidestep the ball onto the kicking line before it is in reach (the
-        # body pushes a ball it meets), then close in, slowing down into the window's middle
-        middle = (params.kick_x_min + params.kick_x_max) / 2
-        forward = max(-60.0, min(160.0, 2.5 * (lx - middle)))
-        if not lined_up and lx < params.kick_x_max + 40.0:
-            forward = min(forward, 0.0)
-        return MotionRequest(MotionType.WALK, forward, 3.0 * ly, 1.5 * heading_error)
+    if (request := final_approach(lx, ly, heading_error, params)) is not None:
+        return request
     x, y = approach_point(pose, ball, aim, params, lateral=paw)
     return walk_to(pose, *legal_target(x, y, params, may_defend=number == 2), heading=aim)
+
+
+def final_approach(lx: float, ly: float, heading_error: float, params: BaselineParams,
+                   gait: str = "normal") -> MotionRequest | None:
+    """Into the kick window from close behind the ball (`ly`: beside the paw's kicking line):
+    sidestep the ball onto the line before it is in reach (the body pushes a ball it meets),
+    then close in, slowing down into the window's middle; None when not that close."""
+    aimed = abs(heading_error) < params.kick_alignment
+    if not (aimed and abs(ly) < params.approach_lateral and 0.0 < lx < params.approach_distance + 60.0):
+        return None
+    middle = (params.kick_x_min + params.kick_x_max) / 2
+    forward = max(-60.0, min(160.0, 2.5 * (lx - middle)))
+    if abs(ly) >= params.kick_lateral and lx < params.kick_x_max + 40.0:
+        forward = min(forward, 0.0)
+    return MotionRequest(MotionType.WALK, forward, 3.0 * ly, 1.5 * heading_error, gait=gait)
 
 
 def kicking_paw(ly: float, params: BaselineParams) -> float:
