@@ -135,3 +135,22 @@ def test_panels_are_hidden_without_a_plan_robot(page, frames):
     page.keyboard.press("5")                       # blue 1: the baseline plays no plan
     page.wait_for_function("document.body.dataset.selected === '4'")
     assert page.locator("#plan-info").is_hidden() and page.locator("#messages-info").is_hidden()
+
+
+PARTICLE = (192, 64, 255)
+
+
+def test_the_selected_robots_particle_cloud_is_drawn_where_the_replay_says(page, frames):
+    index = talking_frame(frames)
+    seek(page, index)
+    f = frames.frame(index)
+    particles = f["robots"][RED_STRIKER_SLOT]["particles"]
+    before = [pixel(page, p[0], p[1]) for p in particles]
+    page.keyboard.press(str(RED_STRIKER_SLOT + 1))
+    page.wait_for_function("document.body.dataset.selected === '1'")
+    row = page.locator("#robot-info tr[data-key='particles'] td").nth(1).text_content()
+    assert row == f"{len(particles)} shown" and 0 < len(particles) <= 50
+    after = [pixel(page, p[0], p[1]) for p in particles]
+    assert not any(close(c, PARTICLE) for c in before)
+    # the believed pose's dashed outline and the ellipse are drawn over some of them
+    assert sum(close(c, PARTICLE) for c in after) >= 0.6 * len(particles)
