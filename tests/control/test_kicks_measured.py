@@ -36,9 +36,9 @@ def test_each_kick_connects_in_its_window_at_its_measured_speed_and_direction(ki
     for ball in placements(kick):
         shot = kick_shot(ACTIONS["kick", kick], ball, NORMAL)
         assert shot.hit and not shot.fell, (kick, ball)
-        assert shot.speed == pytest.approx(table["speed"], abs=3 * table["speed_std"] + 150), ball
+        assert shot.speed == pytest.approx(table["speed"], abs=2 * table["speed_std"] + 100), ball
         error = math.remainder(shot.direction - table["direction"], math.tau)
-        assert abs(error) < 3 * table["direction_std"] + math.radians(10), (kick, ball)
+        assert abs(error) < 1.5 * table["direction_std"] + math.radians(5), (kick, ball)
 
 
 @pytest.mark.parametrize("kick", [k.value for k in KickType])
