@@ -70,10 +70,11 @@ class DeadReckoning:
         self.theta += dth
 
 
-def match_errors(seed: int, team: str = "baseline_mcl", half: float = HALF
-                 ) -> tuple[list[float], list[float], list[float]]:
+def match_errors(seed: int, team: str = "baseline_mcl", half: float = HALF,
+                 valid: list[bool] | None = None) -> tuple[list[float], list[float], list[float]]:
     """Per frame and red robot on the field (mm): the MCL error, the dead-reckoning error,
-    and the error of odometry integrated from the start pose only (never re-anchored)."""
+    and the error of odometry integrated from the start pose only (never re-anchored);
+    `valid`, if given, gets whether each of those MCL poses said it was valid."""
     match = Match(MatchConfig(seed=seed, half_duration=half, halves=1, teams=(team, "baseline")))
     mcl, dead, blind = [], [], []
     reckon: dict[int, DeadReckoning] = {}
@@ -102,6 +103,8 @@ def match_errors(seed: int, team: str = "baseline_mcl", half: float = HALF
             if playing and not off:
                 pose, r, b = bb[RobotPose], reckon[i], from_start[i]
                 mcl.append(math.hypot(pose.x - truth.x, pose.y - truth.y))
+                if valid is not None:
+                    valid.append(pose.valid)
                 dead.append(math.hypot(r.x - truth.x, r.y - truth.y))
                 blind.append(math.hypot(b.x - truth.x, b.y - truth.y))
     return mcl, dead, blind
@@ -176,9 +179,9 @@ def spread(values: np.ndarray) -> dict[str, float]:
 
 def main() -> None:
     start = time.perf_counter()
-    per_seed, mcl_all, dead_all, blind_all = [], [], [], []
+    per_seed, mcl_all, dead_all, blind_all, valid_all = [], [], [], [], []
     for seed in SEEDS:
-        mcl, dead, blind = match_errors(seed)
+        mcl, dead, blind = match_errors(seed, valid=valid_all)
         mcl_all += mcl
         dead_all += dead
         blind_all += blind
@@ -186,6 +189,7 @@ def main() -> None:
                          "dead_reckoning_mean": float(np.mean(dead)),
                          "odometry_from_start_mean": float(np.mean(blind))})
     mcl_e, dead_e, blind_e = np.array(mcl_all), np.array(dead_all), np.array(blind_all)
+    valid = np.array(valid_all)
     recover = np.array([t for seed in SEEDS for t in kidnap_recoveries(seed)])
     stuck = np.array([t for seed in SEEDS for t in kidnap_recoveries(seed, str(NO_RESETTING))])
     frames = recorded_frames()
@@ -224,6 +228,10 @@ def main() -> None:
            extra={"seeds": list(SEEDS), "half_seconds": HALF, "per_seed": per_seed,
                   "dead_reckoning_spread": spread(dead_e),
                   "odometry_from_start_spread": spread(blind_e), "timed_frames": len(frames),
+                  "valid_share": float(valid.mean()),
+                  "mcl_spread_when_valid": spread(mcl_e[valid]) | {"mean": float(mcl_e[valid].mean())},
+                  "mcl_spread_when_invalid": (spread(mcl_e[~valid]) | {"mean": float(mcl_e[~valid].mean())})
+                  if (~valid).any() else {},
                   "kidnaps": len(recover), "recovery_seconds": recover.tolist(),
                   "recovery_seconds_without_resetting": stuck.tolist(),
                   "wall_seconds": time.perf_counter() - start})
