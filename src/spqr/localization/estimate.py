@@ -40,19 +40,17 @@ class PoseEstimate:
 
 
 @njit(cache=True)
-def _neighbourhood(x: np.ndarray, y: np.ndarray, c: np.ndarray, s: np.ndarray, w: np.ndarray,
-                   cx: float, cy: float, cc: float, cs: float, r2: float, cos_limit: float,
-                   member: np.ndarray | None) -> float:
-    """Weight of the particles within sqrt(r2) and acos(cos_limit) of pose (cx, cy, heading
-    with cosine cc and sine cs); marks them in `member` if given."""
+def _mark(x: np.ndarray, y: np.ndarray, c: np.ndarray, s: np.ndarray, w: np.ndarray,
+          cx: float, cy: float, cc: float, cs: float, r2: float, cos_limit: float,
+          member: np.ndarray) -> float:
+    """Mark in `member` the particles within sqrt(r2) and acos(cos_limit) of pose (cx, cy,
+    heading with cosine cc and sine cs); returns their weight."""
     total = 0.0
     for j in range(x.shape[0]):
         dx, dy = x[j] - cx, y[j] - cy
-        inside = dx * dx + dy * dy <= r2 and cc * c[j] + cs * s[j] > cos_limit
-        if inside:
+        member[j] = dx * dx + dy * dy <= r2 and cc * c[j] + cs * s[j] > cos_limit
+        if member[j]:
             total += w[j]
-        if member is not None:
-            member[j] = inside
     return total
 
 
@@ -66,21 +64,20 @@ def heaviest_neighbourhood(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: n
     n = x.shape[0]
     c, s = np.cos(theta), np.sin(theta)
     r2, cos_limit = radius * radius, math.cos(HEADING_RADIUS)
-    best, best_i = -1.0, 0
+    weight = w.copy()  # each particle is in its own neighbourhood; the relation is symmetric
     for i in range(n):
-        total = _neighbourhood(x, y, c, s, w, x[i], y[i], c[i], s[i], r2, cos_limit, None)
-        if total > best:
-            best, best_i = total, i
+        for j in range(i + 1, n):
+            dx, dy = x[j] - x[i], y[j] - y[i]
+            if dx * dx + dy * dy <= r2 and c[i] * c[j] + s[i] * s[j] > cos_limit:
+                weight[i] += w[j]
+                weight[j] += w[i]
+    best_i = np.argmax(weight)
     if not math.isnan(previous[0]):
         pc, ps = math.cos(previous[2]), math.sin(previous[2])
-        held = _neighbourhood(x, y, c, s, w, previous[0], previous[1], pc, ps, r2, cos_limit,
-                              None)
-        if held > 0.0 and held >= keep * best:
-            _neighbourhood(x, y, c, s, w, previous[0], previous[1], pc, ps, r2, cos_limit,
-                           member)
+        held = _mark(x, y, c, s, w, previous[0], previous[1], pc, ps, r2, cos_limit, member)
+        if held > 0.0 and held >= keep * weight[best_i]:
             return
-    _neighbourhood(x, y, c, s, w, x[best_i], y[best_i], c[best_i], s[best_i], r2, cos_limit,
-                   member)
+    _mark(x, y, c, s, w, x[best_i], y[best_i], c[best_i], s[best_i], r2, cos_limit, member)
 
 
 @njit(cache=True)

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from spqr.localization.params import MclParams
-from spqr.localization.particles import ParticleSet, wrap
+from spqr.localization.particles import ParticleSet
 from spqr.representations.motion import OdometryData
 
 
@@ -31,8 +32,17 @@ def predict(particles: ParticleSet, delta: tuple[float, float, float], params: M
     sxy = params.odometry_trans_ratio * moved + params.jitter_xy
     sth = (params.odometry_rot_ratio * abs(dth) + params.odometry_drift * moved
            + params.jitter_theta)
-    lx, ly = dx + sxy * noise[0], dy + sxy * noise[1]
-    c, s = np.cos(particles.theta), np.sin(particles.theta)
-    particles.x += c * lx - s * ly
-    particles.y += s * lx + c * ly
-    particles.theta = wrap(particles.theta + dth + sth * noise[2])
+    _move(particles.x, particles.y, particles.theta, dx, dy, dth, sxy, sth, noise)
+
+
+@njit(cache=True)
+def _move(x: np.ndarray, y: np.ndarray, theta: np.ndarray, dx: float, dy: float, dth: float,
+          sxy: float, sth: float, noise: np.ndarray) -> None:
+    """In place: each particle walks (dx, dy) + noise in its own frame, then turns."""
+    for i in range(x.shape[0]):
+        lx, ly = dx + sxy * noise[0, i], dy + sxy * noise[1, i]
+        c, s = math.cos(theta[i]), math.sin(theta[i])
+        x[i] += c * lx - s * ly
+        y[i] += s * lx + c * ly
+        a = theta[i] + dth + sth * noise[2, i]
+        theta[i] = math.pi - (math.pi - a) % (2.0 * math.pi)
