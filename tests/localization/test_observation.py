@@ -91,7 +91,7 @@ def test_a_line_through_the_robot_matches_whichever_way_its_normal_points():
 def test_the_compiled_kernel_computes_the_numpy_reference(poses, view):
     obs = perceive(view, NOISY, np.random.default_rng(3))
     p = np.array(poses)
-    model = np.array([0.12, 120.0, 250.0, 0.05])
+    model = np.array([250.0, 0.05])  # line gate, outlier floor
     out = np.empty(len(p))
     likelihoods(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines, FIELD.lines, model, out)
     expected = likelihoods_reference(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines,

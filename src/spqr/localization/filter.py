@@ -46,8 +46,7 @@ class MonteCarloFilter:
         self.rng = rng
         self.reference = reference
         self.particles = ParticleSet.from_poses(np.zeros((params.particles, 3)))
-        self._model = np.array([params.line_theta_sigma, params.line_rho_sigma,
-                                params.line_gate, params.outlier])
+        self._model = np.array([params.line_gate, params.outlier])
         self._likelihood = np.empty(params.particles)
         self.w_slow = self.w_fast = 0.0
         self.last_estimate: PoseEstimate | None = None
@@ -90,7 +89,7 @@ class MonteCarloFilter:
         self.w_fast += params.alpha_fast * (quality - self.w_fast)
         p.weight *= likely
         p.normalize()
-        replaced = self._reset(obs, field, quality, evidence)
+        replaced = self._sensor_reset(obs, field, quality, evidence)
         if replaced or p.effective_size() < RESAMPLE_BELOW * len(p):
             resample(p, self.rng)
         return Correction(quality, replaced)
@@ -105,11 +104,12 @@ class MonteCarloFilter:
             fraction = max(fraction, 1.0 - self.w_fast / (params.reset_ratio * self.w_slow))
         return min(fraction, params.max_reset_fraction)
 
-    def _reset(self, obs: Observations, field: FieldMap, quality: float, evidence: float) -> int:
+    def _sensor_reset(self, obs: Observations, field: FieldMap, quality: float,
+                      evidence: float) -> int:
         """Replace the lightest particles with samples from the percepts, or (no landmark to
-        sample from, and lost) a smaller share with poses anywhere on the field. Unnormalised, a kept
-        particle weighs prior weight x likelihood (= posterior x `evidence`), a new one
-        prior weight 1/N x its likelihood."""
+        sample from, and lost) a smaller share with poses anywhere on the field.
+        Unnormalised, a kept particle weighs prior weight x likelihood (= posterior x
+        `evidence`), a new one prior weight 1/N x its likelihood."""
         p, params = self.particles, self.params
         fraction = self.reset_fraction(quality)
         if len(obs.anchors) == 0:  # poses from nowhere only once lost, not on one bad frame

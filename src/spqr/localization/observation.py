@@ -14,7 +14,7 @@ Percept arrays (built by `spqr.localization.percepts`):
   lines (S, 6): theta, rho of the observed line, its segment's midpoint x, y (robot frame),
       and the theta and rho sigmas of this line (a short or far segment is less certain).
   field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
-  model (4,): (unused), (unused), line gate (mm), outlier floor.
+  model (2,): line gate (mm), outlier floor.
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-M_THETA, M_RHO, M_GATE, M_OUTLIER = range(4)
+M_GATE, M_OUTLIER = range(2)
 
 
 TWO_PI = 2.0 * math.pi
