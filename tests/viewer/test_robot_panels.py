@@ -143,14 +143,17 @@ PARTICLE = (192, 64, 255)
 def test_the_selected_robots_particle_cloud_is_drawn_where_the_replay_says(page, frames):
     index = talking_frame(frames)
     seek(page, index)
-    f = frames.frame(index)
-    particles = f["robots"][RED_STRIKER_SLOT]["particles"]
+    every = frames.header["particles_every"]
+    recorded = next(frames.frame(j)["robots"][RED_STRIKER_SLOT] for j in range(index, index - every, -1)
+                    if "particles" in frames.frame(j)["robots"][RED_STRIKER_SLOT])
+    particles = recorded["particles"]
     before = [pixel(page, p[0], p[1]) for p in particles]
     page.keyboard.press(str(RED_STRIKER_SLOT + 1))
     page.wait_for_function("document.body.dataset.selected === '1'")
     row = page.locator("#robot-info tr[data-key='particles'] td").nth(1).text_content()
-    assert row == f"{len(particles)} shown" and 0 < len(particles) <= 50
+    assert row.startswith(f"{len(particles)} shown") and 0 < len(particles) <= 50
     after = [pixel(page, p[0], p[1]) for p in particles]
     assert not any(close(c, PARTICLE) for c in before)
-    # the believed pose's dashed outline and the ellipse are drawn over some of them
-    assert sum(close(c, PARTICLE) for c in after) >= 0.6 * len(particles)
+    # the believed pose's dashed outline, its line to the truth and its deviation circle are
+    # drawn over the particles near the pose (about half of them in a tight cloud)
+    assert sum(close(c, PARTICLE) for c in after) >= 0.4 * len(particles)

@@ -73,6 +73,7 @@ class MatchConfig:
     record_camera: int | None = None  # robot index whose camera frames go into the replay
     camera_every: int = 1  # record every k-th frame of that robot's camera
     plan_logs: Path | None = None  # folder for each robot's plan log (<team><number>.pnp.jsonl)
+    particles_every: int = 10  # record the particle clouds every k-th frame (3 Hz: they are bulky)
 
     def check(self) -> None:
         if self.perception not in PERCEPTION_SOURCES:
@@ -96,6 +97,8 @@ class MatchConfig:
                 raise ConfigError("--record-camera needs --perception camera")
             if self.camera_every < 1:
                 raise ConfigError("--camera-every must be >= 1")
+        if self.particles_every < 1:
+            raise ConfigError("particles_every must be >= 1")
 
     def to_dict(self) -> dict[str, Any]:
         return {k: (str(v) if isinstance(v, Path) else v)
@@ -183,6 +186,7 @@ class Match:
                                       strict=True)],
             "robots": [{"team": s.team.value, "number": s.number} for s in self.world.slots],
             "frames_per_second": FRAMES_PER_SECOND,
+            "particles_every": self.config.particles_every,
             **({"camera": self.recorder.header()} if self.recorder else {}),
         }
 
@@ -253,7 +257,8 @@ class Match:
             ))
             world.command(i, request, dt)
             if record:
-                views.append(robot_view(agent.blackboard, flip, request, i not in percepts_of, now))
+                views.append(robot_view(agent.blackboard, flip, request, i not in percepts_of, now,
+                                        particles=self.frame % self.config.particles_every == 0))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)

@@ -22,8 +22,9 @@ from spqr.representations.motion import MotionRequest
 
 
 def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bool,
-               now: float) -> dict[str, Any]:
-    """The replay record of one robot (`flip`: its team frame is the global one turned)."""
+               now: float, particles: bool = True) -> dict[str, Any]:
+    """The replay record of one robot (`flip`: its team frame is the global one turned);
+    the particle cloud only when `particles` (matches record it every few frames)."""
     pose, ball = bb.get(RobotPose), bb.get(BallModel)
     sign = -1.0 if flip else 1.0
     out: dict[str, Any] = {"motion": request.motion.value,
@@ -35,7 +36,7 @@ def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bo
     if ball is not None and ball.known:
         out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
     cloud = bb.get(ParticleCloud)
-    if cloud is not None and len(cloud.particles):
+    if particles and cloud is not None and len(cloud.particles):
         out.update(cloud_view(cloud, flip))
     roles = bb.get(RoleAssignment)
     if roles is not None:

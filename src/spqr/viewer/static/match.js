@@ -168,8 +168,11 @@ function draw(frame) {
   if (sel !== null && frame.robots[sel]) {
     const mine = frame.robots[sel];
     if (mine.messages && mine.messages.heard) drawRadio(view, robots[sel], senders(frame, sel, mine.messages.heard));
-    if (mine.particles) drawParticles(view, mine.particles);
-    if (mine.covariance && mine.pose) drawCovariance(view, mine.pose[0], mine.pose[1], mine.covariance);
+    const cloud = lastCloud(sel);
+    if (cloud) {
+      drawParticles(view, cloud.particles);
+      if (mine.pose) drawCovariance(view, mine.pose[0], mine.pose[1], cloud.covariance);
+    }
     if (mine.pose) drawBelief(view, robots[sel], mine.pose);
     if (mine.ball) drawBallBelief(view, frame.truth.ball, mine.ball);
   }
@@ -230,6 +233,18 @@ function showHud(frame) {
 
 const KNOWN = new Set(["motion", "walk", "penalized", "pose", "ball", "plan", "messages", "particles", "covariance"]);
 
+// Robot i's particle cloud of this frame, or of the last frame that recorded one (matches
+// record clouds every `particles_every` frames).
+function lastCloud(i) {
+  const every = meta.header.particles_every || 1;
+  for (let j = state.index; j > state.index - every && j >= 0; j--) {
+    const f = store.get(j);
+    const mine = f && f.robots[i];
+    if (mine && mine.particles) return mine;
+  }
+  return null;
+}
+
 // True poses of the teammates whose messages robot `i` heard (same team, by player number).
 function senders(frame, i, heard) {
   const team = meta.header.robots[i].team;
@@ -255,7 +270,8 @@ function showRobot(frame) {
     ["true pose", pose(truth)], ["posture", truth[3]],
     ["believed pose", mine.pose ? pose(mine.pose) : "none"]];
   if (mine.pose) rows.push(["pose error", `${Math.hypot(mine.pose[0] - truth[0], mine.pose[1] - truth[1]).toFixed(0)} mm, deviation ${mine.pose[3]} mm`]);
-  if (mine.particles) rows.push(["particles", `${mine.particles.length} shown`]);
+  const cloud = lastCloud(i);
+  if (cloud) rows.push(["particles", `${cloud.particles.length} shown${cloud === mine ? "" : " (recorded every " + meta.header.particles_every + " frames)"}`]);
   const b = frame.truth.ball;
   rows.push(["believed ball", mine.ball ? `(${mine.ball[0]}, ${mine.ball[1]}) age ${mine.ball[2]} s, error ${Math.hypot(mine.ball[0] - b[0], mine.ball[1] - b[1]).toFixed(0)} mm` : "unknown"]);
   rows.push(["motion", `${mine.motion || "?"} ${mine.walk ? "(" + mine.walk.join(", ") + ")" : ""}`]);
