@@ -1,8 +1,9 @@
 """The viewer on a 20-minute replay: time to open it (index built, ready to serve) and to seek
 (one chunk of 256 frames over HTTP, and from a seek call in Chromium to the frame drawn),
 each beside reading the whole replay with `read_replay`, measured in the same run.
-Run: python -m benchmarks viewer. SPQR_VIEWER_REPLAY=path reuses a replay instead of
-playing a new 2 x 10 minute match (about half a minute)."""
+The replay is the heaviest kind: spqr against spqr, every robot recording its particles,
+plan, marking and team messages. Run: python -m benchmarks viewer. SPQR_VIEWER_REPLAY=path
+reuses a replay instead of playing a new 2 x 10 minute match (a few minutes)."""
 
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ def replay_file(folder: Path) -> Path:
     if given:
         return Path(given)
     path = folder / "full.jsonl.gz"
-    Match(MatchConfig(seed=SEED, out=path)).run()          # the default: 2 halves of 600 s
+    Match(MatchConfig(seed=SEED, out=path, teams=("spqr", "spqr"))).run()   # 2 halves of 600 s
     return path
 
 
