@@ -4,6 +4,7 @@ play, pause, seek, step, speed and robot selection driven by clicks and keys."""
 import math
 
 import pytest
+from canvas_probe import close, pixel
 
 from spqr.viewer import ReplayFrames
 
@@ -30,19 +31,6 @@ def wait_frame(page, index: int) -> None:
 
 def frame_now(page) -> int:
     return int(page.evaluate("document.body.dataset.frame"))
-
-
-def pixel(page, x: float, y: float) -> tuple[int, int, int]:
-    """The field canvas's colour at a point of the field (mm)."""
-    return tuple(page.evaluate("""([x, y]) => {
-        const [u, v] = viewer.toPixel(x, y);
-        const d = document.getElementById('field').getContext('2d')
-            .getImageData(Math.floor(u), Math.floor(v), 1, 1).data;
-        return [d[0], d[1], d[2]]; }""", [x, y]))
-
-
-def close(color, expected, tolerance=12) -> bool:
-    return all(abs(a - b) <= tolerance for a, b in zip(color, expected, strict=True))
 
 
 def behind(robot: list, mm: float = 80.0) -> tuple[float, float]:

@@ -5,6 +5,7 @@ import math
 from pathlib import Path
 
 import pytest
+from canvas_probe import close, pixel
 
 from spqr.experiments.match import Match, MatchConfig
 from spqr.viewer import ReplayFrames, ViewerServer
@@ -44,14 +45,6 @@ def page(open_page, server):
 def seek(page, index: int) -> None:
     page.evaluate(f"viewer.seek({index})")
     page.wait_for_function(f"document.body.dataset.frame === '{index}'")
-
-
-def pixel(page, x: float, y: float) -> tuple[int, int, int]:
-    return tuple(page.evaluate("""([x, y]) => {
-        const [u, v] = viewer.toPixel(x, y);
-        const d = document.getElementById('field').getContext('2d')
-            .getImageData(Math.floor(u), Math.floor(v), 1, 1).data;
-        return [d[0], d[1], d[2]]; }""", [x, y]))
 
 
 def talking_frame(frames: ReplayFrames) -> int:
@@ -99,7 +92,7 @@ def test_the_messages_heard_are_listed_and_drawn_from_their_senders(page, frames
     first = box.locator("tr[data-key='heard'] td").nth(1).text_content()
     assert first.startswith(f"#{heard[0]['player']} {heard[0]['role']} seq {heard[0]['seq']}")
     after = pixel_line(page, frames, index)
-    assert RADIO not in before and any(close(c, RADIO) for c in after)
+    assert RADIO not in before and any(close(c, RADIO, 30) for c in after)
 
 
 def pixel_line(page, frames, index):
@@ -114,10 +107,6 @@ def pixel_line(page, frames, index):
         for s in (0.3, 0.4, 0.5, 0.6, 0.7):
             colours.append(pixel(page, me[0] + s * (other[0] - me[0]), me[1] + s * (other[1] - me[1])))
     return colours
-
-
-def close(color, expected, tolerance=30) -> bool:
-    return all(abs(a - b) <= tolerance for a, b in zip(color, expected, strict=True))
 
 
 def test_role_changes_are_events_on_the_list_and_the_timeline(page, frames):
@@ -153,7 +142,7 @@ def test_the_selected_robots_particle_cloud_is_drawn_where_the_replay_says(page,
     row = page.locator("#robot-info tr[data-key='particles'] td").nth(1).text_content()
     assert row.startswith(f"{len(particles)} shown") and 0 < len(particles) <= 50
     after = [pixel(page, p[0], p[1]) for p in particles]
-    assert not any(close(c, PARTICLE) for c in before)
+    assert not any(close(c, PARTICLE, 30) for c in before)
     # the believed pose's dashed outline, its line to the truth and its deviation circle are
     # drawn over the particles near the pose (about half of them in a tight cloud)
-    assert sum(close(c, PARTICLE) for c in after) >= 0.4 * len(particles)
+    assert sum(close(c, PARTICLE, 30) for c in after) >= 0.4 * len(particles)

@@ -277,14 +277,7 @@ function showRobot(frame) {
   rows.push(["motion", `${mine.motion || "?"} ${mine.walk ? "(" + mine.walk.join(", ") + ")" : ""}`]);
   rows.push(["penalized", mine.penalized ? "yes" : "no"]);
   for (const [k, v] of Object.entries(mine)) if (!KNOWN.has(k)) rows.push([k, typeof v === "string" ? v : JSON.stringify(v)]);
-  const table = document.createElement("table");
-  for (const [k, v] of rows) {
-    const tr = table.insertRow();
-    tr.insertCell().textContent = k;
-    tr.insertCell().textContent = v;
-    tr.dataset.key = k;
-  }
-  box.replaceChildren(table);
+  box.replaceChildren(table(rows));
   showPlan(mine.plan);
   showMessages(mine.messages);
 }
@@ -319,14 +312,19 @@ function showMessages(messages) {
 function fill(box, title, rows) {
   const h = document.createElement("h3");
   h.textContent = title;
-  const table = document.createElement("table");
+  box.replaceChildren(h, table(rows));
+}
+
+// A two-column table of [key, value] rows; each row carries its key for tests and styles.
+function table(rows) {
+  const t = document.createElement("table");
   for (const [k, v] of rows) {
-    const tr = table.insertRow();
+    const tr = t.insertRow();
     tr.insertCell().textContent = k;
     tr.insertCell().textContent = v;
     tr.dataset.key = k;
   }
-  box.replaceChildren(h, table);
+  return t;
 }
 
 function pose(p) { return `(${Math.round(p[0])}, ${Math.round(p[1])}) ${(p[2] * 180 / Math.PI).toFixed(0)}°`; }
