@@ -130,11 +130,14 @@ def print_summary(summary: dict[str, Any]) -> None:
     score = "  ".join(f"{team} {goals}" for team, goals in summary["score"].items())
     console.print(f"[bold]final score[/bold]  {score}")
     table = Table(title="per robot")
-    for col in ("robot", "distance (m)", "ball touches", "kicks", "penalized (s)"):
+    for col in ("robot", "distance (m)", "ball touches", "kicks", "penalized (s)",
+                "loc. error (mm)", "main role", "plans"):
         table.add_column(col, justify="right")
     for row in summary["robots"]:
+        error = "truth" if row["loc_error_mm"] is None else str(row["loc_error_mm"])
         table.add_row(row["robot"], f"{row['distance_m']:.1f}", str(row["touches"]),
-                      str(row["kicks"]), f"{row['penalized_s']:.0f}")
+                      str(row["kicks"]), f"{row['penalized_s']:.0f}", error, row["role"] or "-",
+                      str(row["plans"] or "-"))
     console.print(table)
     console.print(f"{summary['sim_seconds']:.0f} s simulated in {summary['wall_seconds']:.1f} s "
                   f"({summary['real_time_factor']:.0f}x real time)")

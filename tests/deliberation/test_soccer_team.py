@@ -113,3 +113,13 @@ def test_a_kick_is_asked_once_and_lasts_while_the_motion_runs():
     assert kick.finished
     kick.end()
     assert not w.legs_busy
+
+
+def test_the_summary_counts_localization_error_roles_and_plans_for_the_plan_team(played):
+    result, _, _ = played
+    rows = {r["robot"]: r for r in result.stats.rows()}
+    for n in (1, 2, 3, 4):
+        red, blue = rows[f"red {n}"], rows[f"blue {n}"]
+        assert 0 < red["loc_error_mm"] < 300 and red["plans"] >= 1 and red["role"]
+        assert blue["loc_error_mm"] is None and blue["plans"] == 0 and blue["role"] == ""
+    assert rows["red 1"]["role"] == "goalkeeper 100%"

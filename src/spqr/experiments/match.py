@@ -29,13 +29,14 @@ from spqr.field import FIELD, normalize_angle
 from spqr.gamecontroller import GameControlSender
 from spqr.replay import ReplayWriter
 from spqr.representations.camera import CameraImage
-from spqr.representations.coordination import TeamMessages
+from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
 from spqr.representations.game import GamePhase, GameState, TeamColor
 from spqr.representations.modeling import (
     FrameInfo,
     GroundTruthPose,
     PlayerIdentity,
+    RobotPose,
 )
 from spqr.representations.percepts import Percepts
 from spqr.robot.agent import Agent, team_config_path
@@ -154,6 +155,8 @@ class Match:
             self.agents = self.network.wrap(self.agents)
         self.stats = MatchStats(self.world)
         self.roles: list[str | None] = [None] * len(self.agents)  # last real role of each robot
+        self.reads_truth = {i for i, a in enumerate(self.agents)        # no pose error to show
+                            if any(m.name == "true_pose" for m in a.manager.modules)}
         self.frame = 0
         self.gamecontroller = (GameControlSender(port=config.gamecontroller_port)
                                if config.gamecontroller_port else None)
@@ -256,6 +259,8 @@ class Match:
                 images.get(i, NO_IMAGE),
             ))
             world.command(i, request, dt)
+            if game.phase is GamePhase.PLAYING and i in percepts_of:
+                self.observe(i, agent, truth)
             if record:
                 views.append(robot_view(agent.blackboard, flip, request, i not in percepts_of, now,
                                         particles=self.frame % self.config.particles_every == 0))
@@ -276,6 +281,15 @@ class Match:
             out["camera"] = self.camera_record(on_field, rendered if images else [],
                                                bodies, heads, percepts_of)
         return out
+
+    def observe(self, i: int, agent: Agent, truth: GroundTruthPose) -> None:
+        """Robot i's stack in this frame of play, for the summary statistics."""
+        bb = agent.blackboard
+        pose, roles, plan = bb.get(RobotPose), bb.get(RoleAssignment), bb.get(ActivePlan)
+        estimated = pose is not None and i not in self.reads_truth
+        self.stats.observe(i, math.hypot(pose.x - truth.x, pose.y - truth.y) if estimated else None,
+                           roles.role.value if roles is not None else None,
+                           plan.started if plan is not None else None)
 
     def role_changes(self, views: list[dict[str, Any]], now: float, report: bool
                      ) -> list[dict[str, Any]]:

@@ -1,7 +1,9 @@
-"""Per-robot match statistics for the summary table: distance, touches, kicks, penalty time."""
+"""Per-robot match statistics for the summary table: distance, touches, kicks, penalty time,
+and what the robot's stack did: localization error, roles held, plans run."""
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Any
 
 import numpy as np
@@ -19,9 +21,31 @@ class MatchStats:
         self.world = world
         self.names = [f"{s.team.value} {s.number}" for s in world.slots]
         self.penalized_seconds = np.zeros(len(world))
+        self.error_sum = np.zeros(len(world))    # localization error (mm) summed over frames
+        self.error_frames = np.zeros(len(world), dtype=np.int64)
+        self.roles: list[Counter[str]] = [Counter() for _ in range(len(world))]
+        self.plans = [0] * len(world)
 
     def record(self, dt: float) -> None:
         self.penalized_seconds += dt * (self.world.robots[:, S.POSTURE] == S.POSTURE_PENALIZED)
+
+    def observe(self, i: int, error: float | None, role: str | None, plans: int | None) -> None:
+        """One cognition frame of play of robot i: its pose error when it estimates its pose
+        (None when it reads the truth), its role, the plans it has started so far."""
+        if error is not None:
+            self.error_sum[i] += error
+            self.error_frames[i] += 1
+        if role is not None:
+            self.roles[i][role] += 1
+        if plans is not None:
+            self.plans[i] = plans
+
+    def main_role(self, i: int) -> str:
+        """The role held most often, with its share of the frames: `striker 64%`."""
+        if not self.roles[i]:
+            return ""
+        role, frames = self.roles[i].most_common(1)[0]
+        return f"{role} {100 * frames / sum(self.roles[i].values()):.0f}%"
 
     @property
     def distance(self) -> np.ndarray:
@@ -36,9 +60,14 @@ class MatchStats:
         return self.world.kick_count
 
     def rows(self) -> list[dict[str, Any]]:
+        """Per robot; `loc_error_mm` is None for a robot that reads the truth, `role` and
+        `plans` are empty for stacks without role assignment or plans."""
         return [{"robot": name, "distance_m": round(float(self.distance[i]) / 1000.0, 1),
                  "touches": int(self.touches[i]), "kicks": int(self.kicks[i]),
-                 "penalized_s": round(float(self.penalized_seconds[i]), 1)}
+                 "penalized_s": round(float(self.penalized_seconds[i]), 1),
+                 "loc_error_mm": (round(float(self.error_sum[i] / self.error_frames[i]))
+                                  if self.error_frames[i] else None),
+                 "role": self.main_role(i), "plans": self.plans[i]}
                 for i, name in enumerate(self.names)]
 
 
