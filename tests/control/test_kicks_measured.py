@@ -47,12 +47,19 @@ def test_the_calibrated_simulator_kicks_are_the_calibration_file(kick):
     assert model == KickModel(**MEASURED[kick])
 
 
-def test_the_power_kick_is_faster_than_the_short_one_and_both_aim_forward():
-    for left, right in (("forward", "forward_right"), ("short", "short_right")):
-        assert MEASURED[left]["direction"] == pytest.approx(-MEASURED[right]["direction"])
-        assert abs(MEASURED[left]["direction"]) < math.radians(20)
-    assert MEASURED["forward"]["speed"] > 1.3 * MEASURED["short"]["speed"]
-    assert MEASURED["short"]["speed_std"] < MEASURED["forward"]["speed_std"]
+def test_the_centred_kicks_have_wide_windows_and_go_straight():
+    for kick in ("forward", "short"):
+        table = MEASURED[kick]
+        assert table["y_min"] == -table["y_max"] and table["y_max"] - table["y_min"] >= 60.0
+        assert abs(table["direction"]) < math.radians(2) and table["direction_std"] < math.radians(5)
+    assert MEASURED["forward"]["speed"] > 1.2 * MEASURED["short"]["speed"]
+
+
+def test_the_one_paw_kicks_mirror_each_other_and_are_the_fastest():
+    left, right = MEASURED["forward_left"], MEASURED["forward_right"]
+    assert left["direction"] == pytest.approx(-right["direction"])
+    assert left["speed"] == pytest.approx(right["speed"]) and left["speed"] > MEASURED["forward"]["speed"]
+    assert abs(left["direction"]) < math.radians(20) and left["y_min"] > 0.0
 
 
 def test_side_kicks_send_the_ball_sideways_each_way():

@@ -18,16 +18,17 @@ class MotionType(str, Enum):
 class KickType(str, Enum):
     """The seed's small set of kicks: power, precision, and a side (heading) kick each way.
 
-    The ERS-7's paws meet the ball one at a time: FORWARD and SHORT kick with the left front
-    paw, FORWARD_RIGHT and SHORT_RIGHT are their mirror images with the right one.
+    FORWARD and SHORT are centred: the body dives and the chest meets a ball held between
+    the front legs. FORWARD_LEFT and FORWARD_RIGHT are one-paw power kicks (mirror images),
+    a little faster but with a narrow window in front of that paw.
     """
 
     FORWARD = "forward"
     SHORT = "short"
     SIDE_LEFT = "side_left"
     SIDE_RIGHT = "side_right"
+    FORWARD_LEFT = "forward_left"
     FORWARD_RIGHT = "forward_right"
-    SHORT_RIGHT = "short_right"
 
 
 class BlockType(str, Enum):

@@ -49,14 +49,13 @@ class KickModel:
 
 
 def _kicks() -> dict[str, KickModel]:
-    """Hand-set kicks (centred windows); the *_right kicks equal their left twins here."""
-    short = KickModel(duration=0.4, contact_time=0.18, speed=900.0, speed_std=90.0,
-                      direction_std=0.05)
+    """Hand-set kicks: centred, and the one-paw kicks with the window's half on their side."""
     return {
         "forward": KickModel(),
-        "forward_right": KickModel(),
-        "short": short,
-        "short_right": short,
+        "forward_left": KickModel(y_min=0.0),
+        "forward_right": KickModel(y_max=0.0),
+        "short": KickModel(duration=0.4, contact_time=0.18, speed=900.0, speed_std=90.0,
+                           direction_std=0.05),
         "side_left": KickModel(duration=0.5, contact_time=0.22, y_min=-40.0, y_max=80.0,
                                speed=1300.0, speed_std=200.0, direction=math.pi / 2,
                                direction_std=0.25),

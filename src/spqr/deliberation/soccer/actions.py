@@ -24,7 +24,6 @@ from spqr.robot.baseline.behavior import (
     final_approach,
     guard_position,
     home_position,
-    kick_type,
     legal_target,
     search,
 )
@@ -94,10 +93,10 @@ class ApproachBall(LegsAction):
         if w.ball.age > p.kick_memory and math.hypot(lx, ly) < 300.0:
             # remembered at the feet, where the camera cannot see it: step back until it can
             return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0, gait=w.gait)
-        if (request := final_approach(lx, ly, heading_error, p, w.gait)) is not None:
+        if (request := final_approach(lx, ly, heading_error, w.kick_line(), p, w.gait)) is not None:
             return request
         aim = w.aim()
-        x, y = approach_point(w.pose, w.ball, aim, p, lateral=w.paw())
+        x, y = approach_point(w.pose, w.ball, aim, p, lateral=w.kick_line().y)
         if w.gait == "goalkeeper":
             return walk_to(w.pose, x, y, heading=aim, gait=w.gait)
         return walk_to(w.pose, *legal_target(x, y, p, may_defend=w.may_defend), heading=aim)
@@ -165,12 +164,11 @@ class StaticAction(LegsAction, ABC):
 
 
 class Kick(StaticAction):
-    """The precise short kick near the opponent goal, the power kick elsewhere, with the
-    paw nearer the ball."""
+    """The precise centred short kick near the opponent goal, the power kick of the paw
+    nearer the ball elsewhere."""
 
     def request(self) -> MotionRequest:
-        kick = kick_type(self.world.paw(), self.world.near_opponent_goal())
-        return MotionRequest(MotionType.KICK, kick=kick, gait=self.world.gait)
+        return MotionRequest(MotionType.KICK, kick=self.world.kick_line().kick, gait=self.world.gait)
 
 
 class Block(StaticAction):

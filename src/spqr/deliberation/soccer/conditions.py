@@ -24,10 +24,8 @@ def ball_known(w: SoccerWorld) -> bool:
 
 def kickable(w: SoccerWorld) -> bool:
     """A fresh ball in the kick window, lined up with the kicking line and the aim."""
-    p = w.params
     lx, ly, heading_error = w.kick_offset()
-    return (w.ball.age < p.kick_memory and abs(heading_error) < p.kick_alignment
-            and abs(ly) < p.kick_lateral and p.kick_x_min < lx < p.kick_x_max)
+    return w.ball.age < w.params.kick_memory and w.kick_line().ready(lx, ly, heading_error, w.params)
 
 
 def ball_in_zone(w: SoccerWorld) -> bool:

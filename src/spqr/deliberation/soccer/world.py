@@ -14,7 +14,7 @@ from spqr.field import Pose2D
 from spqr.representations.coordination import Role
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
-from spqr.robot.baseline.behavior import OPPONENT_GOAL, BaselineParams, kick_aim, kicking_paw
+from spqr.robot.baseline.behavior import BaselineParams, KickLine, kick_aim, kick_line, near_opponent_goal
 
 
 @dataclass(slots=True)
@@ -54,18 +54,17 @@ class SoccerWorld:
         return self.role in (Role.STRIKER, Role.GOALKEEPER)
 
     def kick_offset(self) -> tuple[float, float, float]:
-        """Ball ahead (mm), ball beside the kicking line of the paw nearer it (mm), heading
-        error to the aim (rad)."""
+        """Ball ahead (mm), ball beside the kick's line (mm), heading error to the aim (rad)."""
         lx, ly = self.ball_local()
         heading_error = math.remainder(self.aim() - self.pose.theta, math.tau)
-        return lx, ly - kicking_paw(ly, self.params), heading_error
+        return lx, ly - self.kick_line().y, heading_error
 
-    def paw(self) -> float:
-        """The kicking line (mm left of the robot's axis) of the paw nearer the ball."""
-        return kicking_paw(self.ball_local()[1], self.params)
+    def kick_line(self) -> KickLine:
+        """The kick to make here and where the ball must lie for it (the baseline's choice)."""
+        return kick_line(self.ball_local()[1], self.params, self.near_opponent_goal())
 
     def near_opponent_goal(self) -> bool:
-        return math.hypot(OPPONENT_GOAL[0] - self.ball.x, self.ball.y) < 900.0
+        return near_opponent_goal(self.ball)
 
     def command(self) -> MotionRequest:
         """The frame's motion request: the legs action's (standing when none runs), with

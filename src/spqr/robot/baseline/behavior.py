@@ -22,17 +22,23 @@ class BaselineParams:
     """Distances in mm, angles in rad."""
 
     approach_distance: float = 260.0  # ball centre to robot centre where the final approach starts
-    # Kick windows as measured in MuJoCo (configs/motion_calibration.toml): the power kick
-    # connects at x 110-160, y 50-80 (left paw; mirrored for the right), the short kick at
-    # x 110-150, y 55-75. Kick inside both, with room for the body's drift until contact.
+    # Kick windows as measured in MuJoCo (configs/motion_calibration.toml), each kicked inside
+    # with room for the body's drift until contact. The power kick is the one-paw kick of the
+    # paw nearer the ball (forward_left / forward_right: x 110-160, y +-50..80, 1.07 m/s);
+    # kick_y = 0 takes the centred chest kick instead (forward: x 130-160, y -50..50,
+    # 0.92 m/s; with kick_x 138-155 and kick_lateral 30 it scored 4.0 goals per 2 x 10 min
+    # baseline match against 9.5 for the faster, less straight paw kicks, seeds 1-6).
     kick_x_min: float = 120.0  # kick when the ball centre is this far ahead (mm, robot frame)
     kick_x_max: float = 145.0
+    kick_lateral: float = 8.0  # ball offset from the kicking line accepted for a kick
+    kick_y: float = 65.0  # the kicking line: mm left (and right) of the axis, in front of a paw
+    # The short kick near the opponent goal is centred (short: x 130-160, y -50..50).
+    short_x_min: float = 138.0
+    short_x_max: float = 155.0
+    short_lateral: float = 30.0
     kick_memory: float = 1.5  # s: kick only at a ball seen this recently
     kick_alignment: float = 0.25  # heading error to the goal accepted for a kick
-    kick_lateral: float = 8.0  # ball offset from the kicking line accepted for a kick
     approach_lateral: float = 60.0  # ball offset from the kicking line the final approach fixes
-    kick_y: float = 65.0  # the kicking line: ball offset from the robot's axis (mm) in front of
-    # the kicking paw; the nearer paw kicks (left of the axis the left one, else the right)
     keeper_radius: float = 350.0  # goalkeeper's arc around its goal centre
     keeper_clear_distance: float = 400.0  # ball this close to the keeper: clear it
     block_distance: float = 700.0  # a fast ball this close: block
@@ -81,44 +87,64 @@ def field_player(number: int, pose: Pose2D, ball: BallModel, params: BaselinePar
         # remembered at the feet, where the camera cannot see it: step back until it can
         return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0)
     heading_error = normalize_angle(aim - pose.theta)
-    paw = kicking_paw(ly, params)
-    ly -= paw  # line the ball up with the kicking paw
-    lined_up = abs(heading_error) < params.kick_alignment and abs(ly) < params.kick_lateral
-    fresh = ball.age < params.kick_memory
-    if fresh and lined_up and params.kick_x_min < lx < params.kick_x_max:
-        near_goal = math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
-        return MotionRequest(MotionType.KICK, kick=kick_type(paw, near_goal))
-    if (request := final_approach(lx, ly, heading_error, params)) is not None:
+    line = kick_line(ly, params, near_opponent_goal(ball))
+    ly -= line.y  # line the ball up with the kick's line (a paw, or the centre)
+    if ball.age < params.kick_memory and line.ready(lx, ly, heading_error, params):
+        return MotionRequest(MotionType.KICK, kick=line.kick)
+    if (request := final_approach(lx, ly, heading_error, line, params)) is not None:
         return request
-    x, y = approach_point(pose, ball, aim, params, lateral=paw)
+    x, y = approach_point(pose, ball, aim, params, lateral=line.y)
     return walk_to(pose, *legal_target(x, y, params, may_defend=number == 2), heading=aim)
 
 
-def final_approach(lx: float, ly: float, heading_error: float, params: BaselineParams,
-                   gait: str = "normal") -> MotionRequest | None:
-    """Into the kick window from close behind the ball (`ly`: beside the paw's kicking line):
+@dataclass(frozen=True, slots=True)
+class KickLine:
+    """The kick to make and where the ball must lie for it: `y` mm left of the robot's axis
+    (within `lateral`), `x_min`..`x_max` mm ahead (robot frame)."""
+
+    kick: KickType
+    y: float
+    lateral: float
+    x_min: float
+    x_max: float
+
+    def ready(self, lx: float, ly: float, heading_error: float, params: BaselineParams) -> bool:
+        """The ball (`ly` already beside the line) in the window, the robot aimed."""
+        return (abs(heading_error) < params.kick_alignment and abs(ly) < self.lateral
+                and self.x_min < lx < self.x_max)
+
+
+def kick_line(ly: float, params: BaselineParams, near_goal: bool) -> KickLine:
+    """Near the opponent goal the short kick, else the power kick: centred, or (kick_y > 0)
+    with the paw nearer a ball `ly` mm left of the axis."""
+    if near_goal:
+        return KickLine(KickType.SHORT, 0.0, params.short_lateral, params.short_x_min,
+                        params.short_x_max)
+    if params.kick_y == 0.0:
+        kick, y = KickType.FORWARD, 0.0
+    elif ly >= 0.0:
+        kick, y = KickType.FORWARD_LEFT, params.kick_y
+    else:
+        kick, y = KickType.FORWARD_RIGHT, -params.kick_y
+    return KickLine(kick, y, params.kick_lateral, params.kick_x_min, params.kick_x_max)
+
+
+def near_opponent_goal(ball: BallModel) -> bool:
+    return math.hypot(OPPONENT_GOAL[0] - ball.x, ball.y) < 900.0
+
+
+def final_approach(lx: float, ly: float, heading_error: float, line: KickLine,
+                   params: BaselineParams, gait: str = "normal") -> MotionRequest | None:
+    """Into the kick window from close behind the ball (`ly`: beside the kick's line):
     sidestep the ball onto the line before it is in reach (the body pushes a ball it meets),
     then close in, slowing down into the window's middle; None when not that close."""
     aimed = abs(heading_error) < params.kick_alignment
     if not (aimed and abs(ly) < params.approach_lateral and 0.0 < lx < params.approach_distance + 60.0):
         return None
-    middle = (params.kick_x_min + params.kick_x_max) / 2
-    forward = max(-60.0, min(160.0, 2.5 * (lx - middle)))
-    if abs(ly) >= params.kick_lateral and lx < params.kick_x_max + 40.0:
+    forward = max(-60.0, min(160.0, 2.5 * (lx - (line.x_min + line.x_max) / 2)))
+    if abs(ly) >= line.lateral and lx < line.x_max + 40.0:
         forward = min(forward, 0.0)
     return MotionRequest(MotionType.WALK, forward, 3.0 * ly, 1.5 * heading_error, gait=gait)
-
-
-def kicking_paw(ly: float, params: BaselineParams) -> float:
-    """The kicking line (mm left of the robot's axis) of the paw nearer a ball at `ly`."""
-    return params.kick_y if ly >= 0.0 else -params.kick_y
-
-
-def kick_type(paw: float, near_goal: bool) -> KickType:
-    """The short kick near the opponent goal, else the power kick, with the paw at `paw`."""
-    if paw >= 0.0:
-        return KickType.SHORT if near_goal else KickType.FORWARD
-    return KickType.SHORT_RIGHT if near_goal else KickType.FORWARD_RIGHT
 
 
 def kick_aim(ball: BallModel, params: BaselineParams, may_defend: bool) -> float:
@@ -213,13 +239,12 @@ def goalkeeper(pose: Pose2D, ball: BallModel, params: BaselineParams) -> MotionR
         block = BlockType.LEFT if cross_y - pose.y > 120 else (
             BlockType.RIGHT if cross_y - pose.y < -120 else BlockType.CENTER)
         return MotionRequest(MotionType.BLOCK, block=block, gait="goalkeeper")
-    paw = kicking_paw(ly, params)
-    if (math.hypot(lx, ly) < params.keeper_clear_distance
-            and params.kick_x_min < lx < params.kick_x_max and abs(ly - paw) < params.kick_lateral):
-        return MotionRequest(MotionType.KICK, kick=kick_type(paw, False), gait="goalkeeper")
+    line = kick_line(ly, params, near_goal=False)
+    if math.hypot(lx, ly) < params.keeper_clear_distance and line.ready(lx, ly - line.y, 0.0, params):
+        return MotionRequest(MotionType.KICK, kick=line.kick, gait="goalkeeper")
     x, y = guard_position(ball, params)
     if math.hypot(ball.x - gx, ball.y - gy) < 900.0 and ball.x > pose.x:  # go out and clear
-        x, y = approach_point(pose, ball, 0.0, params, lateral=paw)
+        x, y = approach_point(pose, ball, 0.0, params, lateral=line.y)
     return walk_to(pose, x, y, heading=math.atan2(ball.y - pose.y, ball.x - pose.x),
                    gait="goalkeeper")
 
