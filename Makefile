@@ -22,7 +22,7 @@ $(DEVSTAMP): pyproject.toml | $(PY)
 	touch $(STAMP) $@
 
 match: $(STAMP)
-	$(SPQR) match
+	$(SPQR) match --teams spqr baseline
 
 test: $(DEVSTAMP)
 	OPENBLAS_NUM_THREADS=1 $(PY) -m pytest -n 2 --dist loadfile $(PYTEST_ARGS)

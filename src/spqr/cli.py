@@ -129,10 +129,10 @@ def match(
 def print_summary(summary: dict[str, Any]) -> None:
     score = "  ".join(f"{team} {goals}" for team, goals in summary["score"].items())
     console.print(f"[bold]final score[/bold]  {score}")
-    table = Table(title="per robot")
-    for col in ("robot", "distance (m)", "ball touches", "kicks", "penalized (s)",
-                "loc. error (mm)", "main role", "plans"):
-        table.add_column(col, justify="right")
+    table = Table(title="per robot (walked m, penalized s, localization error mm)",
+                  box=None)                  # no separators: fits an 80-column terminal
+    for col in ("robot", "walked", "touches", "kicks", "penalized", "error", "main role", "plans"):
+        table.add_column(col, justify="right", no_wrap=True)
     for row in summary["robots"]:
         error = "truth" if row["loc_error_mm"] is None else str(row["loc_error_mm"])
         table.add_row(row["robot"], f"{row['distance_m']:.1f}", str(row["touches"]),
