@@ -59,3 +59,17 @@ def test_agents_already_on_a_network_are_not_wrapped_twice():
     match = Match(MatchConfig(seed=2, half_duration=5.0, halves=1, teams=("coordinated", "baseline")))
     with pytest.raises(CoordinationError, match="already on a team network"):
         NetworkedTeams(TeamNetwork()).wrap(match.agents)
+
+
+def test_the_team_ball_is_a_teammates_fresher_sighting_else_the_own():
+    from spqr.coordination.coordinator import Coordinator
+    from spqr.coordination.utility import Situation
+
+    keeper, striker = Coordinator(0, 1), Coordinator(0, 2)
+    _, packet = striker.step(1.0, Situation(0.0, 0.0, 0.0, 50.0, 800.0, -300.0, ball_age=0.0), [])
+    assert striker.team_ball.player == 2 and striker.team_ball.age == 0.0
+    keeper.step(1.02, Situation(-2500.0, 0.0, 0.0, 50.0, 0.0, 0.0, ball_age=9.0), [packet])
+    ball = keeper.team_ball
+    assert (ball.player, round(ball.x), round(ball.y)) == (2, 800, -300) and ball.age < 0.1
+    keeper.step(1.05, Situation(-2500.0, 0.0, 0.0, 50.0, -2000.0, 10.0, ball_age=0.0), [])
+    assert keeper.team_ball.player == 1 and keeper.team_ball.x == -2000.0

@@ -123,3 +123,27 @@ def test_the_summary_counts_localization_error_roles_and_plans_for_the_plan_team
         assert 0 < red["loc_error_mm"] < 300 and red["plans"] >= 1 and red["role"]
         assert blue["loc_error_mm"] is None and blue["plans"] == 0 and blue["role"] == ""
     assert rows["red 1"]["role"] == "goalkeeper 100%"
+
+
+def test_a_ball_lost_but_reported_by_a_teammate_is_walked_to_by_the_striker_and_looked_at():
+    from spqr.deliberation.soccer.actions import TrackBall, TurnSearch
+    from spqr.representations.coordination import TeamBall
+
+    w = SoccerWorld()
+    w.number = 2
+    lost = BallModel(0.0, 0.0, 0.0, 0.0, 10.0)
+    reported = TeamBall(1500.0, 1000.0, 0.5, player=3)
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), lost, MotionInfo(), 1.0, Role.STRIKER, reported)
+    assert w.teammates_ball() is reported
+    search, head = TurnSearch(w), TrackBall(w)
+    search.start()
+    search.step()
+    head.step()
+    assert w.legs.motion is MotionType.WALK and w.legs.vx > 0 and w.legs.omega > 0  # ahead left
+    assert w.head[1] > 0.3                                     # head panned left, towards it
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), lost, MotionInfo(), 1.0, Role.DEFENDER, reported)
+    search.step()
+    assert w.legs.vx == 0.0 and w.legs.omega > 0               # the others only turn to it
+    own = TeamBall(1500.0, 1000.0, 0.5, player=2)               # its own old sighting
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), lost, MotionInfo(), 1.0, Role.STRIKER, own)
+    assert w.teammates_ball() is None

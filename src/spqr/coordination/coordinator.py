@@ -26,7 +26,7 @@ from spqr.coordination.ratelimit import RateLimit
 from spqr.coordination.receiver import TeamReceiver
 from spqr.coordination.teammates import BidHistory, Teammates
 from spqr.coordination.utility import UTILITY_SCALE, Situation, quantize, utilities
-from spqr.representations.coordination import Role, RoleAssignment
+from spqr.representations.coordination import Role, RoleAssignment, TeamBall
 
 
 class Coordinator:
@@ -48,6 +48,7 @@ class Coordinator:
         self.last_time: float | None = None
         self.role = Role.NONE
         self.seq = 0
+        self.team_ball = TeamBall()      # the freshest ball of the last step
 
     def step(self, now: float, seen: Situation, packets: list[bytes]
              ) -> tuple[RoleAssignment, bytes | None]:
@@ -100,12 +101,14 @@ class Coordinator:
         return self.smoothed
 
     def situation(self, seen: Situation, live: list[TeamMessage], now: float) -> Situation:
-        """Own pose with the freshest ball of the team (own, or a teammate's if fresher)."""
-        ball = (seen.ball_age, seen.ball_x, seen.ball_y)
+        """Own pose with the freshest ball of the team (own, or a teammate's if fresher),
+        kept as `team_ball`."""
+        ball = (seen.ball_age, seen.ball_x, seen.ball_y, self.player)
         for m in live:
             age = m.ball_age + max(0.0, now - m.time)
             if age < ball[0]:
-                ball = (age, m.ball_x, m.ball_y)
+                ball = (age, m.ball_x, m.ball_y, m.player)
+        self.team_ball = TeamBall(ball[1], ball[2], ball[0], ball[3])
         return replace(seen, ball_x=ball[1], ball_y=ball[2], ball_age=ball[0])
 
     def broadcast(self, now: float, seen: Situation, mine: tuple[int, ...]) -> bytes | None:

@@ -1,8 +1,9 @@
 """The coordination modules of the robot stack.
 
 `role_assignment` turns this frame's pose, ball, game state and received team packets into
-the `RoleAssignment` and the packet to broadcast; `coordinated_behavior` plays the baseline
-behaviour in the role it was given (the baseline reads the role from the player number).
+the `RoleAssignment`, the packet to broadcast and the team's freshest ball (`TeamBall`);
+`coordinated_behavior` plays the baseline behaviour in the role it was given (the baseline
+reads the role from the player number).
 """
 
 from __future__ import annotations
@@ -15,7 +16,13 @@ from spqr.coordination.roles import BASELINE_NUMBER
 from spqr.coordination.utility import Situation
 from spqr.core import Blackboard, Module, register
 from spqr.field import Pose2D
-from spqr.representations.coordination import OutgoingTeamMessage, Role, RoleAssignment, TeamMessages
+from spqr.representations.coordination import (
+    OutgoingTeamMessage,
+    Role,
+    RoleAssignment,
+    TeamBall,
+    TeamMessages,
+)
 from spqr.representations.game import GameState, Penalty, TeamColor
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType, Posture
@@ -36,7 +43,7 @@ class RoleAssignmentProvider(Module):
     Parameters: `spqr.coordination.config.CoordinationParams`."""
 
     requires = (RobotPose, BallModel, PlayerIdentity, GameState, FrameInfo, MotionInfo, TeamMessages)
-    provides = (RoleAssignment, OutgoingTeamMessage)
+    provides = (RoleAssignment, OutgoingTeamMessage, TeamBall)
 
     def __init__(self, **params: Any) -> None:
         super().__init__(**params)
@@ -54,6 +61,7 @@ class RoleAssignmentProvider(Module):
         assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb))
         bb[RoleAssignment] = assignment
         bb[OutgoingTeamMessage] = OutgoingTeamMessage(packet)
+        bb[TeamBall] = self.coordinator.team_ball
 
     @staticmethod
     def packets(bb: Blackboard) -> list[bytes]:

@@ -43,6 +43,21 @@ class RoleAssignment(Representation):
 
 
 @dataclass(slots=True)
+class TeamBall(Representation):
+    """The freshest ball of the team (team frame, mm; `age` s since seen): this robot's own,
+    or a teammate's from its last message when that one is fresher; `player` saw it."""
+
+    x: float = 0.0
+    y: float = 0.0
+    age: float = 1e6
+    player: int = 0
+
+    @property
+    def known(self) -> bool:
+        return self.age < 4.0
+
+
+@dataclass(slots=True)
 class TeamMessages(Representation):
     """Team packets that arrived for this robot since its previous cognition frame."""
 

@@ -17,6 +17,7 @@ from typing import ClassVar
 from spqr.deliberation.pnp import Action, Registry
 from spqr.deliberation.soccer.conditions import ball_dangerous, ball_in_zone, kickable
 from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.representations.coordination import Role
 from spqr.representations.motion import BlockType, MotionRequest, MotionType
 from spqr.robot.baseline.behavior import (
     OWN_GOAL,
@@ -72,12 +73,26 @@ class LegsAction(SoccerAction, ABC):
 
 
 class TurnSearch(LegsAction):
-    """Lost ball: the baseline's search (look, turn a circle, go where it was last seen)."""
+    """Lost ball, reported by a teammate: the striker walks towards it, stopping short of it
+    and facing it; the others turn to face it where they stand. Nobody knows where it is:
+    the baseline's search (look, turn a circle, go where it was last seen)."""
+
+    SHORT_OF_BALL = 500.0  # mm: close enough for the camera to find it
 
     def done(self) -> bool:
         return self.world.ball.known
 
     def walk(self) -> MotionRequest:
+        w = self.world
+        reported = w.teammates_ball()
+        if reported is not None:
+            distance = math.hypot(reported.x - w.pose.x, reported.y - w.pose.y)
+            keep = 1.0 if w.role is not Role.STRIKER else min(1.0, self.SHORT_OF_BALL / max(distance, 1.0))
+            x = reported.x + keep * (w.pose.x - reported.x)
+            y = reported.y + keep * (w.pose.y - reported.y)
+            facing = math.atan2(reported.y - w.pose.y, reported.x - w.pose.x)
+            x, y = legal_target(x, y, w.params, may_defend=w.may_defend)
+            return walk_to(w.pose, x, y, heading=facing, gait=w.gait)
         return search(self.world.pose, self.world.ball)
 
 
@@ -208,11 +223,17 @@ class ScanHead(HeadAction):
 
 
 class TrackBall(ScanHead):
-    """Look at the ball while it is known; scan when it is lost."""
+    """Look at the ball while it is known, else where a teammate reports it; scan when
+    nobody knows where it is."""
 
     def angles(self) -> tuple[float, float, float]:
         w = self.world
-        return look_at(*w.ball_local()) if w.ball.known else super().angles()
+        if w.ball.known:
+            return look_at(*w.ball_local())
+        reported = w.teammates_ball()
+        if reported is not None:
+            return look_at(*w.pose.to_local(reported.x, reported.y))
+        return super().angles()
 
 
 class Sensing(SoccerAction):

@@ -21,7 +21,7 @@ from spqr.deliberation.soccer.conditions import register_conditions
 from spqr.deliberation.soccer.library import PLANS_DIR, ROLE_PLANS, soccer_library
 from spqr.deliberation.soccer.world import SoccerWorld
 from spqr.field import Pose2D
-from spqr.representations.coordination import Role, RoleAssignment
+from spqr.representations.coordination import Role, RoleAssignment, TeamBall
 from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
 from spqr.representations.game import GamePhase, GameState, Penalty
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
@@ -59,7 +59,7 @@ class PlanBehavior(Module):
         w = self.world
         w.number = me.number
         w.new_frame(Pose2D(pose.x, pose.y, pose.theta), bb[BallModel], bb[MotionInfo],
-                    frame.time, role)
+                    frame.time, role, bb.get(TeamBall))
         player = game.team(me.team).players
         penalized = bool(player) and player[me.number - 1].penalty is not Penalty.NONE
         if game.phase is not GamePhase.PLAYING or penalized:

@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, field
 
 from spqr.field import Pose2D
-from spqr.representations.coordination import Role
+from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
 from spqr.robot.baseline.behavior import BaselineParams, KickLine, kick_aim, kick_line, near_opponent_goal
@@ -31,11 +31,20 @@ class SoccerWorld:
     legs: MotionRequest | None = None     # what the legs action asks this frame
     head: tuple[float, float, float] | None = None   # tilt, pan, nod asked by the head action
     legs_busy: bool = False               # a legs action is running (head actions follow it)
+    team_ball: TeamBall | None = None     # the team's freshest ball, when the team talks
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
-                  role: Role) -> None:
+                  role: Role, team_ball: TeamBall | None = None) -> None:
         self.pose, self.ball, self.motion, self.time, self.role = pose, ball, motion, time, role
+        self.team_ball = team_ball
         self.legs, self.head = None, None
+
+    def teammates_ball(self) -> TeamBall | None:
+        """A ball a teammate saw more recently than this robot, while this robot has none."""
+        tb = self.team_ball
+        if tb is None or self.ball.known or not tb.known or tb.player == self.number:
+            return None
+        return tb
 
     @property
     def gait(self) -> str:
