@@ -147,3 +147,22 @@ def test_a_ball_lost_but_reported_by_a_teammate_is_walked_to_by_the_striker_and_
     own = TeamBall(1500.0, 1000.0, 0.5, player=2)               # its own old sighting
     w.new_frame(Pose2D(0.0, 0.0, 0.0), lost, MotionInfo(), 1.0, Role.STRIKER, own)
     assert w.teammates_ball() is None
+
+
+def test_a_ball_lost_at_the_feet_or_reported_there_makes_the_search_step_back():
+    from spqr.deliberation.soccer.actions import TurnSearch
+    from spqr.representations.coordination import TeamBall
+
+    w = SoccerWorld()
+    w.number = 2
+    at_feet = BallModel(120.0, 0.0, 0.0, 0.0, 5.0)          # lost under the chin
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), at_feet, MotionInfo(), 1.0, Role.STRIKER)
+    search = TurnSearch(w)
+    search.start()
+    search.step()
+    assert w.legs.motion is MotionType.WALK and w.legs.vx < 0
+    lost = BallModel(0.0, 0.0, 0.0, 0.0, 10.0)
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), lost, MotionInfo(), 1.0, Role.STRIKER,
+                TeamBall(130.0, 20.0, 0.3, player=3))      # a teammate sees it at our feet
+    search.step()
+    assert w.legs.vx < 0

@@ -18,10 +18,12 @@ from spqr.deliberation.pnp import Action, Registry
 from spqr.deliberation.soccer.conditions import ball_dangerous, ball_in_zone, kickable
 from spqr.deliberation.soccer.world import SoccerWorld
 from spqr.representations.coordination import Role
+from spqr.representations.modeling import BallModel
 from spqr.representations.motion import BlockType, MotionRequest, MotionType
 from spqr.robot.baseline.behavior import (
     OWN_GOAL,
     approach_point,
+    back_off,
     final_approach,
     guard_position,
     home_position,
@@ -85,6 +87,11 @@ class TurnSearch(LegsAction):
     def walk(self) -> MotionRequest:
         w = self.world
         reported = w.teammates_ball()
+        # a ball at the feet (last seen there, or reported there) is under the camera: step
+        # back until it is in view, or the robot holds it
+        at_feet = w.ball if reported is None else BallModel(reported.x, reported.y)
+        if (step_back := back_off(w.pose, at_feet, w.gait)) is not None:
+            return step_back
         if reported is not None:
             distance = math.hypot(reported.x - w.pose.x, reported.y - w.pose.y)
             keep = 1.0 if w.role is not Role.STRIKER else min(1.0, self.SHORT_OF_BALL / max(distance, 1.0))
