@@ -17,7 +17,13 @@ from spqr.core import Blackboard
 from spqr.field import normalize_angle
 from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
 from spqr.representations.deliberation import ActivePlan
-from spqr.representations.modeling import BallModel, ParticleCloud, PlayerIdentity, RobotPose
+from spqr.representations.modeling import (
+    BALL_MEMORY,
+    BallModel,
+    ParticleCloud,
+    PlayerIdentity,
+    RobotPose,
+)
 from spqr.representations.motion import MotionRequest
 
 
@@ -95,6 +101,6 @@ def _decode(data: bytes) -> TeamMessage | None:
 
 
 def _message(m: TeamMessage, now: float, sign: float) -> dict[str, Any]:
-    ball = [int(sign * m.ball_x), int(sign * m.ball_y)] if m.ball_age < 4.0 else None
+    ball = [int(sign * m.ball_x), int(sign * m.ball_y)] if m.ball_age < BALL_MEMORY else None
     return {"player": m.player, "seq": m.seq, "role": m.role.value, "ball": ball,
             "age": max(0, round((now - m.time) * 1000.0))}

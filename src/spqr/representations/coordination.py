@@ -11,6 +11,7 @@ from enum import Enum
 from typing import Any
 
 from spqr.core.representation import Representation
+from spqr.representations.modeling import BALL_MEMORY
 
 
 class Role(str, Enum):
@@ -54,7 +55,7 @@ class TeamBall(Representation):
 
     @property
     def known(self) -> bool:
-        return self.age < 4.0
+        return self.age < BALL_MEMORY
 
 
 @dataclass(slots=True)

@@ -60,6 +60,9 @@ class ParticleCloud(Representation):
     resets: int = 0
 
 
+BALL_MEMORY = 4.0  # s: a ball seen this recently is still believed where it was
+
+
 @dataclass(slots=True)
 class BallModel(Representation):
     """Ball estimate in the team frame; `age` is seconds since it was last seen."""
@@ -72,7 +75,7 @@ class BallModel(Representation):
 
     @property
     def known(self) -> bool:
-        return self.age < 4.0
+        return self.age < BALL_MEMORY
 
 
 @dataclass(slots=True)
