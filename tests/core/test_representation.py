@@ -32,3 +32,10 @@ def test_unseen_ball_model_is_valid_json():
     text = json.dumps(BallModel().to_dict(), allow_nan=False)
     assert not BallModel.from_dict(json.loads(text)).known
     assert math.isfinite(RobotPose().deviation)
+
+
+def test_game_state_tells_who_is_penalized_and_nothing_of_unlisted_players():
+    red = TeamInfo(color=TeamColor.RED, players=[PlayerInfo(), PlayerInfo(Penalty.BALL_HOLDING)])
+    game = GameState(teams=[red])
+    assert game.penalized(TeamColor.RED, 2) and not game.penalized(TeamColor.RED, 1)
+    assert not game.penalized(TeamColor.RED, 4) and not game.penalized(TeamColor.BLUE, 2)

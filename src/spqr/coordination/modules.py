@@ -23,18 +23,12 @@ from spqr.representations.coordination import (
     TeamBall,
     TeamMessages,
 )
-from spqr.representations.game import GameState, Penalty, TeamColor
+from spqr.representations.game import GameState, TeamColor
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType, Posture
 from spqr.robot.baseline.behavior import BaselineParams, decide
 
 TEAM_NUMBER = {TeamColor.RED: 0, TeamColor.BLUE: 1}
-
-
-def penalized(game: GameState, me: PlayerIdentity) -> bool:
-    team = next((t for t in game.teams if t.color == me.team), None)
-    return bool(team and len(team.players) >= me.number
-                and team.player(me.number).penalty is not Penalty.NONE)
 
 
 @register("role_assignment")
@@ -56,7 +50,7 @@ class RoleAssignmentProvider(Module):
             team = self.config.team_number if self.config.team_number >= 0 else TEAM_NUMBER[me.team]
             self.coordinator = Coordinator(team, me.number, self.config)
         seen = Situation(pose.x, pose.y, pose.theta, pose.deviation, ball.x, ball.y, ball.vx,
-                           ball.vy, ball.age, pose.valid, penalized(bb[GameState], me),
+                           ball.vy, ball.age, pose.valid, bb[GameState].penalized(me.team, me.number),
                            bb[MotionInfo].posture is Posture.FALLEN)
         assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb))
         bb[RoleAssignment] = assignment
@@ -84,7 +78,7 @@ class CoordinatedBehavior(Module):
 
     def update(self, bb: Blackboard) -> None:
         game, me, pose = bb[GameState], bb[PlayerIdentity], bb[RobotPose]
-        if penalized(game, me):
+        if game.penalized(me.team, me.number):
             bb[MotionRequest] = MotionRequest(MotionType.STAND)
             return
         role = bb[RoleAssignment].role

@@ -20,7 +20,7 @@ from spqr.localization.filter import MonteCarloFilter
 from spqr.localization.motion import odometry_delta
 from spqr.localization.params import MclParams
 from spqr.localization.percepts import observations
-from spqr.representations.game import GamePhase, GameState, Penalty, TeamColor
+from spqr.representations.game import GamePhase, GameState, TeamColor
 from spqr.representations.modeling import FrameInfo, ParticleCloud, PlayerIdentity, RobotPose
 from spqr.representations.motion import OdometryData
 from spqr.representations.percepts import LandmarkPercept, LinePercept
@@ -106,5 +106,4 @@ def _side_and_penalty(game: GameState, me: PlayerIdentity) -> tuple[bool, bool]:
     team = next((t for t in game.teams if t.color == me.team), None)
     if team is None:
         return False, False
-    player = team.players[me.number - 1] if len(team.players) >= me.number else None
-    return team.defends_positive_x, player is not None and player.penalty is not Penalty.NONE
+    return team.defends_positive_x, game.penalized(me.team, me.number)

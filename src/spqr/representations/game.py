@@ -75,6 +75,12 @@ class GameState(Representation):
     def team(self, color: TeamColor) -> TeamInfo:
         return next(t for t in self.teams if t.color == color)
 
+    def penalized(self, color: TeamColor, number: int) -> bool:
+        """Whether that player serves a penalty (False when the state does not list it)."""
+        team = next((t for t in self.teams if t.color == color), None)
+        return bool(team and len(team.players) >= number
+                    and team.player(number).penalty is not Penalty.NONE)
+
 
 class RefereeEventKind(str, Enum):
     PHASE = "phase"  # a new game state (detail: its name)

@@ -23,7 +23,7 @@ from spqr.deliberation.soccer.world import SoccerWorld
 from spqr.field import Pose2D
 from spqr.representations.coordination import Role, RoleAssignment, TeamBall
 from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
-from spqr.representations.game import GamePhase, GameState, Penalty
+from spqr.representations.game import GamePhase, GameState
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
 from spqr.robot.baseline.behavior import BaselineParams, decide
@@ -60,8 +60,7 @@ class PlanBehavior(Module):
         w.number = me.number
         w.new_frame(Pose2D(pose.x, pose.y, pose.theta), bb[BallModel], bb[MotionInfo],
                     frame.time, role, bb.get(TeamBall))
-        player = game.team(me.team).players
-        penalized = bool(player) and player[me.number - 1].penalty is not Penalty.NONE
+        penalized = game.penalized(me.team, me.number)
         if game.phase is not GamePhase.PLAYING or penalized:
             self.stop()
             bb[MotionRequest] = (MotionRequest(MotionType.STAND) if penalized else

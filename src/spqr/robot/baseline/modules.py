@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from spqr.core import Blackboard, Module, register
 from spqr.field import Pose2D
-from spqr.representations.game import GameState, Penalty
+from spqr.representations.game import GameState
 from spqr.representations.modeling import (
     BallModel,
     FrameInfo,
@@ -77,8 +77,7 @@ class BaselineBehavior(Module):
 
     def update(self, bb: Blackboard) -> None:
         game, me, pose = bb[GameState], bb[PlayerIdentity], bb[RobotPose]
-        team = game.team(me.team)
-        if team.players and team.players[me.number - 1].penalty is not Penalty.NONE:
+        if game.penalized(me.team, me.number):
             bb[MotionRequest] = MotionRequest(MotionType.STAND)
             return
         own_kickoff = game.kickoff_team == me.team
