@@ -61,6 +61,7 @@ class Cluster:
     address: str
     env: dict[str, str]  # for drivers: the cluster's token, nothing about its loopback mode
     temp: Path
+    session: int  # the session id of the head and of every process it starts (its workers)
 
 
 @pytest.fixture(scope="session")
@@ -104,4 +105,4 @@ def ray_cluster(request, ray_installed) -> Cluster:
             pytest.fail("ray start failed:\n" + (temp / "ray_start.log").read_text()[-3000:])
         time.sleep(0.2)
     assert listening(port)
-    return Cluster(f"127.0.0.1:{port}", base, temp)
+    return Cluster(f"127.0.0.1:{port}", base, temp, head.pid)

@@ -1,6 +1,6 @@
 """Tournaments: tiny ones (one 10 s half per match, seeds 2-3) on the local process pool and on
-a real local Ray cluster (tests/conftest.py); a worker killed with SIGKILL; a results file
-cut short by a crash."""
+a real local Ray cluster (tests/conftest.py); a pool worker and a cluster worker killed with
+SIGKILL in the middle of a match; a results file cut short by a crash."""
 
 from __future__ import annotations
 
@@ -12,6 +12,7 @@ import subprocess
 import sys
 import threading
 import time
+from pathlib import Path
 
 import pytest
 
@@ -100,6 +101,56 @@ def test_a_killed_workers_match_is_played_again(reference, tmp_path):
     assert killed and lost                       # the kill cost at least one match ...
     assert untimed(rows) == untimed(reference)   # ... which was played again, to the same end
     assert untimed(lines(tmp_path / "matches.jsonl")) == untimed(reference)  # once each
+
+
+def ray_workers_playing(session: int) -> list[int]:
+    """Pids of the cluster's worker processes now running a match (Ray titles a worker
+    `ray::<task>` while it runs one); only processes of the cluster's own session."""
+    pids = []
+    for entry in os.scandir("/proc"):
+        try:
+            title = (Path(entry.path) / "cmdline").read_bytes()
+            if entry.name.isdigit() and title.startswith(b"ray::play_match") \
+                    and os.getsid(int(entry.name)) == session:
+                pids.append(int(entry.name))
+        except (OSError, ValueError):
+            continue
+    return pids
+
+
+def kill_first_ray_worker(session: int, delay: float, killed: list[int],
+                          stop: threading.Event) -> None:
+    """SIGKILL the first cluster worker seen playing a match, `delay` s into it."""
+    deadline = time.monotonic() + 200
+    while time.monotonic() < deadline and not killed and not stop.is_set():
+        if pids := ray_workers_playing(session):
+            time.sleep(delay)
+            if pids[0] in ray_workers_playing(session):  # still on that match
+                os.kill(pids[0], signal.SIGKILL)
+                killed.append(pids[0])
+        time.sleep(0.05)
+
+
+def test_a_killed_ray_workers_match_is_played_again(ray_cluster, reference, tmp_path):
+    killed: list[int] = []
+    stop = threading.Event()
+    killer = threading.Thread(target=kill_first_ray_worker,
+                              args=(ray_cluster.session, 1.0, killed, stop))
+    killer.start()
+    try:
+        run = subprocess.run(SPQR + ["tournament", *TEAMS, "--seeds", "2..3", "--duration",
+                                     "10", "--halves", "1", "--ray", ray_cluster.address,
+                                     "--out", str(tmp_path), "--json"],
+                             env=ray_cluster.env, capture_output=True, text=True, timeout=300)
+    finally:
+        stop.set()
+        killer.join()
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert killed, "no cluster worker was seen playing a match"
+    with pytest.raises(ProcessLookupError):
+        os.kill(killed[0], 0)                    # the worker is gone ...
+    # ... and its match was played again by another, to the same end, written once
+    assert untimed(lines(tmp_path / "matches.jsonl")) == untimed(reference)
 
 
 def test_resuming_plays_only_the_missing_match(reference, tmp_path):
