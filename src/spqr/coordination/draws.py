@@ -35,7 +35,12 @@ def key_word(key: Hashable) -> int:
 
 def word(*parts: int) -> int:
     """One 64-bit word from several (seed, link, counter...)."""
-    h = 0
+    return extend(0, *parts)
+
+
+def extend(h: int, *parts: int) -> int:
+    """`word(*prefix, *parts)` from `h = word(*prefix)`: a prefix that stays (seed, link)
+    is hashed once."""
     for p in parts:
         h = mix(h ^ (p & MASK))
     return h

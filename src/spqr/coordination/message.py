@@ -19,6 +19,7 @@ import hmac
 import struct
 from dataclasses import dataclass
 from enum import IntEnum, IntFlag
+from functools import lru_cache
 
 from spqr.coordination.errors import CoordinationError
 from spqr.coordination.roles import ROLES
@@ -89,6 +90,12 @@ class TeamMessage:
         return bool(self.flags & Flags.PENALIZED)
 
 
+SEEN_PACKETS = 256
+"""Packets whose tag and message are remembered: a broadcast is checked and read by every
+teammate and by the replay in the same frame, and both are pure functions of the bytes."""
+
+
+@lru_cache(maxsize=SEEN_PACKETS)
 def sign(key: bytes, body: bytes) -> bytes:
     return hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]
 
@@ -134,7 +141,13 @@ def _token_bytes(t: PlanToken) -> bytes:
 
 
 def parse(body: bytes) -> TeamMessage:
-    """The message in an authenticated body (tag removed); ValueError names what is wrong."""
+    """The message in an authenticated body (tag removed); ValueError names what is wrong.
+    The same bytes give the same (immutable) message object."""
+    return _parse(bytes(body))
+
+
+@lru_cache(maxsize=SEEN_PACKETS)
+def _parse(body: bytes) -> TeamMessage:
     (magic, version, flags, team, player, seq, ms, x, y, th, dev, bx, by, bvx, bvy, age,
      *rest) = BODY.unpack_from(body)
     *utils, role, count = rest

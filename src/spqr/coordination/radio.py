@@ -8,9 +8,9 @@ the same packets (docs/processes.md).
 from __future__ import annotations
 
 from collections.abc import Hashable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
-from spqr.coordination.draws import halves, key_word, word
+from spqr.coordination.draws import extend, halves, key_word, word
 from spqr.coordination.loss import BurstyLoss
 
 FATE = 3  # the purpose of a draw (loss.STATE is 1)
@@ -34,20 +34,29 @@ class Radio:
     reorder_delay: float = 0.1
     duplicate: float = 0.0
     seed: int = 0
+    _links: dict[tuple[Hashable, Hashable], int] = field(default_factory=dict, compare=False,
+                                                          repr=False)
+
+    def link_word(self, link: tuple[Hashable, Hashable]) -> int:
+        """word(seed, link, FATE): the part of every fate draw on this link that stays."""
+        h = self._links.get(link)
+        if h is None:
+            h = self._links[link] = word(self.seed, key_word(link), FATE)
+        return h
 
     def copies(self, sender: Hashable, receiver: Hashable, now: float) -> int:
         """How many copies of a packet sent at `now` go out on the link (1, or 2: duplicated)."""
         if self.duplicate <= 0.0:
             return 1
-        link = key_word((sender, receiver))
-        return 1 + (halves(word(self.seed, link, FATE, round(now * 1000.0), 7))[1] < self.duplicate)
+        h = extend(self.link_word((sender, receiver)), round(now * 1000.0), 7)
+        return 1 + (halves(h)[1] < self.duplicate)
 
     def arrivals(self, sender: Hashable, receiver: Hashable, now: float) -> list[float]:
         """The due times (s) of the copies of a packet sent at `now` (to the ms) that are not
         lost, in copy order; empty when every copy is lost."""
         link = (sender, receiver)
         ms = round(now * 1000.0)
-        base = word(self.seed, key_word(link), FATE, ms)
+        base = extend(self.link_word(link), ms)
         out = []
         for copy in range(self.copies(sender, receiver, now)):
             h = word(base, copy)

@@ -65,6 +65,15 @@ def percept_covariance(robot_x: float, robot_y: float, robot_theta: float, local
     return rot @ np.diag([radial ** 2, tangential ** 2]) @ rot.T + np.eye(2) * pose_deviation ** 2
 
 
+def _white_acceleration(q: float, dt: float) -> np.ndarray:
+    """The process noise of dt s of white acceleration (variance q) on each axis
+    independently: q g g^T with g = (dt^2 / 2, dt), on (x, vx) and on (y, vy)."""
+    g0, g1 = 0.5 * dt * dt, dt
+    pp, pv, vv = q * (g0 * g0), q * (g0 * g1), q * (g1 * g1)
+    return np.array([[pp, 0.0, pv, 0.0], [0.0, pp, 0.0, pv],
+                     [pv, 0.0, vv, 0.0], [0.0, pv, 0.0, vv]])
+
+
 class BallKalman:
     """The filter: `predict(dt)` every frame, `observe(z, R)` for each ball percept,
     `kicked()` when the robot's own kick or body may have changed the ball's velocity."""
@@ -93,13 +102,7 @@ class BallKalman:
             shrink, carry = 1.0, dt
         f = np.array([[1.0, 0.0, carry, 0.0], [0.0, 1.0, 0.0, carry],
                       [0.0, 0.0, shrink, 0.0], [0.0, 0.0, 0.0, shrink]])
-        q = p.accel_sigma ** 2
-        g = np.array([0.5 * dt * dt, dt])
-        qb = q * np.outer(g, g)                       # one axis of white acceleration noise
-        noise = np.zeros((4, 4))
-        noise[np.ix_([0, 2], [0, 2])] = qb
-        noise[np.ix_([1, 3], [1, 3])] = qb
-        st.cov = f @ st.cov @ f.T + noise
+        st.cov = f @ st.cov @ f.T + _white_acceleration(p.accel_sigma ** 2, dt)
         st.age += dt
 
     def observe(self, z: np.ndarray, r: np.ndarray) -> bool:
