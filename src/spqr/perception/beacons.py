@@ -43,26 +43,27 @@ class BeaconSighting:
     cut: tuple[bool, bool, bool]
 
 
-def _image_up(projection: Projection, u: float, v: float) -> np.ndarray:
+def _image_up(projection: Projection, u: float, v: float) -> tuple[float, float]:
     """Unit image direction (du, dv) of the world's up at pixel (u, v): not straight up the
     image when the camera rolls (a pan with the neck pitched rolls it by up to ~15 deg)."""
-    foot = projection.position + 2000.0 * projection.rays(u, v)
+    foot = projection.position + 2000.0 * np.array(projection.ray(u, v))
     pu, pv, _ = projection.to_pixel(np.array([foot, foot + np.array([0.0, 0.0, 100.0])]))
-    up = np.array([pu[1] - pu[0], pv[1] - pv[0]])
-    norm = float(np.hypot(*up))
-    return up / norm if norm > 1e-9 else np.array([0.0, -1.0])
+    du, dv = float(pu[1] - pu[0]), float(pv[1] - pv[0])
+    norm = math.hypot(du, dv)
+    return (du / norm, dv / norm) if norm > 1e-9 else (0.0, -1.0)
 
 
-def _stacked(top: np.void, bottom: np.void, up: np.ndarray, params: BeaconParams) -> bool:
+def _stacked(top: np.void, bottom: np.void, up: tuple[float, float], params: BeaconParams
+             ) -> bool:
     """Whether region `top` sits right above region `bottom` (along the image's `up`) as
     the two bands of a beacon do: about one band height apart, side by side, alike wide."""
     w_top, w_bottom = int(top["u_max"] - top["u_min"]) + 1, int(bottom["u_max"] - bottom["u_min"]) + 1
     if max(w_top, w_bottom) > params.max_width_ratio * min(w_top, w_bottom):
         return False
     h_top, h_bottom = int(top["v_max"] - top["v_min"]) + 1, int(bottom["v_max"] - bottom["v_min"]) + 1
-    d = np.array([float(top["cu"]) - float(bottom["cu"]), float(top["cv"]) - float(bottom["cv"])])
-    along = float(d @ up)
-    across = abs(float(d[0] * up[1] - d[1] * up[0]))
+    du, dv = float(top["cu"]) - float(bottom["cu"]), float(top["cv"]) - float(bottom["cv"])
+    along = du * up[0] + dv * up[1]
+    across = abs(du * up[1] - dv * up[0])
     reach = 0.5 * (h_top + h_bottom) * (1.0 + params.gap_ratio) + params.gap
     return (0.5 * min(h_top, h_bottom) <= along <= reach
             and across <= (1.0 - params.overlap) * max(w_top, w_bottom) + 1.0)
@@ -107,8 +108,8 @@ def _horizontal_range(projection: Projection, u: float, v_edges: tuple[float, fl
 
 def _by_width(projection: Projection, u0: float, u1: float, v: float, radius: float) -> float:
     """Horizontal distance from the camera to a cylinder's axis from its apparent width."""
-    rays = projection.rays(np.array([u0, u1]), np.array([v, v]))
-    half = 0.5 * math.acos(float(np.clip(rays[0] @ rays[1], -1.0, 1.0)))
+    a, b = projection.ray(u0, v), projection.ray(u1, v)
+    half = 0.5 * math.acos(min(1.0, max(-1.0, a[0] * b[0] + a[1] * b[1] + a[2] * b[2])))
     return radius / math.sin(half) if half > 1e-6 else math.inf
 
 

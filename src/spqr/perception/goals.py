@@ -139,14 +139,15 @@ def _post(projection: Projection, color: Color, side: PostSide, edge: float, v: 
     distance = reach.distance if reach is not None else params.unknown_distance
     ex, ey = projection.along_ray(edge, v, distance)
     # the centre is a post radius behind the edge ray, towards the goal's inside
-    ray = projection.rays(edge, v)
-    flat = np.array([ray[0], ray[1]]) / max(math.hypot(float(ray[0]), float(ray[1])), 1e-9)
-    right = np.array([flat[1], -flat[0]])  # image right is the robot's right
-    cx, cy = np.array([ex, ey]) + goal.post_radius * (flat + inward * right)
-    d, b = polar(float(cx), float(cy))
+    rx, ry, _ = projection.ray(edge, v)
+    norm = max(math.hypot(rx, ry), 1e-9)
+    fx, fy = rx / norm, ry / norm  # along the ray; image right (fy, -fx) is the robot's right
+    cx = ex + goal.post_radius * (fx + inward * fy)
+    cy = ey + goal.post_radius * (fy - inward * fx)
+    d, b = polar(cx, cy)
     confidence = 0.3 if reach is None else 1.0 / (1.0 + 5.0 * reach.sigma / reach.distance)
     return (GoalPostPercept(color, side, d if reach is not None else 0.0, b, confidence),
-            polar(float(ex), float(ey))[1])
+            polar(ex, ey)[1])
 
 
 def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color: Color,

@@ -10,7 +10,7 @@ origin on the ground under the body centre; mm, rad.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -20,10 +20,22 @@ from spqr.field.robot import ERS7, ROBOT, camera_transform
 
 @dataclass(frozen=True, slots=True)
 class Projection:
-    """A camera matrix (4x4 camera -> robot frame) with the ERS-7 intrinsics."""
+    """A camera matrix (4x4 camera -> robot frame) with the ERS-7 intrinsics.
+
+    The single-point methods (`ray`, `along_ray`, `range_between`) work on Python floats:
+    a detector asks for a few dozen single rays a frame, and numpy's per-call cost (~5 us
+    for a 3-vector) was most of what they cost."""
 
     camera: np.ndarray
     intrinsics: CameraIntrinsics
+    _rows: tuple[float, ...] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        r, t, k = self.camera[:3, :3], self.camera[:3, 3], self.intrinsics
+        # ray through (u, v) in the robot frame: r @ (1, -(u - cu) / fu, -(v - cv) / fv)
+        object.__setattr__(self, "_rows", (
+            *(float(x) for x in r.ravel()), *(float(x) for x in t),
+            float(k.cu), float(k.cv), 1.0 / float(k.fu), 1.0 / float(k.fv)))
 
     @classmethod
     def from_joints(cls, tilt: float, pan: float, nod: float, robot: ERS7 = ROBOT,
@@ -38,6 +50,11 @@ class Projection:
     def position(self) -> np.ndarray:
         """Camera centre (x, y, z) in the robot frame, mm."""
         return self.camera[:3, 3]
+
+    @property
+    def height(self) -> float:
+        """The camera centre's height above the carpet, mm."""
+        return self._rows[11]
 
     def rays(self, u: np.ndarray | float, v: np.ndarray | float) -> np.ndarray:
         """Robot-frame unit directions (..., 3) of the rays through image points."""
@@ -55,6 +72,14 @@ class Projection:
         rel = np.asarray(points, dtype=float) - self.position
         return camera_to_pixel(rel @ self.camera[:3, :3], self.intrinsics)
 
+    def ray(self, u: float, v: float) -> tuple[float, float, float]:
+        """Robot-frame unit direction of the ray through one image point (as `rays`)."""
+        r00, r01, r02, r10, r11, r12, r20, r21, r22, _, _, _, cu, cv, iu, iv = self._rows
+        a, b = (cu - u) * iu, (cv - v) * iv
+        x, y, z = r00 + r01 * a + r02 * b, r10 + r11 * a + r12 * b, r20 + r21 * a + r22 * b
+        n = math.sqrt(x * x + y * y + z * z)
+        return x / n, y / n, z / n
+
     def elevation(self, u: np.ndarray | float, v: np.ndarray | float) -> np.ndarray:
         """Angle (rad) of the rays through (u, v) above the horizontal plane."""
         d = self.rays(u, v)
@@ -65,18 +90,24 @@ class Projection:
         """Horizontal distance (mm) from the camera to an upright object whose parts at
         heights z_top > z_bottom (mm) appear at rows v_top < v_bottom of column u:
         D = (z_top - z_bottom) / (tan e_top - tan e_bottom), whatever the camera height."""
-        e = self.elevation(np.array([u, u]), np.array([v_top, v_bottom]))
-        spread = math.tan(float(e[0])) - math.tan(float(e[1]))
+        spread = _slope(self.ray(u, v_top)) - _slope(self.ray(u, v_bottom))
         return (z_top - z_bottom) / spread if spread > 1e-9 else math.inf
 
-    def along_ray(self, u: float, v: float, horizontal: float) -> np.ndarray:
+    def along_ray(self, u: float, v: float, horizontal: float) -> tuple[float, float]:
         """Robot-frame (x, y) of the point on the ray through (u, v) that lies `horizontal`
         mm (measured on the ground plane) from the camera."""
-        d = self.rays(u, v)
-        flat = math.hypot(float(d[0]), float(d[1]))
+        dx, dy, _ = self.ray(u, v)
+        px, py = self._rows[9], self._rows[10]
+        flat = math.hypot(dx, dy)
         if flat < 1e-9:
-            return self.position[:2].copy()
-        return self.position[:2] + horizontal * np.array([d[0], d[1]]) / flat
+            return px, py
+        return px + horizontal * dx / flat, py + horizontal * dy / flat
+
+
+def _slope(d: tuple[float, float, float]) -> float:
+    """tan of a unit direction's elevation: rise over horizontal run."""
+    z = min(1.0, max(-1.0, d[2]))
+    return math.tan(math.asin(z))
 
 
 def polar(x: float, y: float) -> tuple[float, float]:

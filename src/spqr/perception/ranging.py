@@ -12,8 +12,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from spqr.perception.projection import Projection
 
 
@@ -38,9 +36,8 @@ def by_ground(projection: Projection, u: float, v: float, z: float = 0.0,
               angle_sigma: float = 0.03) -> Estimate | None:
     """From where the ray through (u, v) meets the plane at height z; None when it does not
     go down to it."""
-    ray = projection.rays(u, v)
-    drop = -float(ray[2])
-    height = float(projection.position[2]) - z
+    drop = -projection.ray(u, v)[2]
+    height = projection.height - z
     if drop <= 1e-3 or height <= 0.0:
         return None
     flat = math.sqrt(max(1.0 - drop * drop, 0.0))
@@ -51,9 +48,12 @@ def by_ground(projection: Projection, u: float, v: float, z: float = 0.0,
 
 def fuse(estimates: list[Estimate | None]) -> Estimate | None:
     """The inverse-variance mean of the estimates there are (None when there are none)."""
-    present = [e for e in estimates if e is not None]
-    if not present:
+    total, weighted = 0.0, 0.0
+    for e in estimates:
+        if e is not None:
+            weight = 1.0 / max(e.sigma, 1e-6) ** 2
+            total += weight
+            weighted += weight * e.distance
+    if total == 0.0:
         return None
-    weights = np.array([1.0 / max(e.sigma, 1e-6) ** 2 for e in present])
-    values = np.array([e.distance for e in present])
-    return Estimate(float(values @ weights / weights.sum()), float(1.0 / math.sqrt(weights.sum())))
+    return Estimate(weighted / total, 1.0 / math.sqrt(total))

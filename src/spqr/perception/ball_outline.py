@@ -1,0 +1,117 @@
+"""The ball's pixels and outline in one numba pass: what `ball.fit_ball` fits a circle to.
+
+From the runs of the chosen orange regions, inside a crop window: the mask, its holes filled
+(the highlight on the ball is no edge: background 4-connected to the crop's border is
+outside, the rest is ball), the edge points on the cracks between mask pixels and their
+4-neighbours outside (none on the crop's border, which `ball` puts at the image border or
+well away from the ball), each weighted by what lies beyond it (field: 1, anything else: an
+occluder's weight), and evenly spread samples of the ball's and of the field's pixels.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from spqr.field.model import Color
+from spqr.representations.camera import COLOR_CODE
+
+GREEN, WHITE = COLOR_CODE[Color.GREEN], COLOR_CODE[Color.WHITE]
+
+
+@numba.njit(cache=True, nogil=True)
+def spread(n: int, count: int) -> np.ndarray:
+    """At most `count` indices of 0..n-1, evenly spread (numpy's linspace, truncated)."""
+    if n <= count:
+        return np.arange(n)
+    step = (n - 1) / (count - 1)
+    out = np.empty(count, dtype=np.int64)
+    for k in range(count - 1):
+        out[k] = int(k * step + 0.0)
+    out[count - 1] = n - 1
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _filled_mask(run_v, run_start, run_end, firsts, counts, u0, v0, h, w):
+    """The crop's mask of the regions' runs with its holes filled."""
+    mask = np.zeros((h, w), dtype=np.uint8)
+    for k in range(firsts.shape[0]):
+        for i in range(firsts[k], firsts[k] + counts[k]):
+            r = run_v[i] - v0
+            for c in range(run_start[i] - u0, run_end[i] - u0):
+                mask[r, c] = 1
+    outside = np.zeros((h, w), dtype=np.bool_)
+    stack = np.empty(h * w, dtype=np.int64)
+    top = 0
+    for r in range(h):
+        for c in range(w):
+            if (r == 0 or c == 0 or r == h - 1 or c == w - 1) and mask[r, c] == 0:
+                outside[r, c] = True
+                stack[top] = r * w + c
+                top += 1
+    while top > 0:
+        top -= 1
+        r, c = stack[top] // w, stack[top] % w
+        for dr, dc in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            rr, cc = r + dr, c + dc
+            if 0 <= rr < h and 0 <= cc < w and mask[rr, cc] == 0 and not outside[rr, cc]:
+                outside[rr, cc] = True
+                stack[top] = rr * w + cc
+                top += 1
+    for r in range(h):
+        for c in range(w):
+            if not outside[r, c]:
+                mask[r, c] = 1
+    return mask
+
+
+@numba.njit(cache=True, nogil=True)
+def _edge_points(mask, classes, u0, v0, occluder_weight):
+    """Crack points (u, v, image px) and their weights, in the order: left, right, top,
+    bottom cracks of the mask, each in raster order."""
+    h, w = mask.shape
+    points = np.empty((4 * h * w, 2))
+    weights = np.empty(4 * h * w)
+    n = 0
+    for side in range(4):
+        dr, dc = (0, -1) if side == 0 else (0, 1) if side == 1 else (-1, 0) if side == 2 else (1, 0)
+        for r in range(h):
+            for c in range(w):
+                rr, cc = r + dr, c + dc  # the mask pixel beside this outside one
+                if mask[r, c] or not (0 <= rr < h and 0 <= cc < w) or not mask[rr, cc]:
+                    continue
+                points[n, 0] = c + u0 + 0.5 + 0.5 * dc
+                points[n, 1] = r + v0 + 0.5 + 0.5 * dr
+                beyond = classes[r + v0, c + u0]
+                weights[n] = 1.0 if beyond == GREEN or beyond == WHITE else occluder_weight
+                n += 1
+    return points[:n], weights[:n]
+
+
+@numba.njit(cache=True, nogil=True)
+def ball_points(classes, run_v, run_start, run_end, firsts, counts, u0, v0, u1, v1,
+                inside_samples, edge_samples, occluder_weight):
+    """(edges (E, 2), their weights (E,), ball pixel samples (M, 2), field pixel samples
+    (K, 2), field pixels in the crop, ball area px, its mean u, mean v) of the regions whose
+    runs start at `firsts` (`counts` runs each), in the crop [u0, u1) x [v0, v1)."""
+    h, w = v1 - v0, u1 - u0
+    mask = _filled_mask(run_v, run_start, run_end, firsts, counts, u0, v0, h, w)
+    ball = np.empty((h * w, 2))
+    field = np.empty((h * w, 2))
+    n_ball, n_field = 0, 0
+    for r in range(h):
+        for c in range(w):
+            if mask[r, c]:
+                ball[n_ball, 0], ball[n_ball, 1] = c + u0 + 0.5, r + v0 + 0.5
+                n_ball += 1
+            k = classes[r + v0, c + u0]
+            if k == GREEN or k == WHITE:
+                field[n_field, 0], field[n_field, 1] = c + u0 + 0.5, r + v0 + 0.5
+                n_field += 1
+    edges, weights = _edge_points(mask, classes, u0, v0, occluder_weight)
+    keep = spread(edges.shape[0], edge_samples)
+    mean_u = ball[:n_ball, 0].mean() if n_ball else 0.0
+    mean_v = ball[:n_ball, 1].mean() if n_ball else 0.0
+    return (edges[keep], weights[keep], ball[spread(n_ball, inside_samples)],
+            field[spread(n_field, inside_samples)], n_field, n_ball, mean_u, mean_v)
