@@ -3,7 +3,7 @@
 Found before the straight lines so that its chords do not pass for short field lines: each
 ground point votes for the centres `radius` away from it (a Hough transform for circles of
 one radius, on a grid of `cell` mm); the best centre is refined on its inliers, and it counts
-when they lie all around it (`min_sectors`), which lines crossing it never do.
+when they lie all around it (`min_sectors`), which lines crossing it never do. One numba call.
 """
 
 from __future__ import annotations
@@ -30,13 +30,6 @@ class CircleParams:
     min_sectors: int = 5  # ... that must hold inliers (lines crossing it fill two to four)
 
 
-def _sectors(points: np.ndarray, centre: np.ndarray, sectors: int) -> int:
-    """How many of `sectors` equal sectors about the centre hold a point."""
-    angles = np.arctan2(points[:, 1] - centre[1], points[:, 0] - centre[0])
-    index = np.floor((angles + math.pi) / (2 * math.pi) * sectors).astype(np.int64) % sectors
-    return int(np.unique(index).size)
-
-
 @numba.njit(cache=True, nogil=True)
 def _best_cell(points, ring_x, ring_y, x0, y0, cell, nx, ny):
     """Centre (x - x0, y - y0) of the grid cell most points vote for (each for the centres
@@ -49,7 +42,56 @@ def _best_cell(points, ring_x, ring_y, x0, y0, cell, nx, ny):
             if 0 <= cx < nx and 0 <= cy < ny:
                 counts[cx, cy] += 1
     best = np.argmax(counts)
-    return np.array([(best // ny + 0.5) * cell, (best % ny + 0.5) * cell])
+    return (best // ny + 0.5) * cell, (best % ny + 0.5) * cell
+
+
+@numba.njit(cache=True, nogil=True)
+def _inliers(ground, tolerance, cx, cy, radius):
+    """Points within their tolerance of the circle about (cx, cy)."""
+    out = np.empty(ground.shape[0], dtype=np.bool_)
+    for i in range(ground.shape[0]):
+        r = math.hypot(ground[i, 0] - cx, ground[i, 1] - cy)
+        out[i] = abs(r - radius) <= tolerance[i]
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _find(ground, distances, radius, cell, directions, voters, tolerance, tolerance_ratio,
+          min_points, sectors, min_sectors):
+    """(found, centre x, y, inlier mask): the vote, three refinements on the inliers, the
+    sector check."""
+    n = ground.shape[0]
+    step = max(1, n // voters)
+    voting = ground[::step]
+    lx, ly = voting[:, 0].min() - radius, voting[:, 1].min() - radius
+    nx = int(math.ceil((voting[:, 0].max() + radius - lx) / cell)) + 1
+    ny = int(math.ceil((voting[:, 1].max() + radius - ly) / cell)) + 1
+    a = np.arange(directions) * (2 * math.pi / directions)
+    bx, by = _best_cell(voting, radius * np.cos(a), radius * np.sin(a), lx, ly, cell, nx, ny)
+    cx, cy = lx + bx, ly + by
+    tol = tolerance + tolerance_ratio * distances
+    for _ in range(3):  # move the centre to where its inliers say it is
+        inside = _inliers(ground, tol, cx, cy, radius)
+        count = inside.sum()
+        if count < min_points:
+            return False, cx, cy, inside
+        sx, sy = 0.0, 0.0
+        for i in range(n):
+            if inside[i]:
+                ox, oy = ground[i, 0] - cx, ground[i, 1] - cy
+                r = math.hypot(ox, oy)
+                sx += ground[i, 0] - radius * ox / r
+                sy += ground[i, 1] - radius * oy / r
+        cx, cy = sx / count, sy / count
+    inside = _inliers(ground, tol, cx, cy, radius)
+    if inside.sum() < min_points:
+        return False, cx, cy, inside
+    held = np.zeros(sectors, dtype=np.bool_)  # sectors about the centre that hold an inlier
+    for i in range(n):
+        if inside[i]:
+            angle = math.atan2(ground[i, 1] - cy, ground[i, 0] - cx)
+            held[int(math.floor((angle + math.pi) / (2 * math.pi) * sectors)) % sectors] = True
+    return held.sum() >= min_sectors, cx, cy, inside
 
 
 def find_center_circle(ground: np.ndarray, distances: np.ndarray,
@@ -59,25 +101,9 @@ def find_center_circle(ground: np.ndarray, distances: np.ndarray,
     (N, 2) at `distances` (mm) from the camera, or None."""
     if len(ground) < params.min_points:
         return None
-    a = np.arange(params.directions) * (2 * math.pi / params.directions)
-    step = max(1, len(ground) // params.voters)
-    voters = np.ascontiguousarray(ground[::step], dtype=np.float64)
-    low = voters.min(axis=0) - params.radius
-    shape = np.ceil((voters.max(axis=0) + params.radius - low) / params.cell).astype(np.int64) + 1
-    centre = low + _best_cell(voters, params.radius * np.cos(a), params.radius * np.sin(a),
-                              low[0], low[1], params.cell, int(shape[0]), int(shape[1]))
-    tolerance = params.tolerance + params.tolerance_ratio * distances
-    for _ in range(3):  # move the centre to where its inliers say it is
-        offset = ground - centre
-        r = np.linalg.norm(offset, axis=1)
-        inliers = np.abs(r - params.radius) <= tolerance
-        if inliers.sum() < params.min_points:
-            return None
-        centre = np.mean(ground[inliers] - params.radius * offset[inliers]
-                         / r[inliers, None], axis=0)
-    offset = ground - centre
-    inliers = np.abs(np.linalg.norm(offset, axis=1) - params.radius) <= tolerance
-    if (inliers.sum() < params.min_points
-            or _sectors(ground[inliers], centre, params.sectors) < params.min_sectors):
-        return None
-    return centre, inliers
+    found, cx, cy, inliers = _find(
+        np.ascontiguousarray(ground, dtype=np.float64),
+        np.ascontiguousarray(distances, dtype=np.float64), params.radius, params.cell,
+        params.directions, params.voters, params.tolerance, params.tolerance_ratio,
+        params.min_points, params.sectors, params.min_sectors)
+    return (np.array([cx, cy]), inliers) if found else None

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from spqr.field import FIELD
@@ -44,20 +45,73 @@ def width_limits(projection: Projection, params: LineParams) -> tuple[np.ndarray
     """Per row, the widest (px) a line may look in a column scan and in a row scan: the
     ground one pixel covers down and across the image at the middle column; 0 for rows that
     see no ground or only ground beyond `max_range`."""
-    h, w = projection.intrinsics.height, projection.intrinsics.width
-    rows = np.arange(h) + 0.5
-    u = np.concatenate([np.full(2 * h, w / 2), np.full(h, w / 2 + 1.0)])
-    v = np.concatenate([rows - 0.5, rows + 0.5, rows])
-    xy, hits = projection.ground(u, v)
-    top, bottom, side = xy[:h], xy[h:2 * h], xy[2 * h:]
-    centre = 0.5 * (top + bottom)
-    ok = (hits[:h] & hits[h:2 * h] & hits[2 * h:]
-          & (np.linalg.norm(centre - projection.position[:2], axis=1) <= params.max_range))
-    reach = params.width_slack * params.line_width
-    with np.errstate(divide="ignore", invalid="ignore"):
-        down = reach / np.linalg.norm(bottom - top, axis=1) + params.width_margin
-        across = reach / np.linalg.norm(side - centre, axis=1) + params.width_margin
-    return np.where(ok, down, 0.0), np.where(ok, across, 0.0)
+    k = projection.intrinsics
+    return _limits(np.ascontiguousarray(projection.camera), k.cu, k.cv, k.fu, k.fv, k.height,
+                   k.width, params.width_slack * params.line_width, params.width_margin,
+                   params.max_range)
+
+
+@numba.njit(cache=True, nogil=True)
+def _ground(camera, cu, cv, fu, fv, u, v):
+    """(hit, x, y): where the ray through (u, v) meets the carpet (as Projection.ground)."""
+    a, b = -(u - cu) / fu, -(v - cv) / fv
+    dx = camera[0, 0] + camera[0, 1] * a + camera[0, 2] * b
+    dy = camera[1, 0] + camera[1, 1] * a + camera[1, 2] * b
+    dz = camera[2, 0] + camera[2, 1] * a + camera[2, 2] * b
+    if dz >= -1e-9:
+        return False, 0.0, 0.0
+    t = -camera[2, 3] / dz
+    return True, camera[0, 3] + t * dx, camera[1, 3] + t * dy
+
+
+@numba.njit(cache=True, nogil=True)
+def _limits(camera, cu, cv, fu, fv, h, w, reach, margin, max_range):
+    down, across = np.zeros(h), np.zeros(h)
+    mid = w / 2
+    for j in range(h):
+        hit_t, tx, ty = _ground(camera, cu, cv, fu, fv, mid, j)
+        hit_b, bx, by = _ground(camera, cu, cv, fu, fv, mid, j + 1.0)
+        hit_s, sx, sy = _ground(camera, cu, cv, fu, fv, mid + 1.0, j + 0.5)
+        cx, cy = 0.5 * (tx + bx), 0.5 * (ty + by)
+        if not (hit_t and hit_b and hit_s) or math.hypot(cx - camera[0, 3],
+                                                         cy - camera[1, 3]) > max_range:
+            continue
+        step_down, step_across = math.hypot(bx - tx, by - ty), math.hypot(sx - cx, sy - cy)
+        down[j] = reach / step_down + margin if step_down > 0 else math.inf
+        across[j] = reach / step_across + margin if step_across > 0 else math.inf
+    return down, across
+
+
+@numba.njit(cache=True, nogil=True)
+def _segment(xy, max_residual, residual_ratio, min_length):
+    """(ok, x1, y1, x2, y2, theta, rho, residual) of the total-least-squares line through
+    ground points; not ok when too curved or too short."""
+    n = xy.shape[0]
+    mx, my = xy[:, 0].mean(), xy[:, 1].mean()
+    cuu, cvv, cuv = 0.0, 0.0, 0.0
+    for i in range(n):
+        dx, dy = xy[i, 0] - mx, xy[i, 1] - my
+        cuu += dx * dx
+        cvv += dy * dy
+        cuv += dx * dy
+    a = 0.5 * math.atan2(2.0 * cuv, cuu - cvv)  # the direction of largest spread
+    ux, uy, nx, ny = math.cos(a), math.sin(a), -math.sin(a), math.cos(a)
+    squares, lo, hi = 0.0, math.inf, -math.inf
+    for i in range(n):
+        dx, dy = xy[i, 0] - mx, xy[i, 1] - my
+        off = dx * nx + dy * ny
+        squares += off * off
+        along = dx * ux + dy * uy
+        lo, hi = min(lo, along), max(hi, along)
+    residual = math.sqrt(squares / n)
+    x1, y1, x2, y2 = mx + lo * ux, my + lo * uy, mx + hi * ux, my + hi * uy
+    if (residual > max_residual + residual_ratio * math.hypot(mx, my)
+            or math.hypot(x2 - x1, y2 - y1) < min_length):
+        return False, x1, y1, x2, y2, 0.0, 0.0, residual
+    rho = nx * mx + ny * my
+    if rho < 0.0:
+        nx, ny, rho = -nx, -ny, -rho
+    return True, x1, y1, x2, y2, math.atan2(ny, nx), rho, residual
 
 
 def fit_segment(xy: np.ndarray, params: LineParams) -> LineSegmentPercept | None:
@@ -65,25 +119,14 @@ def fit_segment(xy: np.ndarray, params: LineParams) -> LineSegmentPercept | None
     line (too few, too short, too curved)."""
     if len(xy) < max(2, params.hough.min_points // 2):
         return None
-    centre = xy.mean(axis=0)
-    d = xy - centre
-    cuu, cvv, cuv = float(d[:, 0] @ d[:, 0]), float(d[:, 1] @ d[:, 1]), float(d[:, 0] @ d[:, 1])
-    a = 0.5 * math.atan2(2.0 * cuv, cuu - cvv)  # the direction of largest spread
-    direction, normal = np.array([math.cos(a), math.sin(a)]), np.array([-math.sin(a), math.cos(a)])
-    residual = float(np.sqrt(np.mean((d @ normal) ** 2)))
-    if residual > params.max_residual + params.residual_ratio * float(np.linalg.norm(centre)):
+    ok, x1, y1, x2, y2, theta, rho, residual = _segment(
+        np.ascontiguousarray(xy, dtype=np.float64), params.max_residual,
+        params.residual_ratio, params.min_length)
+    if not ok:
         return None
-    along = d @ direction
-    a, b = centre + along.min() * direction, centre + along.max() * direction
-    if math.dist(a, b) < params.min_length:
-        return None
-    rho = float(normal @ centre)
-    if rho < 0.0:
-        normal, rho = -normal, -rho
     # many points close to their line: sure; few or scattered ones: less so
     confidence = min(1.0, len(xy) / 40.0) / (1.0 + residual / params.max_residual)
-    return LineSegmentPercept(float(a[0]), float(a[1]), float(b[0]), float(b[1]),
-                              math.atan2(float(normal[1]), float(normal[0])), rho, confidence)
+    return LineSegmentPercept(x1, y1, x2, y2, theta, rho, confidence)
 
 
 @dataclass(slots=True)
