@@ -203,3 +203,20 @@ def test_robots_cast_soft_shadows_that_keep_the_carpet_green(renderer):
     assert truth.labels[near] == truth.labels[far] == COLOR_CODE[Color.GREEN]
     assert int(img.yuv[near][0]) < int(bare.yuv[near][0]) - 3
     assert img.yuv[far][0] == bare.yuv[far][0]
+
+
+def test_a_team_drawn_on_two_threads_is_the_team_drawn_one_by_one():
+    rng = np.random.default_rng(7)
+    bodies = np.column_stack([rng.uniform(-2500, 2500, 8), rng.uniform(-1700, 1700, 8),
+                              rng.uniform(-math.pi, math.pi, 8)])
+    heads = np.column_stack([rng.uniform(-0.8, 0.0, 8), rng.uniform(-1.2, 1.2, 8),
+                             rng.uniform(0.0, 0.5, 8)])
+    teams, ball = np.arange(8) // 4, (300.0, -200.0)
+    threaded = CameraRenderer(Lighting(seed=3), workers=2)
+    for t in (0.0, 1.0 / 30):  # twice: the second frame reuses the threads and buffers
+        team = threaded.render_team(bodies, teams, heads, ball, t)
+        alone = CameraRenderer(Lighting(seed=3), workers=1)
+        for i, (image, truth) in enumerate(team):
+            want, want_truth = alone.render(bodies, teams, heads, ball, i, t)
+            assert image.robot == i and np.array_equal(image.yuv, want.yuv)
+            assert np.array_equal(truth.labels, want_truth.labels)

@@ -3,11 +3,17 @@
 `CameraRenderer(lighting).render(bodies, teams, heads, ball, robot_index, time)` draws what
 robot `robot_index` sees from its true camera pose, under the lighting scenario at `time`,
 and returns the `CameraImage` with its `PixelTruth` (colour class and object of each pixel).
-A renderer reuses its buffers (one per thread) and copies the outputs it returns.
+A renderer reuses its buffers and copies the outputs it returns.
+
+`render_team` draws every robot's image of a frame on `workers` threads (default: two where
+the machine has two cores, `SPQR_RENDER_THREADS` overrides): the frame kernel releases the
+GIL, each thread draws into its own buffers, and every image is the one `render` draws.
 """
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -56,6 +62,16 @@ class FrameBuffers:
                    image(np.uint8), plane(np.uint8))
 
 
+def default_workers() -> int:
+    """Threads `render_team` uses: `SPQR_RENDER_THREADS`, else two where there are two cores."""
+    given = os.environ.get("SPQR_RENDER_THREADS", "")
+    if given:
+        if not given.isdigit() or int(given) < 1:
+            raise SimError(f"SPQR_RENDER_THREADS={given!r}: expected a whole number >= 1")
+        return int(given)
+    return max(1, min(2, os.cpu_count() or 1))
+
+
 def noise_frame(time: float, robot: int) -> int:
     """The key of a frame's noise pattern: each robot and millisecond its own."""
     return int(round(time * 1000.0)) * 64 + (robot % 64)
@@ -66,7 +82,7 @@ class CameraRenderer:
 
     def __init__(self, lighting: Lighting | ScheduledLighting | None = None, field: Field = FIELD,
                  robot: ERS7 = ROBOT, body_height: float | None = None,
-                 body_pitch: float | None = None) -> None:
+                 body_pitch: float | None = None, workers: int | None = None) -> None:
         self.lighting = lighting or Lighting()
         self.field, self.robot = field, robot
         self.body_height, self.body_pitch = body_height, body_pitch
@@ -81,6 +97,9 @@ class CameraRenderer:
         self.vignette = vignette_map(w, h, self.response)
         self.table = gamma_table(self.response.gamma)
         self.buffers = FrameBuffers.of(h, w)
+        self.workers = default_workers() if workers is None else max(1, int(workers))
+        self._spare = [FrameBuffers.of(h, w) for _ in range(self.workers - 1)]
+        self._pool: ThreadPoolExecutor | None = None
 
     def respond(self, time: float) -> None:
         """Follow the camera response at `time` (a lighting schedule may change it): the
@@ -119,14 +138,15 @@ class CameraRenderer:
     def render(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
                ball: tuple[float, float], robot_index: int, time: float,
                head_rates: tuple[float, float, float] | None = None,
-               indices: np.ndarray | None = None, sway: np.ndarray | None = None
-               ) -> tuple[CameraImage, PixelTruth]:
+               indices: np.ndarray | None = None, sway: np.ndarray | None = None,
+               buffers: FrameBuffers | None = None) -> tuple[CameraImage, PixelTruth]:
         """Robot `robot_index`'s image at `time` s.
 
         bodies: (n, 3) global x, y, theta of the robots on the field; teams: (n,) 0 red 1 blue;
         heads: (n, 3) tilt, pan, nod (rad); ball: global (x, y); `indices` the robots' world
         indices (object ids; `robot_index` is one of them), default 0..n-1; sway: (n, 3)
-        body (pitch, roll, height) offsets from the stance (`spqr.sim.sway`), default none.
+        body (pitch, roll, height) offsets from the stance (`spqr.sim.sway`), default none;
+        `buffers` to draw into (default the renderer's own).
         """
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
         rows = np.flatnonzero(idx == robot_index)
@@ -141,7 +161,7 @@ class CameraRenderer:
         blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
         boxes = robot_boxes(np.asarray(bodies, float), np.asarray(teams), robot_index, idx)
         return self.render_camera(cam, boxes, ball, time, noise_frame(time, robot_index),
-                                  blur, robot_index)
+                                  blur, robot_index, buffers)
 
     def render_team(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
                     ball: tuple[float, float], time: float, indices: np.ndarray | None = None,
@@ -151,10 +171,25 @@ class CameraRenderer:
         match loop's `bodies, teams, heads` of the robots on the field, `indices` = on_field;
         `head_rates` (n, 3) rad/s for motion blur, `sway` (n, 3) as for `render`)."""
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
-        return [self.render(bodies, teams, heads, ball, int(i), time, indices=idx,
-                            head_rates=None if head_rates is None else tuple(head_rates[row]),
-                            sway=sway)
-                for row, i in enumerate(idx)]
+        self.respond(time)  # before the threads: each then finds the response current
+
+        def rows(chunk: np.ndarray, buffers: FrameBuffers) -> list[tuple[CameraImage, PixelTruth]]:
+            return [self.render(bodies, teams, heads, ball, int(idx[row]), time, indices=idx,
+                                head_rates=None if head_rates is None else tuple(head_rates[row]),
+                                sway=sway, buffers=buffers)
+                    for row in chunk]
+
+        chunks = np.array_split(np.arange(len(idx)), min(self.workers, max(1, len(idx))))
+        if len(chunks) == 1:
+            return rows(chunks[0], self.buffers)
+        if self._pool is None:
+            self._pool = ThreadPoolExecutor(self.workers - 1, thread_name_prefix="render")
+        others = [self._pool.submit(rows, chunk, buffers)
+                  for chunk, buffers in zip(chunks[1:], self._spare, strict=False)]
+        out = rows(chunks[0], self.buffers)
+        for job in others:
+            out += job.result()
+        return out
 
     def render_world(self, world: World, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
@@ -172,20 +207,22 @@ class CameraRenderer:
 
     def render_camera(self, cam: np.ndarray, boxes: np.ndarray, ball: tuple[float, float],
                       time: float, frame: int, blur: tuple[float, float] = (0.0, 0.0),
-                      robot_index: int = -1) -> tuple[CameraImage, PixelTruth]:
+                      robot_index: int = -1, buffers: FrameBuffers | None = None
+                      ) -> tuple[CameraImage, PixelTruth]:
         """The image from a camera pose (3x4 or 4x4 camera -> global), robot blocks as
         `boxes` (`render_scene.robot_boxes`)."""
-        b = self.buffers
+        b = self.buffers if buffers is None else buffers
         self.respond(time)
         self.draw(np.ascontiguousarray(cam[:3, :4]), boxes, np.asarray(ball, float),
-                  *self.lighting.light_array(time, frame, blur))
+                  *self.lighting.light_array(time, frame, blur), b)
         return (CameraImage(b.yuv.copy(), time, robot_index),
                 PixelTruth(b.labels.copy(), b.objects.copy()))
 
     def draw(self, cam: np.ndarray, boxes: np.ndarray, ball: np.ndarray, light: np.ndarray,
-             spots: np.ndarray) -> None:
-        """The kernels, in one call, into `self.buffers` (cam is 3x4 camera -> global)."""
-        b, sc = self.buffers, self.scene
+             spots: np.ndarray, buffers: FrameBuffers | None = None) -> None:
+        """The kernels, in one call, into `buffers` (default `self.buffers`; cam is 3x4
+        camera -> global)."""
+        b, sc = self.buffers if buffers is None else buffers, self.scene
         boxes = boxes if len(boxes) else np.zeros((0, sc.boxes.shape[1]))
         K.draw_frame(cam, self.au, self.bv, self.lens, sc.ground, sc.line_cells, sc.hall,
                      sc.boxes, sc.cylinders, boxes, ball, REFLECTANCE, light, spots,

@@ -16,7 +16,7 @@ from spqr.sim.render_ground import trace_ground
 from spqr.sim.render_objects import shade_shadows, trace_ball, trace_boxes, trace_cylinders
 
 
-@njit  # not cached: numba cannot see changes in the kernels it calls from other modules
+@njit(nogil=True)  # not cached: numba cannot see changes in the kernels it calls from other modules
 def draw_frame(cam, au, bv, lens, ground, cells, hall, static_boxes, cylinders, robot_boxes,
                ball, reflectance, light, spots, vignette, table, material_label, depth,
                material, objects, shade, hitx, hity, linear, blurred, yuv, labels) -> None:
