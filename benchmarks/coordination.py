@@ -6,7 +6,16 @@ Matches: oracle percepts, the `coordinated` team (red) against the baseline (blu
 of MATCH_SECONDS per seed, the red team's messages over the in-process channel at each loss
 and latency (jitter 20 % of the latency). Halfway through, the red striker crashes (stands,
 sends nothing) for CRASH_SECONDS, then comes back. Per frame of PLAYING, the active red
-robots (not penalized, not crashed) must hold distinct roles covering the expected ones.
+robots (not penalized, not crashed, not fallen: a robot that cannot play bids 0 and must
+hold no role) must hold distinct roles covering the expected ones.
+
+Transients are counted apart: the crash (until the others hold the expected roles) and the
+return (until the returned robot has a role again), and every other change of who can play,
+a robot falling, getting up, penalized or back from a penalty (until the roles are right
+again: the consensus delay plus the latency, by design).
+
+A bounded run: SPQR_BENCH_SEEDS (e.g. "1,2,3"), SPQR_BENCH_LOSSES, SPQR_BENCH_LATENCIES
+(comma-separated), SPQR_BENCH_LEVEL_MATCHES (0: no match-level comparison).
 """
 
 from __future__ import annotations
@@ -40,15 +49,23 @@ from spqr.coordination.match_wiring import NetworkedAgent, NetworkedTeams  # noq
 from spqr.coordination.roles import DEFAULT_ORDER, ROLES  # noqa: E402
 from spqr.experiments.match import Match, MatchConfig  # noqa: E402
 from spqr.representations.coordination import RoleAssignment  # noqa: E402
-from spqr.representations.motion import MotionRequest  # noqa: E402
+from spqr.representations.motion import MotionInfo, MotionRequest, Posture  # noqa: E402
+
+
+def numbers(name: str, default: tuple, kind: type = float) -> tuple:
+    """A comma-separated environment override of a benchmark size."""
+    text = os.environ.get(name)
+    return tuple(kind(v) for v in text.split(",")) if text else default
+
 
 SEED = 2005
-LOSSES = (0.0, 0.1, 0.3, 0.5)
-LATENCIES = (0.0, 0.1, 0.3)
-SEEDS = (1, 2, 3, 4, 5, 6)
+LOSSES = numbers("SPQR_BENCH_LOSSES", (0.0, 0.1, 0.3, 0.5))
+LATENCIES = numbers("SPQR_BENCH_LATENCIES", (0.0, 0.1, 0.3))
+SEEDS = numbers("SPQR_BENCH_SEEDS", (1, 2, 3, 4, 5, 6), int)
 MATCH_SECONDS = 90.0
 CRASH_AT, CRASH_SECONDS = 30.0, 15.0
-LEVEL_MATCHES, LEVEL_SECONDS = 20, 120.0
+LEVEL_MATCHES = int(os.environ.get("SPQR_BENCH_LEVEL_MATCHES", 20))
+LEVEL_SECONDS = 120.0
 FIELD_ROLES = [r for r in ROLES if r is not Role.GOALKEEPER]
 
 
@@ -80,6 +97,11 @@ class Tally:
     playing: int = 0
     bad: int = 0
     bad_steady: int = 0  # outside the crash and return transients
+    bad_settled: int = 0  # outside every transient (crash, return, changes of who can play)
+    able: set[int] | None = None
+    change_open: bool = False
+    change_frames: int = 0
+    settle: list[float] = field(default_factory=list)  # s to right roles after each change
     changes: int = 0
     previous: dict[int, Role] = field(default_factory=dict)
     crash_time: float | None = None
@@ -101,14 +123,25 @@ def observe(record: dict, match: Match, robots: list[Crashable], tally: Tally, n
     if record["game"]["phase"] != "playing":
         return
     tally.playing += 1
-    active = [i + 1 for i in range(4)
-              if not record["robots"][i]["penalized"] and not robots[i].crashed]
+    able = {i + 1 for i in range(4)
+            if not record["robots"][i]["penalized"]
+            and match.agents[i].blackboard[MotionInfo].posture is not Posture.FALLEN}
+    active = sorted(p for p in able if not robots[p - 1].crashed)
     roles = {p: match.agents[p - 1].blackboard[RoleAssignment].role for p in active}
     ok = len(set(roles.values())) == len(roles) and set(roles.values()) == expected(active)
     tally.bad += not ok
     crash_open = tally.crash_time is not None and tally.reassign is None
     return_open = tally.return_time is not None and tally.reenter is None
     tally.bad_steady += not ok and not crash_open and not return_open
+    if tally.able is not None and able != tally.able:
+        tally.change_open, tally.change_frames = True, 0
+    tally.able = able
+    if tally.change_open:
+        tally.change_frames += 1
+        if ok:
+            tally.change_open = False
+            tally.settle.append(tally.change_frames / 30)
+    tally.bad_settled += not ok and not crash_open and not return_open and not tally.change_open
     tally.changes += sum(1 for p, r in roles.items() if tally.previous.get(p, r) is not r)
     tally.previous = roles
     # transients in PLAYING time: a goal's kick-off pause does not count
@@ -159,6 +192,9 @@ def play(seed: int, loss: float, latency: float, seconds: float = MATCH_SECONDS)
         "seed": seed, "loss": loss, "latency": latency, "score": result.score,
         "bad_share": tally.bad / max(tally.playing, 1),
         "bad_share_steady": tally.bad_steady / max(tally.playing, 1),
+        "bad_share_settled": tally.bad_settled / max(tally.playing, 1),
+        "ability_changes_per_minute": len(tally.settle) / max(tally.playing / 30 / 60, 1e-9),
+        "settle_s": tally.settle,
         "changes_per_minute": tally.changes / max(tally.playing / 30 / 60, 1e-9),
         "reassign_s": tally.reassign, "reenter_s": tally.reenter,
         "messages_per_s": statistics.mean(hub.packets_sent[k] for k in red) / sim,
@@ -223,9 +259,17 @@ def consistency_figures(runs: list[dict]) -> tuple[list[Figure], dict]:
             bad = [r["bad_share"] for r in cell]
             reassign = [r["reassign_s"] for r in cell if r["reassign_s"] is not None]
             steady = [r["bad_share_steady"] for r in cell]
+            settled = [r["bad_share_settled"] for r in cell]
+            settle = [s for r in cell for s in r["settle_s"]]
             table[f"loss {loss:.0%} latency {latency * 1000:.0f} ms"] = {
                 "bad_share_mean": statistics.mean(bad), "bad_share_max": max(bad),
                 "bad_share_steady_mean": statistics.mean(steady), "bad_share_steady_max": max(steady),
+                "bad_share_settled_mean": statistics.mean(settled),
+                "bad_share_settled_max": max(settled),
+                "ability_changes_per_minute": statistics.mean(r["ability_changes_per_minute"]
+                                                              for r in cell),
+                "settle_s_mean": statistics.mean(settle) if settle else None,
+                "settle_s_max": max(settle) if settle else None,
                 "changes_per_minute": statistics.mean(r["changes_per_minute"] for r in cell),
                 "reassign_s_mean": statistics.mean(reassign) if reassign else None,
                 "reassign_s_max": max(reassign) if reassign else None,
@@ -240,17 +284,21 @@ def consistency_figures(runs: list[dict]) -> tuple[list[Figure], dict]:
                               "loss 0 %, latency 0", 100 * base["bad_share_mean"],
                               spread={"max": 100 * row["bad_share_max"]},
                               target="< 1 % at 30 % loss" if "30%" in name else ""))
-    for name in ("loss 30% latency 0 ms", "loss 30% latency 100 ms", "loss 30% latency 300 ms"):
+    lossy = [name for name in table if name.startswith("loss 30%")]
+    for name in lossy:
         row = table[name]
         figures.append(Figure(f"duplicated/missing role outside crash transients, {name}",
                               100 * row["bad_share_steady_mean"], "%", "loss 0 %, latency 0",
                               100 * base["bad_share_steady_mean"],
                               spread={"max": 100 * row["bad_share_steady_max"]}, target="< 1 %"))
-    for name in ("loss 30% latency 100 ms", "loss 30% latency 300 ms"):
-        row = table[name]
+        figures.append(Figure(f"duplicated/missing role outside every transient, {name}",
+                              100 * row["bad_share_settled_mean"], "%", "loss 0 %, latency 0",
+                              100 * base["bad_share_settled_mean"],
+                              spread={"max": 100 * row["bad_share_settled_max"]}))
         figures.append(Figure(f"reassignment after a crash, {name}", row["reassign_s_mean"] or float("nan"),
                               "s", "drop timeout (config)", CoordinationParams().timeout,
-                              spread={"max": row["reassign_s_max"] or float("nan")}, target="< 1 s"))
+                              spread={"max": row["reassign_s_max"] or float("nan")},
+                              target="< drop timeout"))
         figures.append(Figure(f"role changes per minute (team), {name}", row["changes_per_minute"], "/min",
                               "loss 0 %, latency 0", base["changes_per_minute"]))
     figures.append(Figure("messages per second per robot", base["messages_per_s"], "/s",
@@ -289,7 +337,7 @@ def main() -> None:
     runs = [play(seed, loss, latency) for loss in LOSSES for latency in LATENCIES for seed in SEEDS]
     bids = [b for r in runs for b in r["bids"]]
     figures, table = consistency_figures(runs)
-    level, level_table = match_level()
+    level, level_table = match_level() if LEVEL_MATCHES else ([], {})
     figures = assignment_figures(bids) + codec_figures() + figures + level
     for r in runs:
         del r["bids"]

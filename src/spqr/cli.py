@@ -57,7 +57,8 @@ def match(
              "robot's image and let its own perception modules see (the team's [camera] "
              "table).")] = "oracle",
     lighting: Annotated[str, typer.Option(
-        help="Lighting scenario for --perception camera (configs/lighting.toml).")] = "constant",
+        help="The light for --perception camera: a scenario or a schedule of "
+             "configs/lighting.toml (e.g. constant, slow_dimming, combined).")] = "constant",
     radio: Annotated[Path | None, typer.Option(
         help="Team network for coordinated teams: a TOML with a [channel] table "
              "(loss, delay, jitter, reorder, duplicate), e.g. configs/coordination_lossy.toml.")

@@ -77,3 +77,20 @@ def test_fixed_roles_give_each_able_robot_its_numbers_role_whatever_the_utilitie
     bids = [bid(1, 1, 9, 9, 9), bid(2, 9, 1, 1, 1), bid(3, 1, 9, 1, 1), bid(4, 0, 0, 0, 0)]
     assert by_number(bids) == {1: G, 2: S, 3: D, 4: Role.NONE}
     assert greedy(bids, DEFAULT_ORDER) != by_number(bids)
+
+
+def test_the_vacant_role_is_the_most_important_one_nobody_holds():
+    from spqr.coordination.assignment import vacant
+
+    others = {1: Role.GOALKEEPER, 3: Role.STRIKER, 4: Role.DEFENDER, 2: Role.NONE}
+    assert vacant(others, 2, DEFAULT_ORDER) is Role.SUPPORTER
+    assert vacant({2: Role.STRIKER, 3: Role.DEFENDER, 1: Role.NONE}, 1, DEFAULT_ORDER) \
+        is Role.GOALKEEPER                                      # a fixed keeper: only the goal
+    assert vacant({1: Role.GOALKEEPER, 2: Role.STRIKER, 4: Role.NONE}, 4, DEFAULT_ORDER) \
+        is Role.DEFENDER
+    assert vacant({2: Role.STRIKER, 4: Role.NONE}, 4, DEFAULT_ORDER, keeper_fixed=False) \
+        is Role.GOALKEEPER
+    assert vacant({1: Role.GOALKEEPER, 2: Role.NONE, 3: Role.DEFENDER}, 2, DEFAULT_ORDER,
+                  dynamic_roles=False) is Role.STRIKER          # fixed roles: its number's
+    full = {1: Role.GOALKEEPER, 2: Role.STRIKER, 3: Role.DEFENDER, 4: Role.SUPPORTER}
+    assert vacant(full | {5: Role.NONE}, 5, DEFAULT_ORDER) is Role.NONE

@@ -54,6 +54,20 @@ def test_a_penalized_robot_leaves_at_once_and_returns_when_unpenalized():
     assert run.run_until(lambda: run.consistent() and run.last[2].role is not Role.NONE, 3.0)
 
 
+@pytest.mark.parametrize("player", [1, 2])
+def test_a_robot_back_from_a_penalty_takes_the_vacant_role_at_once_without_a_duplicate(player):
+    run = team(ChannelParams(delay=0.3, jitter=0.05))
+    settle(run)
+    run.penalized.add(player)
+    assert run.run_until(run.consistent, seconds=3.0) is not None
+    run.run(1.0)
+    run.penalized.discard(player)
+    for _ in range(60):  # through the consensus time, when everybody counts it again
+        run.step()
+        assert run.consistent(), {p: a.role for p, a in run.last.items()}
+    assert run.agree()
+
+
 def test_a_restarted_robot_re_enters_the_assignment():
     run = team(LOSSY)
     settle(run)

@@ -8,7 +8,7 @@ import sys
 SPQR = [sys.executable, "-c", "from spqr.cli import app; app(prog_name='spqr')"]
 
 
-def test_ablate_plays_the_chosen_row_and_lists_the_camera_rows_as_waiting(tmp_path):
+def test_ablate_plays_the_chosen_row_and_says_the_camera_rows_need_camera_perception(tmp_path):
     run = subprocess.run(SPQR + ["ablate", "--only", "team ball", "--only", "segmentation",
                                  "--seeds", "4..4", "--duration", "5", "--halves", "1",
                                  "--workers", "1", "--out", str(tmp_path), "--json"],
@@ -17,7 +17,9 @@ def test_ablate_plays_the_chosen_row_and_lists_the_camera_rows_as_waiting(tmp_pa
     rows = json.loads(run.stdout)
     assert [r["idea"] for r in rows] == ["dynamic segmentation (changing light)",
                                          "dynamic segmentation (constant light)", "team ball"]
-    assert [r["waits_for"] for r in rows[:2]] == ["camera perception"] * 2
+    assert [(r["config"], r["waits_for"]) for r in rows[:2]] == [
+        ("spqr_color_table", "--perception camera")] * 2
+    assert [r["lighting"] for r in rows[:2]] == ["combined", "constant"]
     played = rows[2]
     assert played["config"] == "ablations/spqr_no_team_ball" and played["matches"] == 1
     match = json.loads((tmp_path / "spqr_no_team_ball" / "matches.jsonl").read_text())
@@ -25,3 +27,23 @@ def test_ablate_plays_the_chosen_row_and_lists_the_camera_rows_as_waiting(tmp_pa
     full = match["score"]["red"] - match["score"]["blue"]
     assert played["goal_difference"]["mean"] == full
     assert json.loads((tmp_path / "ablations.json").read_text()) == rows
+
+
+def test_the_changing_light_row_renders_both_teams_under_its_schedule():
+    from spqr.experiments.ablation import ABLATIONS, CHANGING_LIGHT
+    from spqr.experiments.match import Match, MatchConfig
+    from spqr.experiments.tournament import Tournament
+    from spqr.sim.lighting_schedule import ScheduledLighting
+
+    row = next(a for a in ABLATIONS if a.lighting == CHANGING_LIGHT)
+    assert (row.config, row.needs, row.slug) == ("spqr_color_table", "camera",
+                                                 "spqr_color_table-combined")
+    assert not row.playable("oracle") and row.playable("camera")
+    job = Tournament("spqr", row.config, (4, 5), 5.0, 1, "camera", row.lighting).job(5)
+    assert (job.red, job.blue, job.lighting) == ("spqr_color_table", "spqr", CHANGING_LIGHT)
+    match = Match(MatchConfig(seed=job.seed, half_duration=job.half_duration, halves=1,
+                              teams=(job.red, job.blue), perception=job.perception,
+                              lighting=job.lighting))
+    light = match.camera.lighting
+    assert isinstance(light, ScheduledLighting) and light.schedule.name == CHANGING_LIGHT
+    assert light.level(100.0) < 0.7 * light.level(0.0)

@@ -103,3 +103,17 @@ def test_a_missing_file_or_a_file_without_a_name_is_a_clear_error(tmp_path):
         load_schedule(f"{tmp_path}/none.toml:x")
     with pytest.raises(ConfigError, match="FILE.toml:NAME"):
         load_schedule(str(write(tmp_path, OUTSIDE)))
+
+
+def test_a_match_light_is_a_scenario_or_else_a_schedule_and_a_bad_name_lists_both():
+    from spqr.sim.lighting import Lighting
+    from spqr.sim.lighting_schedule import ScheduledLighting, match_lighting
+
+    assert isinstance(match_lighting("constant"), Lighting)       # a scenario before a schedule
+    assert isinstance(match_lighting("sudden_drop"), Lighting)
+    combined = match_lighting("combined", seed=4)
+    assert isinstance(combined, ScheduledLighting) and combined.seed == 4
+    assert combined.level(100.0) < 0.7 * combined.level(0.0)      # the light does change
+    with pytest.raises(ConfigError, match=r"'dusk'.*scenarios: .*slow_dimming.*schedules: "
+                                          r".*combined"):
+        match_lighting("dusk")

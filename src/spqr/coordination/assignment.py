@@ -73,6 +73,21 @@ def by_number(bids: Iterable[Bid]) -> dict[int, Role]:
     return {b.player: NUMBER_ROLE.get(b.player, Role.NONE) if b.able else Role.NONE for b in bids}
 
 
+def vacant(assignment: Mapping[int, Role], player: int, order: Sequence[Role],
+           keeper_fixed: bool = True, dynamic_roles: bool = True) -> Role:
+    """The role `player` may take that nobody holds in `assignment`: the most important one
+    (with fixed roles, its number's role; a fixed keeper only the goal), NONE if all are held."""
+    held = {role for p, role in assignment.items() if p != player}
+    if not dynamic_roles:
+        candidates = [NUMBER_ROLE.get(player, Role.NONE)]
+    elif keeper_fixed:
+        candidates = ([Role.GOALKEEPER] if player == KEEPER_NUMBER else
+                      [r for r in order if r is not Role.GOALKEEPER])
+    else:
+        candidates = list(order)
+    return next((r for r in candidates if r is not Role.NONE and r not in held), Role.NONE)
+
+
 def optimal(bids: Iterable[Bid], order: Sequence[Role], keeper_fixed: bool = True
             ) -> dict[int, Role]:
     """The assignment of the same roles greedy fills (the most important ones, one per able

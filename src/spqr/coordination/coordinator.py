@@ -11,6 +11,13 @@ decision would then be favoured again one delay later, and a single noisy switch
 at that period forever. The checks against the announcements, which all robots share, make
 robots that disagree drop the disputed incumbency and fall back to the utilities, on which
 they agree; after a switch nobody is incumbent until the announcements have caught up.
+
+A robot back in play (up after a fall, back from a penalty) is unable in every robot's bids
+at the consensus time for one consensus delay more. Meanwhile it takes the most important
+role nobody holds in its view (`vacant`): the others, who do not count it yet, hold the
+other roles, so the team is complete at once without a duplicate (it waited in NONE for the
+delay before: 0.43 s of a missing role per fall or penalty). At the consensus time all
+robots count it, and the greedy assignment takes over as for any change.
 """
 
 from __future__ import annotations
@@ -18,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 
-from spqr.coordination.assignment import Bid, by_number, greedy
+from spqr.coordination.assignment import Bid, by_number, greedy, vacant
 from spqr.coordination.config import CoordinationParams
 from spqr.coordination.message import Flags, TeamMessage, encode
 from spqr.coordination.plan_tokens import PlanTokens
@@ -64,6 +71,9 @@ class Coordinator:
         bids = self.with_incumbents([own] + self.teammates.bids(now))
         assignment = (greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
                       if self.params.dynamic_roles else by_number(bids))
+        if situation.able and not own.able:  # back in play before the consensus time
+            assignment[self.player] = vacant(assignment, self.player, self.order,
+                                             self.params.keeper_fixed, self.params.dynamic_roles)
         self.previous, self.role = assignment, assignment[self.player]
         return RoleAssignment(self.role, sorted(assignment.items()),
                               [u / UTILITY_SCALE for u in mine], sorted(assignment)), packet

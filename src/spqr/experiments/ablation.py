@@ -3,8 +3,10 @@ per row; an idea's worth is the full team's goal difference against that copy, i
 match with its 95 % interval.
 
 Each switched-off team is a team config of its own (`spqr/robot/teams/ablations/*.toml`,
-`extends = "spqr"` plus one parameter or module), so `spqr match --teams` plays it too and
-`spqr modules --team` shows what changed.
+`extends = "spqr"` plus one parameter or module; the segmentation rows play
+`spqr_color_table`, the Variable Lighting Challenge's baseline), so `spqr match --teams`
+plays it too and `spqr modules --team` shows what changed. The segmentation rows are about
+seeing: they need camera perception (`spqr ablate --perception camera`).
 """
 
 from __future__ import annotations
@@ -12,30 +14,38 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 FULL_TEAM = "spqr"
-CAMERA_PERCEPTION = "camera perception"
+CAMERA = "camera"
+CHANGING_LIGHT = "combined"  # configs/lighting.toml: dimming, a bank off, warm, flicker, gain
 
 
 @dataclass(frozen=True, slots=True)
 class Ablation:
-    """One row: `idea` replaced by `instead`, played by team `config` (None: it cannot be
-    played yet, it waits for `waits_for`)."""
+    """One row: `idea` replaced by `instead`, played by team `config` under `lighting`;
+    `needs` a percept source (camera: the row is about seeing, oracle percepts cannot
+    play it)."""
 
     idea: str
     instead: str
-    config: str | None
-    waits_for: str = ""
+    config: str
+    needs: str | None = None
+    lighting: str = "constant"
 
     @property
     def slug(self) -> str:
-        """Folder name of the row's tournament: its config's name."""
-        return (self.config or "").rsplit("/", 1)[-1]
+        """Folder name of the row's tournament: its config's name (and its light)."""
+        name = self.config.rsplit("/", 1)[-1]
+        return name if self.lighting == "constant" else f"{name}-{self.lighting}"
+
+    def playable(self, perception: str) -> bool:
+        return self.needs is None or self.needs == perception
 
 
 ABLATIONS: tuple[Ablation, ...] = (
     Ablation("dynamic segmentation (changing light)", "colour table calibrated under constant "
-             "light, played under a changing-light schedule", None, CAMERA_PERCEPTION),
+             f"light, played under the changing-light schedule '{CHANGING_LIGHT}'",
+             "spqr_color_table", CAMERA, CHANGING_LIGHT),
     Ablation("dynamic segmentation (constant light)", "colour table calibrated under constant "
-             "light, played under constant light", None, CAMERA_PERCEPTION),
+             "light, played under constant light", "spqr_color_table", CAMERA),
     Ablation("sensor resetting", "off", "ablations/spqr_no_resetting"),
     Ablation("goalkeeper pose", "normal gait", "ablations/spqr_normal_keeper_gait"),
     Ablation("dynamic roles", "fixed roles", "ablations/spqr_fixed_roles"),
@@ -52,7 +62,7 @@ def select(names: list[str] | None) -> list[Ablation]:
     if not names:
         return list(ABLATIONS)
     rows = [a for a in ABLATIONS
-            if any(n.lower() in a.idea.lower() or n in (a.config or "") for n in names)]
+            if any(n.lower() in a.idea.lower() or n in a.config for n in names)]
     if not rows:
         known = "; ".join(a.idea for a in ABLATIONS)
         raise TournamentError(f"--only {', '.join(names)}: no ablation matches (known: {known})")

@@ -27,8 +27,10 @@ RayAddress = Annotated[str | None, typer.Option(
 Duration = Annotated[float, typer.Option(help="Length of each half, in seconds of play.")]
 Halves = Annotated[int, typer.Option(help="Number of halves.")]
 Seeds = Annotated[str | None, typer.Option(
-    help="Seed range A..B (default: the held-out seeds from 100000, docs/experiments.md).")]
+    help="Seed range A..B (default: the held-out tournament seeds, docs/experiments.md).")]
 Perception = Annotated[str, typer.Option(help="oracle, or camera.")]
+Lighting = Annotated[str, typer.Option(
+    help="The light with --perception camera: a scenario or schedule of configs/lighting.toml.")]
 AsJson = Annotated[bool, typer.Option("--json", help="Print the summary as JSON.")]
 
 
@@ -48,10 +50,12 @@ def seed_list(matches: int | None, seeds: str | None) -> tuple[int, ...]:
     return tuple(tournament_seeds(matches, parse_seeds(seeds) if seeds else None))
 
 
-def default_out(first: str, second: str, duration: float, halves: int, perception: str) -> Path:
+def default_out(first: str, second: str, duration: float, halves: int, perception: str,
+                lighting: str = "constant") -> Path:
     """Same options, same folder: running the command again resumes it."""
+    light = "" if perception != "camera" or lighting == "constant" else f"-{lighting}"
     return (Path("tournaments") /
-            f"{Path(first).stem}-v-{Path(second).stem}-{halves}x{duration:g}s-{perception}")
+            f"{Path(first).stem}-v-{Path(second).stem}-{halves}x{duration:g}s-{perception}{light}")
 
 
 def play_with_progress(tournament: Any, out: Path, backend: Any, label: str, quiet: bool
@@ -95,6 +99,7 @@ def tournament(
     halves: Halves = 2,
     seeds: Seeds = None,
     perception: Perception = "oracle",
+    lighting: Lighting = "constant",
     workers: Workers = 2,
     ray: RayAddress = None,
     out: Annotated[Path | None, typer.Option(
@@ -111,8 +116,8 @@ def tournament(
     if matches is None and seeds is None:
         raise TournamentError("give --matches N (and/or --seeds A..B)")
     t = Tournament(red_config, blue_config, seed_list(matches, seeds), duration, halves,
-                   perception)
-    out = out or default_out(red_config, blue_config, duration, halves, perception)
+                   perception, lighting)
+    out = out or default_out(red_config, blue_config, duration, halves, perception, lighting)
     rows = play_with_progress(t, out, backend_for(workers, ray), "tournament", as_json)
     summary = summarize(rows, red_config, blue_config)
     figure = plot_tournament(rows, summary, out / "tournament.png")
@@ -165,6 +170,9 @@ def ablate(
     duration: Duration = 600.0,
     halves: Halves = 2,
     seeds: Seeds = None,
+    perception: Annotated[str, typer.Option(
+        help="oracle (the segmentation rows are not played), or camera (every row, the "
+             "segmentation rows too).")] = "oracle",
     workers: Workers = 2,
     ray: RayAddress = None,
     only: Annotated[list[str] | None, typer.Option(
@@ -186,27 +194,32 @@ def ablate(
     rows = select(only)
     if list_rows:
         for row in rows:
-            where = team_config_path(row.config) if row.config else f"waits for {row.waits_for}"
-            console.print(f"{row.idea} -> {row.instead}: {where}")
+            needs = f" (needs --perception {row.needs})" if row.needs else ""
+            light = f", lighting {row.lighting}" if row.lighting != "constant" else ""
+            console.print(f"{row.idea} -> {row.instead}: {team_config_path(row.config)}"
+                          f"{light}{needs}")
         return
     if matches is None and seeds is None:
         raise TournamentError("give --matches N (and/or --seeds A..B)")
     seed_tuple = seed_list(matches, seeds)
-    out = out or Path("ablations") / f"{halves}x{duration:g}s-oracle"
+    out = out or Path("ablations") / f"{halves}x{duration:g}s-{perception}"
     backend = backend_for(workers, ray)
     results = []
     for row in rows:
-        if row.config is None:
-            results.append({"idea": row.idea, "instead": row.instead, "config": None,
-                            "waits_for": row.waits_for})
+        head = {"idea": row.idea, "instead": row.instead, "config": row.config,
+                "lighting": row.lighting}
+        if not row.playable(perception):
+            results.append(head | {"waits_for": f"--perception {row.needs}"})
             continue
-        t = Tournament(FULL_TEAM, row.config, seed_tuple, duration, halves)
+        t = Tournament(FULL_TEAM, row.config, seed_tuple, duration, halves, perception,
+                       row.lighting)
         played = play_with_progress(t, out / row.slug, backend, row.idea, as_json)
         summary = summarize(played, FULL_TEAM, row.config)
         plot_tournament(played, summary, out / row.slug / "tournament.png")
         (out / row.slug / "summary.json").write_text(json.dumps(summary.to_dict(), indent=2))
-        results.append({"idea": row.idea, "instead": row.instead, "config": row.config,
-                        "results": str(out / row.slug / "matches.jsonl")} | summary.to_dict())
+        results.append(head | {"perception": perception,
+                               "results": str(out / row.slug / "matches.jsonl")}
+                       | summary.to_dict())
     (out / "ablations.json").write_text(json.dumps(results, indent=2))
     if as_json:
         print(json.dumps(results))
@@ -223,8 +236,8 @@ def print_ablations(results: list[dict[str, Any]]) -> None:
     for col in ("idea", "instead", "matches", "match", "worth (goals)", "per 20 min", "W-D-L"):
         table.add_column(col, justify="left" if col in ("idea", "instead") else "right")
     for r in results:
-        if r["config"] is None:
-            table.add_row(r["idea"], r["instead"], "-", "-", f"waits for {r['waits_for']}", "", "")
+        if "waits_for" in r:
+            table.add_row(r["idea"], r["instead"], "-", "-", f"needs {r['waits_for']}", "", "")
             continue
         worth, per20 = (Interval(**r[k]) for k in ("goal_difference", "goal_difference_20min"))
         table.add_row(r["idea"], r["instead"], str(r["matches"]),

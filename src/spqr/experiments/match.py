@@ -53,7 +53,7 @@ from spqr.robot.agent import PERCEPTION_SOURCES, Agent
 from spqr.robot.team import team_config_path, team_oracle
 from spqr.sim import state as S
 from spqr.sim.camera import CameraRenderer
-from spqr.sim.lighting import load_lighting
+from spqr.sim.lighting_schedule import match_lighting
 from spqr.sim.oracle import Oracle
 from spqr.sim.oracle_config import OracleConfig
 from spqr.sim.params import SimParams
@@ -89,7 +89,7 @@ class MatchConfig:
     rules: Path | None = None  # TOML with a [rules] table (durations, penalties)
     gamecontroller: LinkConfig | None = None  # also broadcast GameController packets (port, version)
     robots_hear_gamecontroller: bool = False  # robots read the game state only from the packets
-    lighting: str = "constant"  # lighting scenario of the camera renderer (configs/lighting.toml)
+    lighting: str = "constant"  # camera renderer's light: a scenario or schedule of configs/lighting.toml
     radio: Path | None = None  # team network: a coordination TOML's [channel] (loss, delay...)
     record_camera: int | None = None  # robot index whose camera frames go into the replay
     camera_every: int = 1  # record every k-th frame of that robot's camera
@@ -168,7 +168,7 @@ class Match:
         self.oracles = self.team_oracles(config, files.get("oracle"))
         # Camera mode renders every robot's image each frame and the robots' own perception
         # modules make the percepts from it and the head joint angles; oracle mode gives them.
-        self.camera = (CameraRenderer(load_lighting(config.lighting, seed=config.seed))
+        self.camera = (CameraRenderer(match_lighting(config.lighting, seed=config.seed))
                        if config.perception == "camera" else None)
         self.recorder = None
         if config.record_camera is not None:

@@ -2,7 +2,7 @@
 seeds, played on a backend (local process pool or Ray cluster), every finished match
 appended to the results file, so that a run resumes where it stopped.
 
-A match is a pure function of (seed, configs, half duration, halves, perception): its row is
+A match is a pure function of (seed, configs, half duration, halves, perception, lighting): its row is
 the same on any backend, and a row in the results file is never played again.
 """
 
@@ -21,12 +21,14 @@ from spqr.experiments.ray_backend import run_on_ray
 from spqr.experiments.results import ResultsFile
 from spqr.experiments.tournament_job import MatchJob, play_match
 from spqr.robot.team import team_config_path
+from spqr.sim.lighting_schedule import match_lighting
 
 RowCallback = Callable[[MatchJob, dict[str, Any]], None]
 LostCallback = Callable[[list[MatchJob]], None]
 Backend = Callable[[list[MatchJob], RowCallback, LostCallback], None]
 RESULTS_NAME = "matches.jsonl"
-IDENTITY = ("red", "blue", "first_side", "half_duration", "halves", "perception")
+IDENTITY = ("red", "blue", "first_side", "half_duration", "halves", "perception", "lighting")
+ROW_DEFAULTS = {"lighting": "constant"}  # fields that rows written before them lack
 
 
 def pool_backend(workers: int) -> Backend:
@@ -53,10 +55,14 @@ class Tournament:
     half_duration: float = 600.0
     halves: int = 2
     perception: str = "oracle"
+    lighting: str = "constant"
 
     def __post_init__(self) -> None:
         MatchConfig(half_duration=self.half_duration, halves=self.halves,
-                    teams=(self.first, self.second), perception=self.perception).check()
+                    teams=(self.first, self.second), perception=self.perception,
+                    lighting=self.lighting).check()
+        if self.perception == "camera":
+            match_lighting(self.lighting)  # an unknown light fails here, not in every worker
         if len(set(self.seeds)) != len(self.seeds):
             raise TournamentError("a tournament plays each seed once")
         object.__setattr__(self, "first", team_reference(self.first))
@@ -66,7 +72,7 @@ class Tournament:
         swapped = seed % 2 == 1
         red, blue = (self.second, self.first) if swapped else (self.first, self.second)
         return MatchJob(seed, red, blue, "blue" if swapped else "red", self.half_duration,
-                        self.halves, self.perception)
+                        self.halves, self.perception, self.lighting)
 
     def jobs(self) -> list[MatchJob]:
         return [self.job(seed) for seed in self.seeds]
@@ -82,9 +88,10 @@ def played(tournament: Tournament, rows: list[dict[str, Any]], where: Path) -> d
         if job is None:
             continue
         for name in IDENTITY:
-            if row.get(name) != getattr(job, name):
+            value = row.get(name, ROW_DEFAULTS.get(name))
+            if value != getattr(job, name):
                 raise TournamentError(
-                    f"{where}: seed {row['seed']} was played with {name} = {row.get(name)!r}, "
+                    f"{where}: seed {row['seed']} was played with {name} = {value!r}, "
                     f"this tournament has {getattr(job, name)!r}: use another --out folder")
         out[row["seed"]] = row
     return out

@@ -35,6 +35,7 @@ class MatchJob:
     half_duration: float
     halves: int = 2
     perception: str = "oracle"
+    lighting: str = "constant"  # the camera's light (a scenario or schedule); oracle: unused
 
     def describe(self) -> str:
         return f"seed {self.seed} ({self.red} v {self.blue})"
@@ -44,7 +45,8 @@ def play_match(job: MatchJob) -> dict[str, Any]:
     """Play the match (no replay) and return its row: the job, the score as `spqr match
     --json` gives it, and per side possession, penalties and localization error."""
     match = Match(MatchConfig(seed=job.seed, half_duration=job.half_duration, halves=job.halves,
-                              teams=(job.red, job.blue), perception=job.perception))
+                              teams=(job.red, job.blue), perception=job.perception,
+                              lighting=job.lighting))
     possession = Possession(match.world)
     result = match.run(progress=possession.sample)
     robots = result.stats.rows()
@@ -52,7 +54,7 @@ def play_match(job: MatchJob) -> dict[str, Any]:
     return {
         "seed": job.seed, "red": job.red, "blue": job.blue, "first_side": job.first_side,
         "half_duration": job.half_duration, "halves": job.halves, "perception": job.perception,
-        "score": result.score,
+        "lighting": job.lighting, "score": result.score,
         "possession": possession.shares(),
         "penalties": {side: penalties[side] for side in SIDES},
         "penalized_s": {side: round(sum(r["penalized_s"] for r in robots

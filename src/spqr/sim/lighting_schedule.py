@@ -182,6 +182,23 @@ def load_schedule(spec: str, seed: int = 0, default: Path = LIGHTING_CONFIG
     return ScheduledLighting(schedule, camera, seed)
 
 
+def match_lighting(spec: str, seed: int = 0, default: Path = LIGHTING_CONFIG
+                   ) -> Lighting | ScheduledLighting:
+    """A match's light (`--lighting`): a scenario of configs/lighting.toml if `spec` names
+    one (a scenario before a schedule of the same name: `constant` is both), else a schedule
+    (`NAME`, `FILE.toml:NAME`, `random`, as `load_schedule`)."""
+    data = load_toml(default)
+    scenarios, schedules = data.get("scenario", {}), data.get("schedule", {})
+    if spec in scenarios:
+        return load_lighting(spec, default, seed)
+    path, name = split_spec(spec, default)
+    if path == default and name not in schedules and not name.startswith(RANDOM_PREFIX):
+        raise ConfigError(f"--lighting {spec!r}: no scenario or schedule of that name in "
+                          f"{default} (scenarios: {', '.join(sorted(scenarios))}; schedules: "
+                          f"{', '.join(sorted(schedules))}, random)")
+    return load_schedule(spec, seed, default)
+
+
 def parse_seed(name: str, path: Path) -> int:
     text = name.partition(":")[2]
     try:
