@@ -95,6 +95,10 @@ def match(
         "--processes", help="Run each robot's stack as its own process (`spqr robot`), hearing "
                             "the game state from GameController packets, teammates over UDP.")
     ] = False,
+    replay_process: Annotated[bool, typer.Option(
+        "--replay-process", help="Encode and write the replay in a second process (the "
+                                 "same bytes; pays when a second core is free, docs/speed.md).")
+    ] = False,
     as_json: Annotated[bool, typer.Option("--json", help="Print machine-readable results.")] = False,
     view: Annotated[bool, typer.Option("--view", help="Watch it live in the browser viewer.")] = False,
     port: Annotated[int, typer.Option(help="Viewer port with --view (0: any free one).")] = 8765,
@@ -115,7 +119,8 @@ def match(
                              0 if processes and gamecontroller is None else gamecontroller,
                              gc_version, gc_address, team_numbers),
                          lighting=lighting, radio=radio, record_camera=record_camera,
-                         camera_every=camera_every, fidelity=fidelity)
+                         camera_every=camera_every, fidelity=fidelity,
+                         replay_process=replay_process)
     if processes and profile:
         from spqr.experiments.errors import MatchError
 

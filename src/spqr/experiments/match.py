@@ -30,6 +30,7 @@ from spqr.experiments.schedule import FRAMES_PER_SECOND, ticks_in_frame
 from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, normalize_angle
 from spqr.replay import ReplayWriter
+from spqr.replay.background import BackgroundReplayWriter
 from spqr.representations.camera import CameraImage
 from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
@@ -95,6 +96,7 @@ class MatchConfig:
     camera_every: int = 1  # record every k-th frame of that robot's camera
     plan_logs: Path | None = None  # folder for each robot's plan log (<team><number>.pnp.jsonl)
     particles_every: int = 10  # record the particle clouds every k-th frame (3 Hz: they are bulky)
+    replay_process: bool = False  # a second process encodes and writes the replay (2 cores)
     oracle: Path | None = None  # percept model: a TOML's [oracle] table (OracleConfig)
     fidelity: str = DEFAULT_FIDELITY  # preset of configs/fidelity.toml: "honest" or "ideal"
 
@@ -303,9 +305,13 @@ class Match:
                 self.gamecontroller.close()
         return result
 
-    def replay_writer(self) -> ReplayWriter | None:
-        """The writer of this match's replay (None without `out`)."""
-        return ReplayWriter(self.config.out, self.header()) if self.config.out else None
+    def replay_writer(self) -> ReplayWriter | BackgroundReplayWriter | None:
+        """The writer of this match's replay (None without `out`), in a process of its own
+        with `replay_process` (the same bytes)."""
+        if self.config.out is None:
+            return None
+        writer = BackgroundReplayWriter if self.config.replay_process else ReplayWriter
+        return writer(self.config.out, self.header())
 
     def step(self, record: bool = True) -> dict[str, Any] | None:
         """One cognition frame; returns its replay record (None when `record` is False)."""

@@ -11,9 +11,11 @@ import math
 import struct
 from typing import Any
 
+import numpy as np
+
 from spqr.coordination.message import TAG_BYTES, TeamMessage, parse
 from spqr.core import Blackboard
-from spqr.field import normalize_angle
+from spqr.field import normalize_angle, normalized_angles
 from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
 from spqr.representations.deliberation import ActivePlan
 from spqr.representations.modeling import (
@@ -60,8 +62,13 @@ def cloud_view(cloud: ParticleCloud, flip: bool) -> dict[str, Any]:
     """The particle subsample `[[x, y, theta], ...]` and the position covariance
     `[xx, xy, yy]` (mm^2; turning the frame by pi leaves it as it is)."""
     sign, turn = (-1.0, math.pi) if flip else (1.0, 0.0)
-    particles = [[int(sign * x), int(sign * y), round(normalize_angle(theta + turn), 2)]
-                 for x, y, theta in cloud.particles.tolist()]
+    p = cloud.particles
+    # int() truncates towards zero as the cast does; the angles are wrapped as normalize_angle
+    # wraps them (fmod, the same float operations) and rounded by Python's round
+    xs, ys = (sign * p[:, 0]).astype(np.int64).tolist(), (sign * p[:, 1]).astype(np.int64).tolist()
+    particles = [[x, y, round(theta, 2)]
+                 for x, y, theta in zip(xs, ys, normalized_angles(p[:, 2] + turn).tolist(),
+                                        strict=True)]
     c = cloud.covariance
     return {"particles": particles,
             "covariance": [round(float(c[0, 0])), round(float(c[0, 1])), round(float(c[1, 1]))]}

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 
 def normalize_angle(angle: float) -> float:
     """Angle wrapped to (-pi, pi] (DESIGN.md §4)."""
@@ -12,6 +14,12 @@ def normalize_angle(angle: float) -> float:
     if wrapped <= 0.0:
         wrapped += 2.0 * math.pi
     return wrapped - math.pi
+
+
+def normalized_angles(angles: np.ndarray) -> np.ndarray:
+    """`normalize_angle` of every element, by the same float operations (so the same bits)."""
+    wrapped = np.fmod(angles + math.pi, 2.0 * math.pi)
+    return np.where(wrapped <= 0.0, wrapped + 2.0 * math.pi, wrapped) - math.pi
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,7 +16,7 @@ import json
 import zlib
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import Any, BinaryIO
 
 import spqr
 from spqr.replay.errors import ReplayError
@@ -30,19 +30,25 @@ GZIP_WBITS = 31  # zlib's gzip wrapper: header with mtime 0 and no file name, CR
 _encode = json.JSONEncoder(separators=(",", ":"), check_circular=False).encode
 
 
+def open_replay(path: Path) -> BinaryIO:
+    """The replay file at `path`, created (with its folder) for writing."""
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return open(path, "wb")  # noqa: SIM115 (the writer closes it)
+    except OSError as err:
+        raise ReplayError(f"{path}: cannot write replay: {err.strerror}") from None
+
+
 class ReplayWriter:
     """Writes one replay file; use as a context manager (or call `close`)."""
 
     def __init__(self, path: str | Path, header: dict[str, Any],
-                 flush_every: int = FLUSH_FRAMES) -> None:
+                 flush_every: int = FLUSH_FRAMES, file: BinaryIO | None = None) -> None:
+        """`file`: write there (opened by `open_replay`) instead of opening `path`."""
         if flush_every < 1:
             raise ReplayError(f"flush_every {flush_every}: expected at least 1 frame")
         self.path = Path(path)
-        try:
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._file = open(self.path, "wb")  # noqa: SIM115 (closed by close())
-        except OSError as err:
-            raise ReplayError(f"{self.path}: cannot write replay: {err.strerror}") from None
+        self._file = file if file is not None else open_replay(self.path)
         self._deflate = zlib.compressobj(COMPRESS_LEVEL, zlib.DEFLATED, GZIP_WBITS)
         self.flush_every = flush_every
         self.frames = 0

@@ -39,6 +39,18 @@ class BodySway:
         self.activity = np.zeros(n)
         self.residue = np.zeros((n, 3))
         self.offsets = np.zeros((n, 3))
+        self._gaits: tuple[object, tuple[str, ...], np.ndarray, np.ndarray] | None = None
+
+    def gait_table(self, world: World) -> tuple[np.ndarray, np.ndarray]:
+        """Each robot's step frequency (Hz) and sway std (pitch, roll, height), for the gaits
+        the robots walk with now (kept until one changes gait)."""
+        names, known = tuple(slot.gait for slot in world.slots), world.params.gaits
+        if self._gaits is None or self._gaits[0] is not known or self._gaits[1] != names:
+            gaits = [known[name] for name in names]
+            self._gaits = (known, names, np.array([g.step_frequency for g in gaits]),
+                           np.array([(g.sway_pitch, g.sway_roll, g.sway_camera_height)
+                                     for g in gaits]).reshape(-1, 3))
+        return self._gaits[2], self._gaits[3]
 
     def step(self, world: World, dt: float) -> None:
         if not world.params.motion.body_sway:
@@ -48,11 +60,8 @@ class BodySway:
         r = world.robots
         stepping = r[:, S.POSTURE] == S.POSTURE_WALKING
         self.activity = np.clip(self.activity + np.where(stepping, dt, -dt) / FADE, 0.0, 1.0)
-        gaits = [world.params.gaits[slot.gait] for slot in world.slots]
-        frequency = np.array([g.step_frequency for g in gaits])
+        frequency, std = self.gait_table(world)
         self.phase = (self.phase + frequency * dt * (self.activity > 0.0)) % 1.0
-        std = np.array([(g.sway_pitch, g.sway_roll, g.sway_camera_height)
-                        for g in gaits]).reshape(-1, 3)
         a = math.exp(-dt / RESIDUAL_CORRELATION)
         self.residue = a * self.residue + math.sqrt(1.0 - a * a) * self.rng.standard_normal(
             self.residue.shape)
