@@ -9,6 +9,7 @@ from spqr.coordination import Channel, ChannelParams, CoordinationError, Rejecti
 from spqr.coordination.match_wiring import NetworkedTeams
 from spqr.experiments.match import Match, MatchConfig
 from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
+from spqr.representations.motion import MotionInfo, Posture
 from spqr.robot.agent import build_manager
 
 
@@ -26,7 +27,6 @@ def test_team_packets_serialise_for_replays():
     assert RoleAssignment.from_dict(assignment.to_dict()) == assignment
 
 
-@pytest.mark.xfail(strict=False, reason="regressed on 2922434 after the same-day landings (body sway on, falls, radio timing, ball filter, head glances); cause not found yet, see the session-4 note")
 def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
     match = Match(MatchConfig(seed=4, half_duration=20.0, halves=1,
                               teams=("coordinated", "coordinated")))
@@ -37,13 +37,19 @@ def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
         if record["game"]["phase"] != "playing":
             return
         for team, agents in (("red", match.agents[:4]), ("blue", match.agents[4:])):
+            first = 4 if team == "blue" else 0
+            # a penalized or fallen robot cannot play: it announces that it is unable and
+            # rightly holds no role (since 3a0bc7a robots fall; here blue 2 falls once, 3 s)
             active = [a for i, a in enumerate(agents)
-                      if not record["robots"][i + (4 if team == "blue" else 0)]["penalized"]]
+                      if not record["robots"][first + i]["penalized"]
+                      and a.blackboard[MotionInfo].posture is not Posture.FALLEN]
             roles = [a.blackboard[RoleAssignment].role for a in active]
             playing[team] += 1
             good[team] += len(set(roles)) == len(roles) and Role.NONE not in roles
 
     match.run(on_frame=on_frame)
+    # seed 4 measured red / blue 97.7 / 98.0 % (0.4 s without a role after the get-up, the
+    # consensus delay); 100 / 99 % before robots fell
     assert all(good[t] / playing[t] > 0.95 for t in ("red", "blue"))
     role_module = next(m for m in match.agents[1].manager.modules if m.name == "role_assignment")
     assert role_module.coordinator.receiver.rejected[Rejection.FOREIGN_TEAM] > 100
