@@ -12,6 +12,9 @@ leg taken for a line.
 
 from __future__ import annotations
 
+import math
+
+import numba
 import numpy as np
 
 from spqr.field.camera import horizon_v
@@ -32,15 +35,57 @@ def object_box(projection: Projection, x: float, y: float, half: float, height: 
                ) -> Box | None:
     """The image window of the block [x +- half] x [y +- half] x [0, height] (robot frame,
     mm), or None when it is not in front of the camera."""
-    corners = np.array([[x + sx * half, y + sy * half, z] for sx in (-1, 1) for sy in (-1, 1)
-                        for z in (0.0, height)])
-    u, v, front = projection.to_pixel(corners)
-    if not front.all():
-        return None
-    w, h = projection.intrinsics.width, projection.intrinsics.height
-    u0, u1 = int(max(0, np.floor(u.min()))), int(min(w, np.ceil(u.max()) + 1))
-    v0, v1 = int(max(0, np.floor(v.min()))), int(min(h, np.ceil(v.max()) + 1))
-    return (u0, v0, u1, v1) if u0 < u1 and v0 < v1 else None
+    k = projection.intrinsics
+    ok, u0, v0, u1, v1 = _box(projection.camera, k.cu, k.cv, k.fu, k.fv, k.width, k.height,
+                              x, y, half, height)
+    return (u0, v0, u1, v1) if ok else None
+
+
+@numba.njit(cache=True, nogil=True)
+def _box(camera, cu, cv, fu, fv, width, height, x, y, half, top):
+    """(ok, u0, v0, u1, v1): the block's corners through the camera, clipped to the image."""
+    lo_u, hi_u, lo_v, hi_v = math.inf, -math.inf, math.inf, -math.inf
+    for sx in (-1.0, 1.0):
+        for sy in (-1.0, 1.0):
+            for z in (0.0, top):
+                rx, ry = x + sx * half - camera[0, 3], y + sy * half - camera[1, 3]
+                rz = z - camera[2, 3]
+                depth = rx * camera[0, 0] + ry * camera[1, 0] + rz * camera[2, 0]
+                if depth <= 1e-9:
+                    return False, 0, 0, 0, 0
+                side = rx * camera[0, 1] + ry * camera[1, 1] + rz * camera[2, 1]
+                up = rx * camera[0, 2] + ry * camera[1, 2] + rz * camera[2, 2]
+                u, v = cu - fu * side / depth, cv - fv * up / depth
+                lo_u, hi_u, lo_v, hi_v = min(lo_u, u), max(hi_u, u), min(lo_v, v), max(hi_v, v)
+    u0, u1 = int(max(0, math.floor(lo_u))), int(min(width, math.ceil(hi_u) + 1))
+    v0, v1 = int(max(0, math.floor(lo_v))), int(min(height, math.ceil(hi_v) + 1))
+    return u0 < u1 and v0 < v1, u0, v0, u1, v1
+
+
+@numba.njit(cache=True, nogil=True)
+def _feet(u_min, u_max, v_min, first, count, run_v, run_start, run_end, edges, image_height,
+          min_rise):
+    """(centre u, foot v) of each white region that rises `min_rise` px above the horizon
+    (`edges`: its row at every column edge), as `rising_white` says; NaN for the others."""
+    out = np.full((u_min.shape[0], 2), np.nan)
+    for k in range(u_min.shape[0]):
+        horizon = max(edges[u_min[k]], edges[u_max[k] + 1])
+        if v_min[k] >= min(horizon, image_height) - min_rise:
+            continue
+        a0, a1 = 1 << 30, -1  # the columns of its pixels above the horizon
+        for i in range(first[k], first[k] + count[k]):
+            for u in range(run_start[i], run_end[i]):
+                if run_v[i] < 0.5 * (edges[u] + edges[u + 1]) - min_rise:
+                    a0, a1 = min(a0, u), max(a1, u + 1)
+        if a1 < 0:
+            continue
+        reach = a1 - a0
+        foot = -1
+        for i in range(first[k], first[k] + count[k]):
+            if run_start[i] < a1 + reach and run_end[i] > a0 - reach:
+                foot = max(foot, run_v[i])
+        out[k, 0], out[k, 1] = 0.5 * (a0 + a1), foot + 1.0
+    return out
 
 
 def rising_white(blobs: Blobs, projection: Projection, min_rise: int = 2,
@@ -48,29 +93,26 @@ def rising_white(blobs: Blobs, projection: Projection, min_rise: int = 2,
     """Robot windows from the white blobs that reach at least `min_rise` px above the
     horizon: the robot stands where the blob ends lowest below its part above the horizon
     (in those columns widened by their width each side: the legs reach beyond the head)."""
-    boxes = []
     intr = projection.intrinsics
-    # the horizon's row at every column edge and centre (it is straight in the image)
+    white = blobs.of_color(Color.WHITE)
+    if not len(white):
+        return []
+    # the horizon's row at every column edge (it is straight in the image)
     edges = horizon_v(np.arange(intr.width + 1, dtype=float), projection.camera, intr)
-    centres = 0.5 * (edges[:-1] + edges[1:])
-    regions = blobs.regions
-    for k in blobs.of_color(Color.WHITE):
-        r = regions[k]
-        horizon = max(float(edges[r["u_min"]]), float(edges[r["u_max"] + 1]))
-        if r["v_min"] >= min(horizon, float(intr.height)) - min_rise:
-            continue
-        u, v = blobs.pixels_of(int(k))
-        above = v < centres[u] - min_rise
-        if not above.any():
-            continue
-        a0, a1 = int(u[above].min()), int(u[above].max()) + 1
-        near = (u >= a0 - (a1 - a0)) & (u < a1 + (a1 - a0))
-        foot, centre = float(v[near].max()) + 1.0, 0.5 * (a0 + a1)
+    r, runs = blobs.regions[white], blobs.runs
+    feet = _feet(r["u_min"].astype(np.int64), r["u_max"].astype(np.int64),
+                 r["v_min"].astype(np.int64), r["first_run"].astype(np.int64),
+                 r["run_count"].astype(np.int64), runs["v"].astype(np.int64),
+                 runs["u_start"].astype(np.int64), runs["u_end"].astype(np.int64),
+                 np.ascontiguousarray(edges, dtype=np.float64), float(intr.height),
+                 float(min_rise))
+    boxes = []
+    for centre, foot in feet[~np.isnan(feet[:, 0])].tolist():
         reach = by_ground(projection, centre, foot)
         if reach is None:
             continue
         x, y = projection.along_ray(centre, foot, reach.distance + FOOT_TO_CENTRE)
-        boxes.append(object_box(projection, float(x), float(y), half, height))
+        boxes.append(object_box(projection, x, y, half, height))
     return [b for b in boxes if b is not None]
 
 

@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from spqr.field import FIELD, Field
@@ -35,9 +36,9 @@ from spqr.representations.percepts import GoalPercept, GoalPostPercept, PostSide
 
 GOAL_COLORS = (Color.YELLOW, Color.SKYBLUE)
 UNKNOWN = COLOR_CODE[Color.UNKNOWN]
-SURROUND = np.array([COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE, Color.UNKNOWN)])
+SURROUND = frozenset(COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE, Color.UNKNOWN))
 """What is seen above a goal: the hall, or carpet, lines and robots in front of it."""
-GROUND = np.array([COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE)])
+GROUND = frozenset(COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE))
 """What a post's foot stands on: carpet or line."""
 
 
@@ -64,10 +65,11 @@ class GoalSighting:
     regions: list[int]
 
 
-def _goal_mask(blobs: Blobs, color: Color, excluded: set[int], params: GoalParams
-               ) -> tuple[np.ndarray, list[int]] | None:
-    """H x W mask of the goal's blobs (the biggest not excluded, and those of its colour
-    beside it), or None."""
+def _goal_columns(blobs: Blobs, color: Color, excluded: set[int], params: GoalParams
+                  ) -> tuple[np.ndarray, np.ndarray, int, list[int]] | None:
+    """Per image column the top and bottom row of the goal's blobs (the biggest not
+    excluded, and those of its colour beside it; H and -1 in columns without them), their
+    area, and the regions; or None."""
     regions = blobs.regions
     own = [int(k) for k in blobs.of_color(color)
            if int(k) not in excluded and regions["area"][k] >= params.min_area]
@@ -76,21 +78,33 @@ def _goal_mask(blobs: Blobs, color: Color, excluded: set[int], params: GoalParam
     main = regions[own[0]]
     chosen = [k for k in own if regions["area"][k] >= params.join * main["area"]
               and regions["v_min"][k] <= main["v_max"] and regions["v_max"][k] >= main["v_min"]]
-    mask = np.zeros((blobs.height, blobs.width), dtype=bool)
-    for k in chosen:
-        u, v = blobs.pixels_of(k)
-        mask[v, u] = True
-    return mask, chosen
+    sel, runs = regions[chosen], blobs.runs
+    top, bottom = _column_extents(sel["first_run"].astype(np.int64),
+                                  sel["run_count"].astype(np.int64), runs["v"], runs["u_start"],
+                                  runs["u_end"], blobs.width, blobs.height)
+    return top, bottom, int(sel["area"].sum()), chosen
 
 
-def _post_edges(mask: np.ndarray, params: GoalParams) -> tuple[int, int]:
+@numba.njit(cache=True, nogil=True)
+def _column_extents(firsts, counts, run_v, run_start, run_end, width, height):
+    """(top, bottom) row of the regions' pixels in every column (H, -1 where none)."""
+    top = np.full(width, height, dtype=np.int64)
+    bottom = np.full(width, -1, dtype=np.int64)
+    for k in range(firsts.shape[0]):
+        for i in range(firsts[k], firsts[k] + counts[k]):
+            v = np.int64(run_v[i])
+            for u in range(run_start[i], run_end[i]):
+                top[u] = min(top[u], v)
+                bottom[u] = max(bottom[u], v)
+    return top, bottom
+
+
+def _post_edges(top: np.ndarray, bottom: np.ndarray, params: GoalParams) -> tuple[int, int]:
     """First and one-past-last column (px) of the goal's posts in the image."""
-    cols = np.flatnonzero(mask.any(axis=0))
+    present = bottom >= 0
+    cols = np.flatnonzero(present)
     first, last = int(cols[0]), int(cols[-1]) + 1
-    rows = np.arange(mask.shape[0])[:, None]
-    top = np.where(mask, rows, mask.shape[0]).min(axis=0)
-    bottom = np.where(mask, rows, -1).max(axis=0)
-    extent = np.where(mask.any(axis=0), bottom - top + 1, 0)
+    extent = np.where(present, bottom - top + 1, 0)
     middle = (first + last) // 2
     edges = []
     for lo, hi, pick in ((first, max(middle, first + 1), 0), (min(middle, last - 1), last, -1)):
@@ -100,18 +114,18 @@ def _post_edges(mask: np.ndarray, params: GoalParams) -> tuple[int, int]:
     return edges[0], edges[1] + 1
 
 
-def _post_range(projection: Projection, classes: np.ndarray, mask: np.ndarray, u0: int, u1: int,
-                height: float, params: GoalParams) -> tuple[Estimate | None, float, bool, bool]:
+def _post_range(projection: Projection, classes: np.ndarray, columns: tuple[np.ndarray, np.ndarray],
+                u0: int, u1: int, height: float, params: GoalParams
+                ) -> tuple[Estimate | None, float, bool, bool]:
     """Horizontal distance from the camera to the post seen in columns u0..u1-1, the row
     of its middle, whether its height and its foot agree on it, and whether either end
     is seen."""
-    rows = np.flatnonzero(mask[:, u0:u1].any(axis=1))
-    top, bottom = int(rows[0]), int(rows[-1]) + 1
-    h = mask.shape[0]
+    top, bottom = int(columns[0][u0:u1].min()), int(columns[1][u0:u1].max()) + 1
+    h = classes.shape[0]
     u = 0.5 * (u0 + u1)
     column = int(u)
-    top_seen = top > 0 and np.isin(classes[top - 1, column], SURROUND)
-    foot_seen = bottom < h and np.isin(classes[bottom, column], GROUND)
+    top_seen = top > 0 and int(classes[top - 1, column]) in SURROUND
+    foot_seen = bottom < h and int(classes[bottom, column]) in GROUND
     size = by_height(projection, u, top, bottom, height, 0.0, params.pixel_sigma) \
         if top_seen and foot_seen else None
     foot = by_ground(projection, u, bottom, 0.0, params.angle_sigma) if foot_seen else None
@@ -154,19 +168,19 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
                 excluded: set[int] = frozenset(), params: GoalParams = GoalParams(),
                 field: Field = FIELD) -> GoalSighting | None:
     """The goal of one colour, robot frame; `excluded` regions are beacon bands."""
-    found = _goal_mask(blobs, color, excluded, params)
+    found = _goal_columns(blobs, color, excluded, params)
     if found is None:
         return None
-    mask, chosen = found
-    u_min, u_max = _post_edges(mask, params)
+    top, bottom, area, chosen = found
+    u_min, u_max = _post_edges(top, bottom, params)
     goal = field.goals[color]
     k = params.post_columns
-    cols = np.flatnonzero(mask.any(axis=0))
+    cols = np.flatnonzero(bottom >= 0)
     left, right = int(cols[0]) > 0, int(cols[-1]) < blobs.width - 1  # not cut by the border
-    reach_l, v_l, agree_l, ends_l = _post_range(projection, classes, mask, u_min, u_min + k,
-                                                goal.height, params)
-    reach_r, v_r, agree_r, ends_r = _post_range(projection, classes, mask, u_max - k, u_max,
-                                                goal.height, params)
+    reach_l, v_l, agree_l, ends_l = _post_range(projection, classes, (top, bottom), u_min,
+                                                u_min + k, goal.height, params)
+    reach_r, v_r, agree_r, ends_r = _post_range(projection, classes, (top, bottom), u_max - k,
+                                                u_max, goal.height, params)
     edges_seen = int(left) + int(right)
     left, right = left and agree_l and ends_l, right and agree_r and ends_r
     near = [r for r, seen in ((reach_l, left), (reach_r, right)) if seen and r is not None]
@@ -187,7 +201,7 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
     distances = [p.distance for p in posts if p.distance > 0.0]
     distance = float(np.mean(distances)) if distances else 0.0
     left_bearing, right_bearing = edges
-    confidence = min(1.0, mask.sum() / 400.0) * (0.5 + 0.25 * edges_seen)
+    confidence = min(1.0, area / 400.0) * (0.5 + 0.25 * edges_seen)
     return GoalSighting(GoalPercept(color, distance, 0.5 * (left_bearing + right_bearing),
                                     left_bearing, right_bearing, left and right,
                                     float(confidence)), posts, chosen)
