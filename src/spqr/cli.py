@@ -419,6 +419,9 @@ def _mount_packages() -> None:
                   help="Perception: calibrate a colour table, show and score a segmentation.")
     app.add_typer(challenge_app, name="challenge",
                   help="RoboCup 2005 challenges: lighting (the Variable Lighting Challenge).")
+    from spqr.experiments.oracle_cli import app as oracle_app
+    app.add_typer(oracle_app, name="oracle",
+                  help="The oracle percept model: calibrate its rates from camera perception.")
     from spqr.experiments import cli as experiments
 
     app.command()(experiments.tournament)

@@ -6,15 +6,19 @@ from spqr.core.errors import ConfigError
 from spqr.sim.oracle_config import KINDS, OracleConfig, PerceptNoise
 
 
-def test_defaults_are_honest_noise_misses_bursts_persistence_ghosts_confusions():
+def test_defaults_are_honest_noise_misses_tails_ghosts_confusions():
+    """The calibrated defaults (configs/oracle_calibration.toml, measured from the camera):
+    every kind has noise, misses and a tail; some persist or come in bursts."""
     cfg = OracleConfig()
     for kind in KINDS:
         noise = getattr(cfg, kind)
         assert noise.distance_ratio > 0 and noise.bearing_sigma > 0
-        assert 0 <= noise.miss_near < noise.miss_far < 1
-        assert noise.correlation_time > 0 and 0 < noise.burst_fraction < 1
+        assert 0 < max(noise.miss_near, noise.miss_far) < 1
+        assert 0 < noise.outlier_share < 1
+    assert any(getattr(cfg, k).correlation_time > 0 for k in KINDS)
+    assert any(getattr(cfg, k).burst_fraction > 0 for k in KINDS)
     assert cfg.ball_false_positive_rate > 0
-    assert cfg.persistent and cfg.confused
+    assert cfg.persistent and cfg.confused and cfg.outliers
 
 
 def test_ideal_oracle_is_the_old_one_independent_frames_and_no_confusions():

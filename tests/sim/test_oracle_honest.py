@@ -140,4 +140,5 @@ def test_honest_default_false_positives_in_random_scenes_stay_near_their_rates()
         frame = oracle.perceive_team(robots, heads, (9000.0, 9000.0), teams, rng, time=k * PERIOD)
         seen += sum(p.ball.seen for p in frame)
     rate = seen / (400 * 8)
-    assert OracleConfig().ball_false_positive_rate <= rate < 0.1
+    configured = OracleConfig().ball_false_positive_rate
+    assert configured * 0.7 <= rate < configured + 0.05

@@ -111,8 +111,11 @@ def test_noisy_landmarks_scatter_around_the_truth():
     frames = [percepts(Pose2D(), oracle=noisy, seed=s).landmarks.goals for s in range(200)]
     goals = [g[0] for g in frames if g]
     assert 100 < len(goals) < 200  # some misses at 2.7 m
-    assert np.mean([g.distance for g in goals]) == pytest.approx(2700.0, rel=0.05)
-    assert np.std([g.bearing for g in goals]) == pytest.approx(0.025, rel=0.3)
+    sigma = noisy.config.goal.bearing_sigma  # the core; a tail of outliers beyond it
+    bearings = np.array([g.bearing for g in goals])
+    assert np.median([g.distance for g in goals]) == pytest.approx(2700.0, rel=0.03)
+    assert 1.4826 * np.median(np.abs(bearings - np.median(bearings))) == pytest.approx(
+        sigma, rel=0.35)
 
 
 def test_a_robot_standing_on_a_line_hides_the_part_behind_it():

@@ -21,7 +21,7 @@ from spqr.control.joint import FRAME
 from spqr.control.mujoco.harness import WalkTrace, metrics, walk_trace
 from spqr.control.mujoco.trials import block_coverage, kick_effect, stance_coverage, window_scan
 from spqr.control.walk import WalkRequest
-from spqr.core.config import load_toml
+from spqr.core.config import load_toml, toml_value
 from spqr.field.walk import ODOMETRY_WINDOW
 
 CALIBRATION_CONFIG = CONFIG_DIR / "motion_calibration.toml"  # the simulator's SimParams schema
@@ -156,13 +156,7 @@ def calibrate(gait_names: tuple[str, ...] = ("normal", "goalkeeper")) -> dict[st
 
 
 def _value(v: object) -> str:
-    if isinstance(v, str):
-        return f'"{v}"'
-    if isinstance(v, list):
-        return "[" + ", ".join(_value(x) for x in v) + "]"
-    if isinstance(v, int | np.integer):
-        return str(int(v))
-    return repr(round(float(v), 6)) if math.isfinite(float(v)) else "nan"
+    return toml_value(v, lambda x: round(x, 6))
 
 
 CALIBRATION_HEADER = (

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -46,3 +48,18 @@ def bind(cls: type[C], table: dict[str, Any], where: str) -> C:
             )
         values[key] = value
     return cls(**values)
+
+
+def toml_value(v: object, number: Callable[[float], float]) -> str:
+    """One TOML value: strings, booleans, ints, lists of them, floats through `number`
+    (rounding; nan when not finite)."""
+    if isinstance(v, str):
+        return f'"{v}"'
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, list | tuple):
+        return "[" + ", ".join(toml_value(x, number) for x in v) + "]"
+    if isinstance(v, int) or type(v).__name__.startswith("int"):
+        return str(int(v))
+    return repr(number(float(v))) if math.isfinite(float(v)) else "nan"
+

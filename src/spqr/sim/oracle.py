@@ -33,7 +33,7 @@ from spqr.representations.percepts import (
 from spqr.sim import oracle_confusion as confusion
 from spqr.sim import oracle_kernel as kernel
 from spqr.sim.oracle_config import KINDS, OracleConfig
-from spqr.sim.oracle_persistence import PerceptMemory
+from spqr.sim.oracle_persistence import PerceptMemory, slot_kinds
 from spqr.sim.visibility import chain_array, lens_array, swayed_chains
 
 SIDES = {0: PostSide.LEFT, 1: PostSide.RIGHT, -1: PostSide.UNKNOWN}
@@ -91,6 +91,7 @@ class Oracle:
                                          len(self._goal_x), len(self._lines), 0)
         self._layout_array = np.array(self._layout, np.int64)
         self._memory = PerceptMemory(cfg, len(self._lines)) if cfg.persistent else None
+        self._tail_slots: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._confused = cfg.confused
         self._rates = self._confusion_rates(field)
         self._beacon_post = self._beacon_posts(field, goals)
@@ -131,10 +132,11 @@ class Oracle:
         else:
             x, y, theta = float(pose[0]), float(pose[1]), float(pose[2])
         robots = _robot_table(robots)
-        u, g, v, w = self._draws(rng, 1, len(robots))
+        u, g, v, w, o = self._draws(rng, 1, len(robots))
         if self._memory is not None:
             self._memory.apply(u, g, v, np.array([int(observer)]), np.arange(len(robots)),
                                time, self.config.frame_period)
+        self._tails(g, o, len(robots))
         head3 = (float(head[0]), float(head[1]), float(head[2]))
         rows = self._observe((x, y, theta), head3, self._ball_centre(ball), robots,
                              int(observer), u[0], g[0])
@@ -147,15 +149,36 @@ class Oracle:
         return self._assemble(rows, teams)
 
     def _draws(self, rng: np.random.Generator, m: int, n_robots: int
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray | None]:
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray | None,
+                          np.ndarray | None]:
         """Each observer's draws, in blocks: the kernel's uniforms u and normals g, then the
-        burst transitions' uniforms v and the confusions' w when the config uses them."""
+        burst transitions' uniforms v, the confusions' w and the tails' o when the config
+        uses them."""
         n_uniform, n_normal = kernel.draw_counts(len(self._lines), n_robots)
         u, g = rng.random((m, n_uniform)), rng.standard_normal((m, n_normal))
         v = rng.random((m, n_uniform)) if self._memory is not None else None
         w = (rng.random((m, confusion.draw_count(len(self._beacons), n_robots)))
              if self._confused else None)
-        return u, g, v, w
+        o = rng.random((m, n_normal)) if self.config.outliers else None
+        return u, g, v, w, o
+
+    def _tails(self, g: np.ndarray, o: np.ndarray | None, n_robots: int) -> None:
+        """Turn the normal draws with o below their kind's outlier share into tail draws:
+        scaled by the tail sigma over the core sigma (`PerceptNoise.outlier_*`)."""
+        if o is None:
+            return
+        if n_robots not in self._tail_slots:
+            kinds = slot_kinds(len(self._lines), n_robots)[1]
+            cfg = [getattr(self.config, k) for k in KINDS]
+            share = np.array([cfg[k].outlier_share for k in kinds])
+            distance = np.arange(len(kinds)) % 2 == 0  # draws come in (distance, bearing)
+            scale = np.array([(c.outlier_distance_ratio / c.distance_ratio if d
+                               else c.outlier_bearing_sigma / c.bearing_sigma)
+                              if (c.distance_ratio if d else c.bearing_sigma) > 0 else 0.0
+                              for c, d in zip((cfg[k] for k in kinds), distance, strict=True)])
+            self._tail_slots[n_robots] = (share, scale)
+        share, scale = self._tail_slots[n_robots]
+        np.copyto(g, g * scale, where=o < share)
 
     def _confuse(self, table: np.ndarray, n: int, pose: tuple[float, float, float],
                  head: tuple[float, float, float], teams: np.ndarray, w: np.ndarray) -> int:
@@ -182,11 +205,12 @@ class Oracle:
         rows_of = np.arange(len(robots)) if observers is None else np.asarray(observers)
         rows_of = rows_of.astype(np.int64, copy=False)
         m = len(rows_of)
-        u, g, v, w = self._draws(rng, m, len(robots))
+        u, g, v, w, o = self._draws(rng, m, len(robots))
         row_ids = np.arange(len(robots)) if ids is None else np.asarray(ids, np.int64)
         if self._memory is not None:
             self._memory.apply(u, g, v, row_ids[rows_of], row_ids, time,
                                self.config.frame_period)
+        self._tails(g, o, len(robots))
         key = (m, len(robots))
         if key not in self._team_tables:  # room for the confusions' extra rows
             self._team_tables[key] = (np.zeros((m, self._layout[-1] + 2 * len(robots) + 1,

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any
 
-from spqr.core.config import bind, load_toml
+from spqr.core.config import CONFIG_DIR, bind, load_toml
 from spqr.core.errors import ConfigError
 
 
@@ -30,7 +30,9 @@ class PerceptNoise:
     Miss probability grows linearly from miss_near at 0 mm to miss_far at max_range (mm),
     beyond which nothing is seen; on top, a two-state Markov process per observer and object
     spends burst_fraction of the time in a bad state (everything missed), in bursts of
-    burst_length s on average (0: no bursts).
+    burst_length s on average (0: no bursts). A share outlier_share of the distance draws
+    and, independently, of the bearing draws come from the tail instead: sigma
+    outlier_distance_ratio and outlier_bearing_sigma (a misfitted blob, a merged region).
     """
 
     max_range: float = 4000.0
@@ -41,16 +43,38 @@ class PerceptNoise:
     correlation_time: float = 0.3
     burst_fraction: float = 0.1
     burst_length: float = 0.3
+    outlier_share: float = 0.0
+    outlier_distance_ratio: float = 0.0
+    outlier_bearing_sigma: float = 0.0
 
     def check(self, where: str) -> None:
-        if not 0.0 <= self.burst_fraction < 1.0:
-            raise ConfigError(f"{where}.burst_fraction: must be in [0, 1), got "
-                              f"{self.burst_fraction}")
-        for name in ("correlation_time", "burst_length", "distance_ratio", "bearing_sigma"):
+        for name in ("burst_fraction", "outlier_share"):
+            if not 0.0 <= getattr(self, name) < 1.0:
+                raise ConfigError(f"{where}.{name}: must be in [0, 1), got "
+                                  f"{getattr(self, name)}")
+        for name in ("correlation_time", "burst_length", "distance_ratio", "bearing_sigma",
+                     "outlier_distance_ratio", "outlier_bearing_sigma"):
             if getattr(self, name) < 0.0:
                 raise ConfigError(f"{where}.{name}: must be >= 0, got {getattr(self, name)}")
         if self.burst_fraction > 0.0 and self.burst_length <= 0.0:
             raise ConfigError(f"{where}.burst_length: must be > 0 when burst_fraction > 0")
+
+
+def _calibration() -> dict[str, Any]:
+    """The [oracle] table of the measured calibration (empty when the file is absent)."""
+    if not CALIBRATION.exists():
+        return {}
+    table = load_toml(CALIBRATION).get("oracle", {})
+    return table if isinstance(table, dict) else {}
+
+
+CALIBRATION = CONFIG_DIR / "oracle_calibration.toml"  # written by `spqr oracle calibrate`
+CALIBRATED = _calibration()
+
+
+def _measured(kind: str, **structural: float) -> PerceptNoise:
+    """A kind's defaults: its structural numbers, then what the calibration measured."""
+    return PerceptNoise(**(structural | CALIBRATED.get(kind, {})))
 
 
 @dataclass(frozen=True)
@@ -62,24 +86,21 @@ class OracleConfig:
     of robot_length x robot_width x robot_height (mm, FIELD.md body numbers).
     """
 
-    ball: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        3500.0, 0.10, 0.02, 0.02, 0.4, burst_length=0.25))
-    beacon: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        6000.0, 0.15, 0.02, 0.02, 0.5))
-    goal: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        6500.0, 0.15, 0.025, 0.03, 0.5))
-    line: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        2500.0, 0.08, 0.02, 0.05, 0.6))
-    robot: PerceptNoise = field(default_factory=lambda: PerceptNoise(
-        2500.0, 0.20, 0.04, 0.05, 0.6))
-    partial_power: float = 0.5  # half an object in view is still found 71 % as often
-    ball_false_positive_rate: float = 0.005  # per frame, only when no real ball is seen
+    ball: PerceptNoise = field(default_factory=lambda: _measured("ball", max_range=3500.0))
+    beacon: PerceptNoise = field(default_factory=lambda: _measured("beacon", max_range=6000.0))
+    goal: PerceptNoise = field(default_factory=lambda: _measured("goal", max_range=6500.0))
+    line: PerceptNoise = field(default_factory=lambda: _measured("line", max_range=2500.0))
+    robot: PerceptNoise = field(default_factory=lambda: _measured("robot", max_range=2500.0))
+    # 0 in the calibration: its measured misses already include the partly visible objects
+    partial_power: float = CALIBRATED.get("partial_power", 0.5)
+    # per frame, only when no real ball is seen
+    ball_false_positive_rate: float = CALIBRATED.get("ball_false_positive_rate", 0.005)
     # confusions, per frame and per object seen (docs/oracle.md): a red jersey taken for the
     # ball (when no real ball is seen), a white robot body taken for a line, a beacon taken
     # for a post of the goal of its colour
-    red_as_ball: float = 0.03
-    robot_as_line: float = 0.05
-    beacon_as_goal: float = 0.02
+    red_as_ball: float = CALIBRATED.get("red_as_ball", 0.03)
+    robot_as_line: float = CALIBRATED.get("robot_as_line", 0.05)
+    beacon_as_goal: float = CALIBRATED.get("beacon_as_goal", 0.02)
     frame_period: float = 1.0 / 30.0  # s between calls when the caller gives no time
     min_line_length: float = 100.0  # shorter visible pieces of line are not reported (mm)
     near_clip: float = 10.0  # nothing closer than this to the lens (mm, along the optical axis)
@@ -94,6 +115,10 @@ class OracleConfig:
                    for k in KINDS)
 
     @property
+    def outliers(self) -> bool:
+        return any(getattr(self, k).outlier_share > 0 for k in KINDS)
+
+    @property
     def confused(self) -> bool:
         return any(getattr(self, name) > 0 for name in CONFUSIONS)
 
@@ -103,7 +128,8 @@ class OracleConfig:
         base = cls()
         quiet = {k: replace(getattr(base, k), distance_ratio=0.0, bearing_sigma=0.0,
                             miss_near=0.0, miss_far=0.0, correlation_time=0.0,
-                            burst_fraction=0.0) for k in KINDS}
+                            burst_fraction=0.0, outlier_share=0.0, outlier_distance_ratio=0.0,
+                            outlier_bearing_sigma=0.0) for k in KINDS}
         return replace(base, partial_power=0.0, ball_false_positive_rate=0.0,
                        **dict.fromkeys(CONFUSIONS, 0.0), **quiet)
 
