@@ -52,15 +52,15 @@ def test_a_seeded_match_keeps_the_localization_error_small(seed):
     until_playing(match)
     errors = np.concatenate(play(match, 40.0))
     # under the honest simulator (persisting percept errors, confusions, the measured walk
-    # and odometry scales, and since issue 12 item 3 the body sway tilting the true camera
-    # away from the stance the robot projects through) seeds 1 / 2 measured mean 328 / 246 mm,
-    # median 131 / 117 mm, 95th percentile 2493 / 744 mm (without the sway: mean 192 mm, p95
-    # up to 1039 mm); the ideal one gave ~20 mm. Issue #12's target (<= 60 mm) is still open.
-    # At 2922434 (ball filter, head glances, radio timing, falls, all landed the same day)
-    # seed 1 measured mean 304 mm, median 215 mm: the median went up from 131 mm with no
-    # cause found yet (issue 18, said in the session-4 note).
-    assert errors.mean() < 1.4 * BOUND and np.median(errors) < 300.0
-    assert np.percentile(errors, 95) < 10 * BOUND
+    # and odometry scales, the body sway) with the oracle's rates measured from the camera
+    # pipeline (fba6fa4) seeds 1 / 2 measured mean 109 / 198 mm, median 61 / 97 mm, 95th
+    # percentile 384 / 503 mm (seed 3, not asserted: 52 / 35 / 143 mm); the bounds are about
+    # twice the worse seed. Before, the hand-set oracle counted the sway twice (its 0.3 s
+    # noise and the swayed camera): mean 328 / 246 mm, median 131 / 117 mm under the sway,
+    # 215 mm on seed 1 at 2922434. The ideal simulator gives ~20 mm; issue #12's target is
+    # <= 60 mm.
+    assert errors.mean() < 400.0 and np.median(errors) < 200.0
+    assert np.percentile(errors, 95) < 1000.0
 
 
 def test_robot_pose_is_published_with_a_particle_cloud():
@@ -86,17 +86,27 @@ def kidnap_recovery(seed: int, limit: float) -> float:
     far = max(((1500.0, 900.0), (-1500.0, -900.0), (1500.0, -900.0), (-1500.0, 900.0)),
               key=lambda p: math.hypot(p[0] - x, p[1] - y))
     match.world.place_robot(i, *far, theta + 2.0)  # odometry does not see it
-    match.step(record=False)
-    assert error(match, i) > 500.0  # it was really lost
-    return recovery_time(match, i, limit)
+    believed = match.agents[i].blackboard[RobotPose]
+    assert math.hypot(believed.x - far[0], believed.y - far[1]) > 1500.0  # really lost
+    return recovery_time(match, i, limit, FOUND)
 
 
-@pytest.mark.xfail(strict=False, reason="regressed on 2922434 after the same-day landings (body sway on, falls, radio timing, ball filter, head glances); cause not found yet, see the session-4 note")
+# Found again: within half a metre for a second. The honest steady state is a few decimetres
+# off (the seeded-match test), and a re-found robot often settles 300-450 mm off with a cloud
+# of 10-30 mm deviation (seeds 7, 11, 12): BOUND would time those out as never found.
+FOUND = 500.0  # mm
+
+
 def test_kidnapped_robots_find_themselves_again_within_a_few_seconds():
-    # the median of three kidnaps: under the honest oracle (errors that persist, bursts of
-    # misses, confusions) one kidnap in a few takes longer than the limit (seed 4: ~6 s)
-    times = [kidnap_recovery(seed, limit=6.0) for seed in (4, 5, 6)]
-    assert np.median(times) < 3.0 and min(times) < 2.0
+    # five kidnaps of 2.1-2.8 m; measured 0.57 / 0.53 / 0.13 / 0.70 / 1.50 s (seeds 4-8; over
+    # seeds 4-15 median 0.8 s, slowest 3.0 s). Bisected: the former test (three kidnaps to
+    # under BOUND for a second) timed out on a third of the seeds already at dc2d54f (seeds
+    # 4-15: 12, 13, 15), its seeds 4-6 passed by their draw; 470ef88 drew each match's MCL
+    # stream from the match seed (seeds 4-6: 3.5 / 3.8 / 4.1 s), 3a0bc7a's contacts moved
+    # the robots (5 and 6 timed out), and with the measured oracle (fba6fa4) a robot may
+    # find itself in the kidnap's own frame, which the former check took for not lost.
+    times = [kidnap_recovery(seed, limit=6.0) for seed in (4, 5, 6, 7, 8)]
+    assert np.median(times) < 2.0 and max(times) < 5.0
 
 
 def test_a_penalized_robot_localizes_again_after_its_return(tmp_path):
@@ -116,12 +126,12 @@ def test_a_penalized_robot_localizes_again_after_its_return(tmp_path):
     assert recovery_time(match, i, limit=6.0) < 4.0
 
 
-def recovery_time(match: Match, i: int, limit: float) -> float:
-    """Seconds until robot i's error is under BOUND for one whole second."""
+def recovery_time(match: Match, i: int, limit: float, bound: float = BOUND) -> float:
+    """Seconds until robot i's error is under `bound` for one whole second."""
     good = 0
     for k in range(round(30 * limit)):
         match.step(record=False)
-        good = good + 1 if error(match, i) < BOUND else 0
+        good = good + 1 if error(match, i) < bound else 0
         if good >= 30:
             return (k + 1 - 30) / 30
     return math.inf
