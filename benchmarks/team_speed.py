@@ -5,13 +5,18 @@ against itself on oracle percepts, one core.
 Targets on the 2-core reference machine: baseline v baseline (oracle) >= 100x real time,
 spqr v spqr (oracle) >= 30x, spqr v spqr (camera perception, dynamic segmentation) >= 4x.
 The factors are simulated seconds over process CPU seconds (one core: robust to the other
-load of a shared machine) and over wall seconds. Seed 21 and these durations were never used
-to tune anything. `python -m benchmarks.team_speed [SCALE]` scales every match's length (0.25: a quick look).
+load of a shared machine) and over wall seconds. The "two cores" rows write the replay in a
+second process (`--replay-process`, the same bytes); their CPU time counts both processes.
+Seed 21 and these durations were never used to tune anything; the halves are short (a run
+takes a few minutes here), and a match's first seconds (READY, SET, kick-off) are in every
+figure. `python -m benchmarks.team_speed [SCALE]` scales every match's length (0.25: a
+quick look).
 """
 
 from __future__ import annotations
 
 import os
+import resource
 import sys
 import tempfile
 import time
@@ -35,12 +40,17 @@ class Scenario:
     perception: str
     seconds: float  # of play, one half
     target: str
+    replay_process: bool = False  # the replay written by a second process (two cores)
 
 
 SCENARIOS = (
-    Scenario("baseline v baseline, oracle", ("baseline", "baseline"), "oracle", 120.0, ">= 100x"),
-    Scenario("spqr v spqr, oracle", ("spqr", "spqr"), "oracle", 60.0, ">= 30x"),
-    Scenario("spqr v spqr, camera", ("spqr", "spqr"), "camera", 15.0, ">= 4x"),
+    Scenario("baseline v baseline, oracle", ("baseline", "baseline"), "oracle", 60.0, ">= 100x"),
+    Scenario("baseline v baseline, oracle, two cores", ("baseline", "baseline"), "oracle", 60.0,
+             ">= 100x", replay_process=True),
+    Scenario("spqr v spqr, oracle", ("spqr", "spqr"), "oracle", 30.0, ">= 30x"),
+    Scenario("spqr v spqr, oracle, two cores", ("spqr", "spqr"), "oracle", 30.0, ">= 30x",
+             replay_process=True),
+    Scenario("spqr v spqr, camera", ("spqr", "spqr"), "camera", 5.0, ">= 4x"),
 )
 
 
@@ -55,20 +65,28 @@ def play(scenario: Scenario, seconds: float, folder: Path) -> Run:
     """One match of the scenario with its replay; real-time factors and the budget."""
     match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, teams=scenario.teams,
                               perception=scenario.perception,
-                              out=folder / f"{scenario.perception}-{'-'.join(scenario.teams)}.gz"))
+                              out=folder / f"{scenario.perception}-{'-'.join(scenario.teams)}.gz",
+                              replay_process=scenario.replay_process))
     budget = FrameBudget().attach(match)
-    wall, cpu = time.perf_counter(), time.process_time()
+    wall, cpu = time.perf_counter(), cpu_seconds()
     result = match.run()
-    wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+    wall, cpu = time.perf_counter() - wall, cpu_seconds() - cpu
     return Run(result.sim_seconds / cpu, result.sim_seconds / wall,
                budget.to_dict(result.frames, result.wall_seconds))
+
+
+def cpu_seconds() -> float:
+    """CPU time of this process and of its finished children (the replay writer process)."""
+    own, children = (resource.getrusage(who) for who in (resource.RUSAGE_SELF,
+                                                        resource.RUSAGE_CHILDREN))
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def main(scale: float = 1.0) -> None:
     figures, budgets = [], {}
     with tempfile.TemporaryDirectory() as tmp:
-        for scenario in SCENARIOS:  # warm-up: numba compilation, caches
-            play(scenario, 2.0, Path(tmp))
+        for scenario in {(s.teams, s.perception): s for s in SCENARIOS}.values():
+            play(scenario, 2.0, Path(tmp))  # warm-up: numba compilation, caches
         runs = {s.name: play(s, s.seconds * scale, Path(tmp)) for s in SCENARIOS}
     base = runs[SCENARIOS[0].name]
     base_name = f"{SCENARIOS[0].name} (one core)"

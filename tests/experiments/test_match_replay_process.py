@@ -6,7 +6,7 @@ from spqr.replay import read_replay
 
 def play(tmp_path, replay_process):
     out = tmp_path / f"process-{replay_process}.jsonl.gz"
-    Match(MatchConfig(seed=5, half_duration=2.0, halves=1, teams=("spqr", "baseline"),
+    Match(MatchConfig(seed=5, half_duration=1.0, halves=1, teams=("spqr", "baseline"),
                       out=out, replay_process=replay_process)).run()
     return read_replay(out)
 
