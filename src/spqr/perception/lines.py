@@ -65,6 +65,19 @@ def _ground(camera, cu, cv, fu, fv, u, v):
 
 
 @numba.njit(cache=True, nogil=True)
+def _on_ground(camera, cu, cv, fu, fv, points):
+    """(xy, hit, distance from the camera) of image points on the carpet; NaN for misses."""
+    n = points.shape[0]
+    xy, hits, reach = np.full((n, 2), np.nan), np.zeros(n, dtype=np.bool_), np.full(n, np.nan)
+    for i in range(n):
+        hit, x, y = _ground(camera, cu, cv, fu, fv, points[i, 0], points[i, 1])
+        if hit:
+            xy[i, 0], xy[i, 1], hits[i] = x, y, True
+            reach[i] = math.hypot(x - camera[0, 3], y - camera[1, 3])
+    return xy, hits, reach
+
+
+@numba.njit(cache=True, nogil=True)
 def _limits(camera, cu, cv, fu, fv, h, w, reach, margin, max_range):
     down, across = np.zeros(h), np.zeros(h)
     mid = w / 2
@@ -149,19 +162,19 @@ def detect_lines(classes: np.ndarray, projection: Projection,
     mask = np.ones((h, w), dtype=np.bool_) if allowed is None else allowed
     points = line_points(classes, down_px, across_px, mask, params.gap)
     circle = None
-    xy, hits = projection.ground(points[:, 0], points[:, 1])
+    k = projection.intrinsics
+    xy, hits, reach = _on_ground(np.ascontiguousarray(projection.camera), k.cu, k.cv, k.fu,
+                                 k.fv, points)
     keep = np.ones(len(points), dtype=bool)
     if hits.any():
-        found = find_center_circle(xy[hits], np.linalg.norm(xy[hits] - projection.position[:2],
-                                                            axis=1), params.circle)
+        found = find_center_circle(xy[hits], reach[hits], params.circle)
         if found is not None:
             centre, on_circle = found
             keep[np.flatnonzero(hits)[on_circle]] = False
             circle = (float(centre[0]), float(centre[1]))
     # each image line's points on the ground (projected once, above), within max_range
     labels = hough_labels(points[keep], w, h, params.hough)
-    near = hits[keep] & (np.linalg.norm(np.where(hits[:, None], xy, 0.0)[keep]
-                                        - projection.position[:2], axis=1) <= params.max_range)
+    near = hits[keep] & (reach[keep] <= params.max_range)
     ground = xy[keep]
     pieces = [ground[(labels == k) & near] for k in range(int(labels.max(initial=-1)) + 1)]
     return FieldLines(merged(pieces, params), circle, points)
