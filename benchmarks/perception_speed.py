@@ -1,13 +1,17 @@
-"""Segmentation speed: ms per 208 x 160 frame for segment + blobs beside OpenCV on the same
-classes in the same run.
+"""Perception speed: ms per 208 x 160 frame for segment + blobs beside OpenCV on the same
+classes in the same run, and what the objects and lines cost on top.
 
 Ours: (1) the colour table lookup + `find_blobs` (numba); (2) the whole dynamic pipeline with
 its table rebuilt from every full-resolution frame (statistics, clustering, classification)
-+ `find_blobs`. Baseline: the same table applied with numpy (index arithmetic and a take,
++ `find_blobs`; (3) object perception (`spqr.perception.objects.perceive`: ball, beacons,
+goals, robots, field lines) on those classes and blobs, each detector also alone; (4) the
+whole frame as a robot runs it: dynamic segmentation, blobs, camera matrix from the joint
+angles, objects. Baseline: the same table applied with numpy (index arithmetic and a take,
 `cv2.LUT` cannot index a 3-D table) + `cv2.connectedComponentsWithStats` (4-connected) per
-colour class, on 20 rendered frames of the `osaka` light (seed 2026), one thread. Each is
-timed as wall time (median of 7) and as CPU time of this process (least of 7): on a shared,
-oversubscribed machine the CPU time is the steadier figure.
+colour class, on 20 rendered frames of the `osaka` light (seed 2026; random views, so the
+ball is in few of them: a match's views, where it is in most, cost more), one thread. Each
+is timed as wall time (median of 7) and as CPU time of this process (least of 7): on a
+shared, oversubscribed machine the CPU time is the steadier figure.
 """
 
 from __future__ import annotations
@@ -20,10 +24,20 @@ import cv2
 import numpy as np
 
 from benchmarks.common import Figure, measure, report
+from spqr.field import ROBOT
+from spqr.field.camera import CameraIntrinsics
+from spqr.field.robot import camera_transform
+from spqr.perception.ball import detect_ball
+from spqr.perception.beacons import detect_beacons
 from spqr.perception.blobs import find_blobs
 from spqr.perception.color_table import ColorTable
 from spqr.perception.dynamic import DynamicSegmenter
+from spqr.perception.goals import GOAL_COLORS, detect_goal
+from spqr.perception.lines import detect_lines
 from spqr.perception.modules import DEFAULT_TABLE
+from spqr.perception.objects import perceive
+from spqr.perception.projection import Projection
+from spqr.perception.robots import detect_robots
 from spqr.representations.camera import COLOR_CLASSES
 from spqr.sim.camera import CameraRenderer
 from spqr.sim.dataset import random_views
@@ -34,9 +48,11 @@ FRAMES = 20
 CLASSES = range(len(COLOR_CLASSES) - 1)  # every class but unknown, as find_blobs
 
 
-def frames() -> list[np.ndarray]:
-    renderer = CameraRenderer(load_lighting("osaka", seed=SEED))
-    return [renderer.render(v.bodies, v.teams, v.heads, v.ball, v.observer, v.time)[0].yuv
+def frames() -> list[tuple[np.ndarray, tuple[float, float, float]]]:
+    """(YUV image, observer's head joint angles) of each view."""
+    renderer = CameraRenderer(load_lighting("osaka", seed=SEED), workers=1)
+    return [(renderer.render(v.bodies, v.teams, v.heads, v.ball, v.observer, v.time)[0].yuv,
+             tuple(float(a) for a in v.heads[v.observer]))
             for v in random_views(np.random.default_rng(SEED), FRAMES, 10.0)]
 
 
@@ -63,9 +79,16 @@ def cpu_time(fn: Callable[[], object], repeats: int = 7) -> float:
 def main() -> None:
     cv2.setNumThreads(1)
     os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
-    images = frames()
+    views = frames()
+    images = [yuv for yuv, _ in views]
     table = ColorTable.load(DEFAULT_TABLE)
     dynamic = DynamicSegmenter()
+    stance = (ROBOT.standing_body_height, ROBOT.standing_body_pitch)
+    intrinsics = CameraIntrinsics.of(ROBOT)
+    seen = []  # classes, blobs, projection of each frame, for the object stages alone
+    for yuv, head in views:
+        classes = DynamicSegmenter().segment(yuv)
+        seen.append((classes, find_blobs(classes), Projection.from_joints(*head, ROBOT, *stance)))
 
     def ours_table() -> None:
         for yuv in images:
@@ -78,6 +101,24 @@ def main() -> None:
     def segment_only() -> None:
         for yuv in images:
             dynamic.segment(yuv)
+
+    def whole_frame() -> None:
+        for yuv, head in views:
+            classes = dynamic.segment(yuv)
+            perceive(classes, find_blobs(classes),
+                     Projection(camera_transform(*head, ROBOT, *stance), intrinsics))
+
+    detectors: dict[str, Callable[[np.ndarray, object, Projection], object]] = {
+        "objects (perceive: all below, masks, percepts)": lambda c, b, p: perceive(c, b, p),
+        "ball": lambda c, b, p: detect_ball(c, b, p),
+        "beacons": lambda c, b, p: detect_beacons(b, p),
+        "goals (both colours)": lambda c, b, p: [detect_goal(c, b, p, g) for g in GOAL_COLORS],
+        "robots": lambda c, b, p: detect_robots(c, b, p),
+        "field lines (no mask)": lambda c, b, p: detect_lines(c, p),
+    }
+
+    def stage(fn: Callable[[np.ndarray, object, Projection], object]) -> Callable[[], None]:
+        return lambda: [fn(*frame) for frame in seen]
 
     n = len(images)
     base = measure(lambda: opencv_baseline(images, table.cells), repeats=7, warmup=2)
@@ -92,12 +133,18 @@ def main() -> None:
     base_name = "numpy table + cv2.connectedComponentsWithStats per class"
     cpu_base = cpu_time(lambda: opencv_baseline(images, table.cells)) * ms
     cpu = {name: cpu_time(fn) * ms for name, fn in
-           (("table", ours_table), ("dynamic", ours_dynamic))}
+           (("table", ours_table), ("dynamic", ours_dynamic), ("frame", whole_frame))}
+    per_detector = {name: cpu_time(stage(fn)) * ms for name, fn in detectors.items()}
     figures = [
         Figure("CPU: colour table + blobs", cpu["table"], "ms/frame", base_name, cpu_base,
                {}, "<= 0.2x"),
         Figure("CPU: dynamic (rebuilt every frame) + blobs", cpu["dynamic"], "ms/frame",
                base_name, cpu_base, {}, "<= 0.5 ms"),
+        Figure("CPU: objects and lines (perceive)",
+               per_detector["objects (perceive: all below, masks, percepts)"], "ms/frame",
+               base_name, cpu_base, {}, ""),
+        Figure("CPU: whole frame (dynamic segmentation, blobs, camera matrix, objects)",
+               cpu["frame"], "ms/frame", base_name, cpu_base, {}, ""),
         Figure("wall: colour table + blobs", t_table.median * ms, "ms/frame", base_name,
                base.median * ms, spread(t_table), "<= 0.2x"),
         Figure("wall: dynamic (rebuilt every frame) + blobs", t_dyn.median * ms, "ms/frame", base_name,
@@ -107,6 +154,7 @@ def main() -> None:
     ]
     report("perception_speed", figures, SEED, {"frames": n, "lighting": "osaka",
                                                "baseline_spread": spread(base),
+                                               "cpu_ms_per_detector": per_detector,
                                                "load_average": os.getloadavg()})
 
 
