@@ -25,9 +25,9 @@ class CoordinationParams:
     team_key: str = "spqr-2005"        # the HMAC key every robot of the team shares
     team_number: int = -1              # on the wire; -1: 0 for the red team, 1 for blue
     team_port: int = 10100             # UDP: robot n listens on team_port + n (0: ephemeral)
-    send_rate: float = 15.0            # every other 30 Hz frame: ~750 B/s per robot
+    send_rate: float = 30.0            # every 30 Hz frame: ~1.5 kB/s per robot
     burst: float = 2.0
-    timeout: float = 0.85              # newest message this old: dropped from the assignment
+    timeout: float = 0.6               # newest message this old: dropped from the assignment
     consensus_delay: float = 0.4      # assign from the bids announced this long ago (> latency)
     utility_smoothing: float = 0.3    # s, time constant of the utilities' low-pass filter
     hysteresis: int = 2000             # 0.2 of utility for the role a robot already plays

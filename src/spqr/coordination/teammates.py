@@ -45,7 +45,7 @@ class BidHistory:
 
 @dataclass(slots=True)
 class Teammates:
-    timeout: float = 0.85  # s; at 15 messages/s, 30 % loss and 300 ms latency, p(8 lost) = 7e-5
+    timeout: float = 0.6  # s; at 30 messages/s, 30 % loss and 300 ms latency: 7-9 lost in a row
     delay: float = 0.4
     latest: dict[int, TeamMessage] = field(default_factory=dict)
     heard: dict[int, float] = field(default_factory=dict)
