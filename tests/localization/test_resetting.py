@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from conftest import perceive
 from spqr.localization.field_map import field_map
+from spqr.localization.params import MclParams
 from spqr.localization.particles import wrap
 from spqr.localization.resetting import donut, sample_from_percepts, triangulate, triangulated
 
@@ -89,3 +90,27 @@ def test_percepts_with_one_landmark_give_a_donut_with_two_a_triangulation(exact_
 def test_no_landmark_no_samples():
     assert sample_from_percepts(np.zeros((0, 6)), 10, np.random.default_rng(0), 1.0, 1.0,
                                 (3000.0, 2000.0)).shape == (0, 3)
+
+
+def confident_elsewhere(params):
+    """A filter whose whole cloud sits 1.5 m off a robot at (1000, 800, 1.2)."""
+    from spqr.localization.filter import MonteCarloFilter
+
+    f = MonteCarloFilter(params, np.random.default_rng(3))
+    f.reset(np.tile([-500.0, 800.0, 1.2], (params.particles, 1)))
+    return f
+
+
+def test_one_landmark_re_seeds_a_donut_only_once_the_filter_is_lost(exact_oracle):
+    """A single beacon that the cloud explains badly is one frame's evidence of a ring of
+    poses, not of a pose: unless the filter is lost it replaces nothing (`donut_fraction`);
+    lost, it re-seeds the ring."""
+    one = perceive((1000.0, 800.0, 1.2), exact_oracle, np.random.default_rng(7))
+    assert len(one.anchors) == 1
+    for share, replaced in ((0.0, 0), (1.0, 66)):  # 1.0: the ring on every bad frame
+        f = confident_elsewhere(MclParams(donut_fraction=share))
+        f.w_slow, f.w_fast = 0.9, 0.3  # explaining its percepts worse lately, not lost
+        assert f.correct(one, FIELD).replaced == replaced and not f.lost
+    f = confident_elsewhere(MclParams())
+    f.w_slow, f.w_fast = 0.9, 0.01  # lost: the ring is all it has
+    assert f.lost and f.correct(one, FIELD).replaced > 0

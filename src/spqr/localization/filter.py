@@ -114,6 +114,8 @@ class MonteCarloFilter:
         fraction = self.reset_fraction(quality)
         if len(obs.anchors) == 0:  # poses from nowhere only once lost, not on one bad frame
             fraction *= params.random_fraction if self.lost else 0.0
+        elif len(obs.anchors) == 1 and not self.lost:  # a donut: a ring of poses, not a fix
+            fraction *= params.donut_fraction
         n = int(round(fraction * len(p)))
         if n == 0:
             return 0

@@ -24,18 +24,21 @@ class MclParams:
     odometry_trans_ratio: float = 0.08  # translation sigma per mm moved
     odometry_rot_ratio: float = 0.10  # rotation sigma per rad turned
     odometry_drift: float = 0.0005  # extra rotation sigma per mm moved (rad/mm)
-    jitter_xy: float = 1.0  # constant sigma per frame (mm): keeps the cloud from collapsing
-    jitter_theta: float = 0.002  # constant sigma per frame (rad)
-    # observation models: sigmas are wider than the oracle's noise (particles are few)
-    beacon_bearing_sigma: float = 0.08
-    beacon_distance_sigma: float = 0.20
-    post_bearing_sigma: float = 0.10
-    post_distance_sigma: float = 0.35  # 0 turns the (loose) post distance term off
+    # constant sigma per frame (mm, rad): keeps the cloud from collapsing onto one pose and
+    # follows what odometry never sees (pushes, a blocked walk: up to ~6 mm a frame)
+    jitter_xy: float = 8.0
+    jitter_theta: float = 0.004
+    # observation models, fitted to the calibrated percepts (docs/localization.md): a few
+    # times the percepts' core sigma (particles are few, and the errors have tails)
+    beacon_bearing_sigma: float = 0.03
+    beacon_distance_sigma: float = 0.08
+    post_bearing_sigma: float = 0.03
+    post_distance_sigma: float = 0.10  # 0 turns the post distance term off
     line_theta_sigma: float = 0.12
     line_rho_sigma: float = 120.0
     line_endpoint_ratio: float = 0.05  # end point error / distance: widens short, far lines
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
-    outlier: float = 0.05  # likelihood floor of one observation (misreads, occlusions)
+    outlier: float = 0.02  # likelihood floor of one observation (misreads, occlusions)
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
     reset_threshold: float = 0.12  # below this mean likelihood the cloud is re-seeded...
     reset_fraction: float = 0.3  # ...replacing this fraction of it with percept samples
@@ -43,7 +46,8 @@ class MclParams:
     alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
     reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow); 0 turns it off
     max_reset_fraction: float = 0.5
-    random_fraction: float = 0.3  # lost, no landmark seen: this share of it, uniform
+    random_fraction: float = 0.0  # lost, no landmark seen: this share of it, uniform
+    donut_fraction: float = 0.0  # one landmark, not lost: this share of it (a ring, no fix)
     lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
     reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
     reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)
@@ -71,6 +75,7 @@ class MclParams:
                 raise ConfigError(f"{where} {name}: must be > 0, got {getattr(self, name)}")
         for name in ("outlier", "reset_threshold", "reset_fraction", "max_reset_fraction",
                      "alpha_slow", "alpha_fast", "reset_ratio", "cluster_keep", "random_fraction",
+                     "donut_fraction",
                      "lost_quality"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
