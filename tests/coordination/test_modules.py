@@ -39,7 +39,8 @@ def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
         for team, agents in (("red", match.agents[:4]), ("blue", match.agents[4:])):
             first = 4 if team == "blue" else 0
             # a penalized or fallen robot cannot play: it announces that it is unable and
-            # rightly holds no role (since 3a0bc7a robots fall; here blue 2 falls once, 3 s)
+            # rightly holds no role (robots fall since 3a0bc7a: at 2922434 blue 2 lay 3 s
+            # here, which took blue's share counted with it to 83 %, 98 % without)
             active = [a for i, a in enumerate(agents)
                       if not record["robots"][first + i]["penalized"]
                       and a.blackboard[MotionInfo].posture is not Posture.FALLEN]
@@ -48,8 +49,7 @@ def test_two_coordinated_teams_share_the_radio_and_keep_their_roles_apart():
             good[team] += len(set(roles)) == len(roles) and Role.NONE not in roles
 
     match.run(on_frame=on_frame)
-    # seed 4 measured red / blue 97.7 / 98.0 % (0.4 s without a role after the get-up, the
-    # consensus delay); 100 / 99 % before robots fell
+    # seed 4 measured red / blue 100 / 99.5 % (no fall since the measured oracle, fba6fa4)
     assert all(good[t] / playing[t] > 0.95 for t in ("red", "blue"))
     role_module = next(m for m in match.agents[1].manager.modules if m.name == "role_assignment")
     assert role_module.coordinator.receiver.rejected[Rejection.FOREIGN_TEAM] > 100

@@ -56,10 +56,11 @@ def test_the_new_team_plays_a_match_with_its_module(walkthrough):
         kicks += int(result.stats.kicks[:2].sum())
         touches += int(result.stats.touches[:2].sum())   # a kick is a touch too
     # the red robots find the ball with the new model: they reach it, play it and kick it.
-    # Under the honest simulator two robots kick about once a minute: seeds 1-5, 60 s,
-    # measured 2/1/0/1/0 kicks and 5/1/2/2/2 touches (without body sway 1/1/1/0/0 and
-    # 1/14/3/1/1); the former 20 s of seed 2 had its one kick only without the sway (b8dacde)
-    assert kicks >= 1 and touches >= 3  # seeds 1 + 2 measured 3 kicks, 6 touches
+    # Two robots, seeds 1-5, 60 s each, measured 5/4/1/2/3 kicks and 6/8/3/3/5 touches; the
+    # bounds are about half of seeds 1 + 2 (9 kicks, 14 touches). The former 20 s of seed 2
+    # had one kick, lost at b8dacde (body sway on, which the hand-set oracle counted twice)
+    # and back with the measured oracle (fba6fa4): too few to tell a regression from chance
+    assert kicks >= 4 and touches >= 7
 
 
 def test_the_new_team_of_shipped_modules_plays_with_its_own_localization(walkthrough):
