@@ -220,3 +220,28 @@ def test_a_team_drawn_on_two_threads_is_the_team_drawn_one_by_one():
             want, want_truth = alone.render(bodies, teams, heads, ball, i, t)
             assert image.robot == i and np.array_equal(image.yuv, want.yuv)
             assert np.array_equal(truth.labels, want_truth.labels)
+
+
+def test_a_forked_child_draws_its_team_on_threads_of_its_own():
+    import multiprocessing
+
+    renderer = CameraRenderer(Lighting(seed=3), workers=2)
+    bodies = np.array([[0.0, 0.0, 0.0], [800.0, 0.0, math.pi]])
+    heads = np.zeros((2, 3))
+
+    def team() -> list[np.ndarray]:
+        return [img.yuv for img, _ in renderer.render_team(bodies, np.arange(2), heads,
+                                                           (400.0, 0.0), 0.0)]
+
+    want = team()  # the parent's render thread exists from here on; a forked child has none
+    context = multiprocessing.get_context("fork")
+    receive, send = context.Pipe(duplex=False)
+    child = context.Process(target=lambda: send.send(team()))
+    child.start()
+    try:
+        assert receive.poll(60), "the forked child's render_team did not finish"
+        got = receive.recv()
+    finally:
+        child.kill()
+        child.join(10)
+    assert all(np.array_equal(a, b) for a, b in zip(want, got, strict=True))

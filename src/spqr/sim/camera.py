@@ -100,6 +100,7 @@ class CameraRenderer:
         self.workers = default_workers() if workers is None else max(1, int(workers))
         self._spare = [FrameBuffers.of(h, w) for _ in range(self.workers - 1)]
         self._pool: ThreadPoolExecutor | None = None
+        self._pool_pid = 0
 
     def respond(self, time: float) -> None:
         """Follow the camera response at `time` (a lighting schedule may change it): the
@@ -182,8 +183,9 @@ class CameraRenderer:
         chunks = np.array_split(np.arange(len(idx)), min(self.workers, max(1, len(idx))))
         if len(chunks) == 1:
             return rows(chunks[0], self.buffers)
-        if self._pool is None:
+        if self._pool is None or self._pool_pid != os.getpid():  # a forked child has no threads
             self._pool = ThreadPoolExecutor(self.workers - 1, thread_name_prefix="render")
+            self._pool_pid = os.getpid()
         others = [self._pool.submit(rows, chunk, buffers)
                   for chunk, buffers in zip(chunks[1:], self._spare, strict=False)]
         out = rows(chunks[0], self.buffers)
