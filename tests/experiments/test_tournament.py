@@ -174,3 +174,15 @@ def test_a_results_file_of_another_tournament_is_refused(reference, tmp_path):
     (tmp_path / "matches.jsonl").write_text("".join(json.dumps(r) + "\n" for r in reference))
     with pytest.raises(TournamentError, match=r"seed 2 was played with halves = 1.*--out"):
         run_tournament(tiny(halves=2), tmp_path, pool_backend(1))
+
+
+def test_a_tournament_worker_renders_on_one_thread():
+    """One core per match: the pool's workers share the cores, a match must not take two."""
+    probe = ("import spqr.experiments.tournament_job\n"
+             "from spqr.sim.camera import CameraRenderer\n"
+             "print(CameraRenderer().workers)")
+    env = {k: v for k, v in os.environ.items() if k != "SPQR_RENDER_THREADS"}
+    run = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True,
+                         text=True, timeout=120)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert run.stdout.split() == ["1"]

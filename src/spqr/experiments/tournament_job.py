@@ -10,8 +10,10 @@ from collections import Counter
 from dataclasses import dataclass
 from typing import Any
 
-# One core per match: numpy's BLAS must not spawn threads of its own in a worker.
-for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+# One core per match: neither numpy's BLAS nor the camera renderer (spqr.sim.camera) may
+# spawn threads of their own in a worker; the pool's workers use the cores.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
+             "SPQR_RENDER_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import spqr  # noqa: E402
