@@ -37,10 +37,13 @@ def played(tmp_path_factory):
 def test_the_plan_team_walks_and_kicks(played):
     result, _, _ = played
     red = [r for r in result.stats.rows() if r["robot"].startswith("red")]
-    # honest simulator (seed 3, 90 s, spqr_pass): no kick by the red team in 90 s (it was 1
-    # before the pass, more under the ideal simulator); it must still play the ball
-    assert sum(r["kicks"] + r["touches"] for r in red) >= 1
-    assert all(r["distance_m"] > 2.0 for r in red)
+    # honest simulator, measured oracle, 90 s spqr_pass v baseline: seed 3 (this match) red
+    # touched the ball 15 times (a kick is a touch too) and kicked once, seed 4 8 and 6; the
+    # field players walked 15.4-15.8 m (seed 4: 8.7 m for the one penalized 30 s, 15.7-18.3),
+    # the keeper 3.7 m (5.1). Bounds about half of seed 3's; the play varies a lot from seed
+    # to seed (seed 5: red never touched the ball, its field players walked 10-18 m).
+    assert sum(r["touches"] for r in red) >= 7 and sum(r["kicks"] for r in red) >= 1
+    assert red[0]["distance_m"] > 1.8 and all(r["distance_m"] > 7.5 for r in red[1:])
 
 
 def test_every_red_robot_logs_its_plans_and_the_debugger_reads_them(played):
@@ -140,16 +143,19 @@ def test_a_kick_is_asked_once_and_lasts_while_the_motion_runs():
     assert not w.legs_busy
 
 
-@pytest.mark.xfail(strict=False, reason="regressed on 2922434 after the same-day landings (body sway on, falls, radio timing, ball filter, head glances); cause not found yet, see the session-4 note")
 def test_the_summary_counts_localization_error_roles_and_plans_for_the_plan_team(played):
     result, _, _ = played
     rows = {r["robot"]: r for r in result.stats.rows()}
     for n in (1, 2, 3, 4):
         red, blue = rows[f"red {n}"], rows[f"blue {n}"]
-        assert 0 < red["loc_error_mm"] < 1100 and red["plans"] >= 1 and red["role"]  # 359-549 honest
+        # mean error measured 11-185 mm (seed 4: 25-200 mm), before the measured oracle 359-549
+        assert 0 < red["loc_error_mm"] < 400 and red["plans"] >= 1 and red["role"]
         assert blue["loc_error_mm"] is None and blue["plans"] == 0 and blue["role"] == ""
     role, share = rows["red 1"]["role"].split()
-    # the keeper is fixed; over the default (bursty) radio red 1 was 99 % goalkeeper (seed 3)
+    # the keeper is fixed; over the default (bursty) radio red 1 is 100 % goalkeeper (seeds 3
+    # and 4). It held no role while its pose was not valid: at b8dacde..fba6fa4 the hand-set
+    # oracle counted the sway twice, the keeper's pose blinked invalid for 1-3 frames (1.3 %
+    # of them), each blink cost the 0.4 s consensus delay without a role: 93 % at 3a0bc7a
     assert role == "goalkeeper" and int(share.rstrip("%")) >= 95
 
 
