@@ -8,13 +8,17 @@ import sys
 SPQR = [sys.executable, "-c", "from spqr.cli import app; app(prog_name='spqr')"]
 
 
+def strict_json(constant: str) -> None:
+    raise ValueError(f"{constant} is not JSON")
+
+
 def test_ablate_plays_the_chosen_row_and_says_the_camera_rows_need_camera_perception(tmp_path):
     run = subprocess.run(SPQR + ["ablate", "--only", "team ball", "--only", "segmentation",
                                  "--seeds", "4..4", "--duration", "5", "--halves", "1",
                                  "--workers", "1", "--out", str(tmp_path), "--json"],
                          capture_output=True, text=True, timeout=300)
     assert run.returncode == 0, run.stderr[-3000:]
-    rows = json.loads(run.stdout)
+    rows = json.loads(run.stdout, parse_constant=strict_json)  # no NaN: strict JSON
     assert [r["idea"] for r in rows] == ["dynamic segmentation (changing light)",
                                          "dynamic segmentation (constant light)", "team ball"]
     assert [(r["config"], r["waits_for"]) for r in rows[:2]] == [
@@ -22,6 +26,7 @@ def test_ablate_plays_the_chosen_row_and_says_the_camera_rows_need_camera_percep
     assert [r["lighting"] for r in rows[:2]] == ["combined", "constant"]
     played = rows[2]
     assert played["config"] == "ablations/spqr_no_team_ball" and played["matches"] == 1
+    assert played["goal_difference"]["half_width"] is None   # one match: no interval
     match = json.loads((tmp_path / "spqr_no_team_ball" / "matches.jsonl").read_text())
     assert (match["seed"], match["red"], match["blue"]) == (4, "spqr", "ablations/spqr_no_team_ball")
     full = match["score"]["red"] - match["score"]["blue"]

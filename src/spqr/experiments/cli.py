@@ -239,7 +239,8 @@ def print_ablations(results: list[dict[str, Any]]) -> None:
         if "waits_for" in r:
             table.add_row(r["idea"], r["instead"], "-", "-", f"needs {r['waits_for']}", "", "")
             continue
-        worth, per20 = (Interval(**r[k]) for k in ("goal_difference", "goal_difference_20min"))
+        worth, per20 = (Interval.from_dict(r[k])
+                        for k in ("goal_difference", "goal_difference_20min"))
         table.add_row(r["idea"], r["instead"], str(r["matches"]),
                       f"{r['halves']} x {r['half_duration']:g} s", worth.text(), per20.text(),
                       f"{r['wins']}-{r['draws']}-{r['losses']}")

@@ -34,6 +34,12 @@ class Interval:
         half = scipy_stats.t.ppf(0.975, n - 1) * statistics.stdev(samples) / math.sqrt(n)
         return cls(mean, float(half), n)
 
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> Interval:
+        """Read back from `TournamentSummary.to_dict` (None: no value, NaN here)."""
+        return cls(*(math.nan if data[k] is None else data[k] for k in ("mean", "half_width")),
+                   data["n"])
+
     def scaled(self, factor: float) -> Interval:
         return Interval(self.mean * factor, self.half_width * factor, self.n)
 
@@ -77,7 +83,17 @@ class TournamentSummary:
         return self.halves * self.half_duration / 60.0
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self) | {"match_minutes": self.match_minutes}
+        """JSON-ready: a value that does not exist (the interval of one match, the mean of
+        none) is None, not NaN, which strict JSON has no spelling for."""
+        return no_nan(asdict(self) | {"match_minutes": self.match_minutes})
+
+
+def no_nan(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: no_nan(v) for k, v in value.items()}
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    return value
 
 
 def own_side(row: dict[str, Any], first: bool) -> str:
