@@ -57,6 +57,19 @@ def test_ball_partly_behind_a_robot():
     _check(scene)
 
 
+@pytest.mark.parametrize("ball, robot", [(900.0, (650.0, -60.0, 0.0)),
+                                         (1100.0, (980.0, -60.0, 0.8)),
+                                         (1500.0, (1320.0, -60.0, 0.0))])
+def test_ball_behind_a_robots_legs_is_not_seen_far_nearer(ball, robot):
+    """Its visible slivers once won a circle 3-7 times the ball's size out over the
+    carpet: a ball 2-3x nearer than it is (the false balls of camera matches)."""
+    scene = Scene((0.0, 0.0, 0.0), ball=(ball, 0.0), others=(robot,))
+    classes, blobs, projection = see(scene)
+    assert np.count_nonzero(classes == 2) > 0  # some of the ball shows
+    percept = detect_ball(classes, blobs, projection).percept
+    assert not percept.seen or abs(percept.distance / polar_of(scene, *scene.ball)[0] - 1) <= 0.3
+
+
 def test_no_orange_no_ball():
     classes, blobs, projection = see(Scene((0.0, 0.0, 0.0)))
     assert not detect_ball(classes, blobs, projection).percept.seen

@@ -2,8 +2,11 @@
 balls per minute, against the simulator's truth.
 
 Every `SAMPLE_EVERY`-th cognition frame of play, for each robot on the field: the ball is *in
-view* when its true centre projects into the image of the robot's true camera pose (in front
-of the lens, inside the 208 x 160 frame; occlusion by robots not counted); a ball percept is
+view* when part of it projects into the image of the robot's true camera pose (in front of
+the lens, its image disc overlapping the 208 x 160 frame; occlusion by robots not counted): a
+ball cut by the image border, its centre outside the frame, is found by its visible arc
+(`spqr.perception.ball`), and counting only centres in the frame made those right percepts
+false (30-55 % of the false balls of a camera match, issue 13); a ball percept is
 *right* when the ball is in view and the percept lies within `GATE` of it (the gate of
 `spqr perception eval`), else *false*. Recall = right / in view; false balls per minute =
 false percepts per minute of play (one per sampled frame, scaled by the sampling).
@@ -45,8 +48,7 @@ class BallQuality:
         (global mm) when the image was taken, and what it perceived."""
         pose = Pose2D(*body)
         centre = np.array([ball[0], ball[1], FIELD.ball_radius])
-        u, v, front = global_to_pixel(centre, camera_pose(pose, head), INTRINSICS)
-        visible = bool(front) and 0.0 <= u < INTRINSICS.width and 0.0 <= v < INTRINSICS.height
+        visible = in_view(centre, camera_pose(pose, head))
         self.sampled[i] += 1
         self.in_view[i] += visible
         if not percept.seen:
@@ -65,6 +67,19 @@ class BallQuality:
             return None
         minutes = self.sampled[i] * SAMPLE_EVERY / FRAMES_PER_SECOND / 60.0
         return round(float(self.false[i] * SAMPLE_EVERY / minutes), 2)
+
+
+def in_view(centre: np.ndarray, camera: np.ndarray) -> bool:
+    """The ball at global `centre` (mm) is in front of the camera at 4x4 pose `camera` and
+    its image disc (radius f R / depth px) overlaps the frame."""
+    depth = float((centre - camera[:3, 3]) @ camera[:3, 0])
+    if depth <= FIELD.ball_radius:
+        return False
+    u, v, _ = global_to_pixel(centre, camera, INTRINSICS)
+    radius = INTRINSICS.fu * FIELD.ball_radius / depth
+    du = max(0.0, -float(u), float(u) - INTRINSICS.width)
+    dv = max(0.0, -float(v), float(v) - INTRINSICS.height)
+    return du * du + dv * dv < radius * radius
 
 
 def within_gate(distance: float, bearing: float, percept: BallPercept) -> bool:

@@ -22,6 +22,7 @@ from spqr.perception.ball_outline import ball_points
 from spqr.perception.circle_fit import Circle, fit_circle
 from spqr.perception.projection import Projection, polar
 from spqr.perception.ranging import Estimate, by_ground, fuse
+from spqr.representations.camera import COLOR_CODE
 from spqr.representations.perception import Blobs
 from spqr.representations.percepts import BallPercept
 
@@ -38,6 +39,7 @@ class BallParams:
     inside_samples: int = 200  # blob and field pixels the circle fit checks
     edge_samples: int = 160  # edge points the circle fit scores on
     occluder_weight: float = 0.25  # weight of edge points not against the field
+    max_carpet: float = 0.25  # share of carpet in the circle (in the image) that refuses it
 
 
 @dataclass(slots=True)
@@ -73,7 +75,8 @@ def _ball_regions(blobs: Blobs, params: BallParams
 
 def fit_ball(classes: np.ndarray, blobs: Blobs, params: BallParams = BallParams()
              ) -> Circle | None:
-    """The ball's circle in the image (px), or None when there is no orange blob.
+    """The ball's circle in the image (px), or None when there is no orange blob or its
+    circle takes in much carpet (`carpet_share`: no ball rather than one far off).
 
     Edge points against the field (green, white) are surely the ball's outline and count
     fully; the others may be an occluder's outline and count `occluder_weight`. The circle
@@ -90,8 +93,27 @@ def fit_ball(classes: np.ndarray, blobs: Blobs, params: BallParams = BallParams(
         params.occluder_weight)
     circle = fit_circle(edges, weights, inside, outside, field_pixels / max(len(outside), 1))
     if circle is not None and circle.radius >= params.small:
-        return circle
+        return circle if carpet_share(classes, circle) <= params.max_carpet else None
     return Circle(float(mean_u), float(mean_v), math.sqrt(area / math.pi), 0.5, 1.0)
+
+
+EDGE_BLUR = 1.5  # px
+
+
+def carpet_share(classes: np.ndarray, circle: Circle) -> float:
+    """Share of the circle's pixels in the image that are carpet (green): the fit checks
+    only its crop, and a ball partly behind a robot's legs can win a circle many times its
+    size that reaches out over the carpet (a ball 1 m away seen 4 m off)."""
+    h, w = classes.shape
+    u0, u1 = max(0, int(circle.u - circle.radius)), min(w, int(circle.u + circle.radius) + 1)
+    v0, v1 = max(0, int(circle.v - circle.radius)), min(h, int(circle.v + circle.radius) + 1)
+    if u0 >= u1 or v0 >= v1:
+        return 0.0
+    vv, uu = np.mgrid[v0:v1, u0:u1]
+    core = max(circle.radius - EDGE_BLUR, 0.0)  # the rim's pixels are partly carpet anyway
+    disc = (uu + 0.5 - circle.u) ** 2 + (vv + 0.5 - circle.v) ** 2 <= core ** 2
+    inside = classes[v0:v1, u0:u1][disc]
+    return float(np.mean(inside == COLOR_CODE[Color.GREEN])) if inside.size else 0.0
 
 
 def angular_radius(circle: Circle, projection: Projection, samples: int = 8) -> float:
