@@ -26,11 +26,14 @@ def seen(player: int, ball: tuple[float, float] = (0.0, 0.0), penalized: bool = 
 
 class TeamRun:
     """Coordinators of one team stepped frame by frame over a `deliver` network. A robot in
-    `dead` neither thinks nor sends (its process is gone); one in `penalized` says so."""
+    `dead` neither thinks nor sends (its process is gone); one in `penalized` says so, and
+    with `referee` the referee's state tells every robot at once, as the GameController does."""
 
     def __init__(self, network, players=(1, 2, 3, 4), params: CoordinationParams | None = None,
-                 team: int = 0, spots: dict[int, tuple[float, float]] = SPOTS) -> None:
+                 team: int = 0, spots: dict[int, tuple[float, float]] = SPOTS,
+                 referee: bool = False) -> None:
         self.network, self.params, self.team = network, params or CoordinationParams(), team
+        self.referee = referee
         self.spots = spots
         self.coordinators = {p: Coordinator(team, p, self.params) for p in players}
         self.inbox: dict[int, list[bytes]] = {p: [] for p in players}
@@ -56,7 +59,8 @@ class TeamRun:
                 out[(self.team, p)] = None
                 continue
             situation = seen(p, ball, p in self.penalized, self.spots)
-            self.last[p], out[(self.team, p)] = c.step(self.now, situation, self.inbox[p])
+            listed = self.penalized - {p} if self.referee else set()
+            self.last[p], out[(self.team, p)] = c.step(self.now, situation, self.inbox[p], listed)
         incoming = self.network.deliver(self.now, out)
         self.inbox = {p: incoming[(self.team, p)] for p in self.coordinators}
         self.frame += 1

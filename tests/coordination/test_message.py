@@ -37,8 +37,16 @@ def test_round_trip_keeps_every_field_at_wire_precision():
     assert got == m
 
 
-def test_a_plain_message_is_50_bytes_and_a_full_one_at_most_128():
-    assert len(encode(message(), KEY)) == MIN_BYTES == 50
+def test_the_previous_bid_round_trips_and_a_message_without_one_says_none():
+    m = TeamMessage(0, 2, 5, 12.5, utilities=(1, 9000, 4500, 300), role=Role.STRIKER,
+                    previous=(1, 8000, 5000, 300), previous_role=Role.DEFENDER, previous_age=0.033)
+    assert receiver().accept(encode(m, KEY), 12.5) == m
+    first = receiver().accept(encode(message(), KEY), 10.0)
+    assert first.previous == () and first.previous_age == 0.0
+
+
+def test_a_plain_message_is_61_bytes_and_a_full_one_at_most_128():
+    assert len(encode(message(), KEY)) == MIN_BYTES == 61
     tokens = tuple(PlanToken(TokenKind.FIRE, 2, i, "t" + "x" * 10) for i in range(4))
     assert len(encode(message(tokens=tokens), KEY)) <= MAX_BYTES
 

@@ -7,10 +7,16 @@ import pytest
 
 from spqr.experiments.match import Match, MatchConfig
 from spqr.representations.coordination import RoleAssignment
+from spqr.representations.motion import MotionInfo, Posture
 
 CONFIGS = Path(__file__).parents[2] / "configs"
 LOSSY = CONFIGS / "coordination_lossy.toml"  # 30 % loss, independent, 100-300 ms delays
 IDEAL = CONFIGS / "coordination_ideal.toml"  # the perfect radio
+
+
+def all_able(match: Match) -> bool:
+    return all(a.blackboard[MotionInfo].posture not in (Posture.FALLEN, Posture.PENALIZED)
+               for a in match.agents[:4])
 
 
 # The default radio (None: configs/coordination.toml) loses in bursts, 8 % of the time for
@@ -23,13 +29,13 @@ def test_every_role_is_held_once_and_all_robots_agree(radio, share):
     consistent = frames = 0
     while not match.referee.finished:
         record = match.step()
-        if record["game"]["phase"] != "playing":
-            continue
+        if record["game"]["phase"] != "playing" or not all_able(match):
+            continue  # a fallen or penalized robot holds no role, by design
         frames += 1
         held = Counter(view.get("role") for view in record["robots"][:4])
         beliefs = {tuple(agent.blackboard[RoleAssignment].team_roles) for agent in match.agents[:4]}
         consistent += all(n == 1 for n in held.values()) and len(held) == 4 and len(beliefs) == 1
-    assert match.network is not None and frames > 900
+    assert match.network is not None and frames > 800
     assert consistent / frames > share  # transients after role changes are short
 
 

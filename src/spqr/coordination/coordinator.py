@@ -23,6 +23,7 @@ robots count it, and the greedy assignment takes over as for any change.
 from __future__ import annotations
 
 import math
+from collections.abc import Collection
 from dataclasses import replace
 
 from spqr.coordination.assignment import Bid, by_number, greedy, vacant
@@ -58,8 +59,10 @@ class Coordinator:
         self.seq = 0
         self.team_ball = TeamBall()      # the freshest ball of the last step
 
-    def step(self, now: float, seen: Situation, packets: list[bytes]
-             ) -> tuple[RoleAssignment, bytes | None]:
+    def step(self, now: float, seen: Situation, packets: list[bytes],
+             penalized: Collection[int] = ()) -> tuple[RoleAssignment, bytes | None]:
+        """`penalized`: the teammates the referee's state lists as penalized (player numbers):
+        out of the assignment in this frame, not one radio latency later."""
         self.hear(packets, now)
         live = self.teammates.live(now)
         situation = self.situation(seen, live, now)
@@ -68,7 +71,7 @@ class Coordinator:
         own = Bid(self.player, mine, self.role)
         if situation.able and self.announced.bids:
             own = self.announced.at(now - self.params.consensus_delay)
-        bids = self.with_incumbents([own] + self.teammates.bids(now))
+        bids = self.with_incumbents([own] + self.teammates.bids(now, penalized))
         assignment = (greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
                       if self.params.dynamic_roles else by_number(bids))
         if situation.able and not own.able:  # back in play before the consensus time
@@ -141,8 +144,10 @@ class Coordinator:
             (Flags.BALL_SEEN if seen.ball_age == 0.0 else Flags(0))
         self.seq += 1
         tokens = self.plan.take() if self.plan is not None else ()
+        stamp, previous = self.announced.bids[-1] if self.announced.bids else (now, Bid(self.player, ()))
         message = TeamMessage(self.team, self.player, self.seq, now, seen.x, seen.y, seen.theta,
                               seen.deviation, seen.ball_x, seen.ball_y, seen.ball_vx, seen.ball_vy,
-                              min(seen.ball_age, 655.0), mine, self.role, flags, tokens)
+                              min(seen.ball_age, 655.0), mine, self.role, flags, tokens,
+                              previous.utilities, previous.role, now - stamp)
         self.announced.add(now, Bid(self.player, mine, self.role))
         return encode(message, self.params.key)

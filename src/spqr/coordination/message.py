@@ -1,12 +1,17 @@
 """The team message: a compact versioned binary record, at most 128 bytes, signed with a
 truncated HMAC-SHA256 over a team key.
 
-Layout (little endian), 50 bytes plus plan tokens:
+Layout (little endian), 61 bytes plus plan tokens:
 
     magic "SQ" | version u8 | flags u8 | team u8 | player u8 | seq u32 | time u32 (ms)
     pose x, y i16 (mm) | theta i16 (1e-4 rad) | deviation u16 (mm)
     ball x, y, vx, vy i16 (mm, mm/s) | ball age u16 (10 ms)
-    utilities 4 x u16 (1e-4, `ROLES` order) | role u8 | token count u8 | tokens | tag 8 bytes
+    utilities 4 x u16 (1e-4, `ROLES` order) | role u8
+    previous bid: utilities 4 x u16 | role u8 | age u16 (ms before `time`, 0: none)
+    token count u8 | tokens | tag 8 bytes
+
+The previous bid repeats what the sender's last message announced, so that a receiver that
+lost that one copy still holds every bid the team assigns from (`Teammates.hear`).
 
 A plan token carries one message of the PNP multi-robot protocol (`spqr.deliberation.pnp`):
 kind u8 | peer u8 (receiver number, 0 = everyone) | seq u16 | [length u8 | transition id].
@@ -26,10 +31,10 @@ from spqr.coordination.roles import ROLES
 from spqr.representations.coordination import Role
 
 MAGIC = b"SQ"
-VERSION = 1
+VERSION = 2
 MAX_BYTES = 128
 TAG_BYTES = 8
-BODY = struct.Struct("<2sBBBBII hhhH hhhhH 4HBB")
+BODY = struct.Struct("<2sBBBBII hhhH hhhhH 4HB 4HBH B")
 MIN_BYTES = BODY.size + TAG_BYTES
 TOKEN = struct.Struct("<BBH")
 ROLE_CODE = {Role.NONE: 0} | {r: i + 1 for i, r in enumerate(ROLES)}
@@ -84,6 +89,9 @@ class TeamMessage:
     role: Role = Role.NONE
     flags: Flags = Flags(0)
     tokens: tuple[PlanToken, ...] = ()
+    previous: tuple[int, ...] = ()    # the utilities of the sender's previous message
+    previous_role: Role = Role.NONE
+    previous_age: float = 0.0         # s before `time` that message was sent; 0: none
 
     @property
     def penalized(self) -> bool:
@@ -114,7 +122,9 @@ def encode(m: TeamMessage, key: bytes) -> bytes:
     if not (0 <= m.team < 256 and 0 < m.player < 256 and 0 <= m.seq < 2**32):
         raise CoordinationError(f"team message: team {m.team}, player {m.player}, seq {m.seq} "
                                 "out of range")
-    if len(m.utilities) != len(ROLES) or len(m.tokens) > 255:
+    previous = m.previous or (0,) * len(ROLES)
+    previous_ms = round(m.previous_age * 1000.0) if m.previous else 0
+    if len(m.utilities) != len(ROLES) or len(previous) != len(ROLES) or len(m.tokens) > 255:
         raise CoordinationError(f"team message: {len(m.utilities)} utilities (expected "
                                 f"{len(ROLES)}), {len(m.tokens)} tokens")
     body = BODY.pack(MAGIC, VERSION, int(m.flags), m.team, m.player, m.seq,
@@ -122,7 +132,8 @@ def encode(m: TeamMessage, key: bytes) -> bytes:
                      _i16(m.x), _i16(m.y), _i16(m.theta * 1e4), _u16(m.deviation),
                      _i16(m.ball_x), _i16(m.ball_y), _i16(m.ball_vx), _i16(m.ball_vy),
                      _u16(m.ball_age * 100.0), *(_u16(u) for u in m.utilities),
-                     ROLE_CODE[m.role], len(m.tokens))
+                     ROLE_CODE[m.role], *(_u16(u) for u in previous), ROLE_CODE[m.previous_role],
+                     previous_ms if 0 < previous_ms < 65536 else 0, len(m.tokens))
     body += b"".join(_token_bytes(t) for t in m.tokens)
     if len(body) + TAG_BYTES > MAX_BYTES:
         raise CoordinationError(f"team message: {len(body) + TAG_BYTES} bytes, limit {MAX_BYTES}")
@@ -150,18 +161,21 @@ def parse(body: bytes) -> TeamMessage:
 def _parse(body: bytes) -> TeamMessage:
     (magic, version, flags, team, player, seq, ms, x, y, th, dev, bx, by, bvx, bvy, age,
      *rest) = BODY.unpack_from(body)
-    *utils, role, count = rest
-    if role not in CODE_ROLE:
-        raise ValueError(f"role code {role}")
-    if any(u > 10_000 for u in utils):
-        raise ValueError(f"utility above 1: {utils}")
+    utils, role, previous, previous_role, previous_ms, count = (
+        rest[:4], rest[4], rest[5:9], rest[9], rest[10], rest[11])
+    if role not in CODE_ROLE or previous_role not in CODE_ROLE:
+        raise ValueError(f"role code {role} / previous role code {previous_role}")
+    if any(u > 10_000 for u in utils + previous):
+        raise ValueError(f"utility above 1: {utils}, previous {previous}")
     if player == 0:
         raise ValueError("player number 0")
     tokens, end = _parse_tokens(body, BODY.size, count)
     if end != len(body):
         raise ValueError(f"{len(body) - end} trailing bytes after {count} tokens")
     return TeamMessage(team, player, seq, ms / 1000.0, x, y, th / 1e4, dev, bx, by, bvx, bvy,
-                       age / 100.0, tuple(utils), CODE_ROLE[role], Flags(flags & 7), tokens)
+                       age / 100.0, tuple(utils), CODE_ROLE[role], Flags(flags & 7), tokens,
+                       tuple(previous) if previous_ms else (), CODE_ROLE[previous_role],
+                       previous_ms / 1000.0)
 
 
 def _parse_tokens(body: bytes, at: int, count: int) -> tuple[tuple[PlanToken, ...], int]:

@@ -28,6 +28,15 @@ from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, 
 from spqr.representations.motion import MotionInfo, Posture
 
 
+def referee_penalized(game: GameState, me: PlayerIdentity) -> frozenset[int]:
+    """The teammates the referee's published state lists as penalized: every robot hears the
+    GameController in the same frame, the radio only one latency later."""
+    team = next((t for t in game.teams if t.color == me.team), None)
+    players = len(team.players) if team is not None else 0
+    return frozenset(n for n in range(1, players + 1)
+                     if n != me.number and game.penalized(me.team, n))
+
+
 @register("role_assignment")
 class RoleAssignmentProvider(Module):
     """Distributed dynamic role assignment (Iocchi, Nardi, Piaggio, Sgorbissa 2003).
@@ -58,7 +67,8 @@ class RoleAssignmentProvider(Module):
                            bb[MotionInfo].posture is Posture.FALLEN, ball.deviation)
         sync = bb.get(PlanSync)            # a play's tokens (last frame's plan module), if any
         self.coordinator.plan = sync.transport if sync is not None else None
-        assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb))
+        assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb),
+                                                   referee_penalized(bb[GameState], me))
         bb[RoleAssignment] = assignment
         bb[OutgoingTeamMessage] = OutgoingTeamMessage(packet)
         bb[TeamBall] = self.coordinator.team_ball

@@ -3,7 +3,9 @@
 A teammate whose newest message is older than `timeout` (by its timestamp, so that network
 latency does not lengthen the wait) is dropped, so its roles go to the others; its
 next accepted message brings it back. A penalized teammate announces it (flag and zero
-utilities) and so leaves the assignment without waiting for the timeout.
+utilities) and so leaves the assignment without waiting for the timeout; the referee's
+published penalties (the GameController's state, which every robot hears at once) count
+even before that announcement arrives.
 
 Bids are read as of `now - delay`: the newest message stamped at or before that time. Every
 robot then looks at the same instant of every teammate (its own announced bids included),
@@ -14,6 +16,7 @@ flight; `delay` should cover the usual network latency.
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Collection
 from dataclasses import dataclass, field
 
 from spqr.coordination.assignment import Bid
@@ -53,10 +56,15 @@ class Teammates:
     dropped: int = 0
 
     def hear(self, message: TeamMessage) -> None:
+        """Also the previous bid the message repeats, when its copy was lost on our link:
+        then a lost copy leaves no gap in the bids every robot reads at `now - delay`."""
         self.latest[message.player] = message
         self.heard[message.player] = message.time
-        self.history.setdefault(message.player, BidHistory()).add(
-            message.time, Bid(message.player, message.utilities, message.role))
+        history = self.history.setdefault(message.player, BidHistory())
+        stamp = message.time - message.previous_age
+        if message.previous and (not history.bids or history.bids[-1][0] < stamp - 0.0015):
+            history.add(stamp, Bid(message.player, message.previous, message.previous_role))
+        history.add(message.time, Bid(message.player, message.utilities, message.role))
 
     def live(self, now: float) -> list[TeamMessage]:
         """Newest messages of the teammates heard within the timeout, by player number."""
@@ -65,10 +73,15 @@ class Teammates:
             self.dropped += 1
         return [self.latest[p] for p in sorted(self.latest)]
 
-    def bids(self, now: float) -> list[Bid]:
-        """The live teammates' bids as of `now - delay`; an announced penalty counts at once."""
+    def bids(self, now: float, penalized: Collection[int] = ()) -> list[Bid]:
+        """The live teammates' bids as of `now - delay`; a penalty counts at once, whether
+        announced by the teammate or published by the referee (`penalized`, player numbers),
+        which every robot hears in the same frame, without the radio's latency or losses."""
         out = []
         for m in self.live(now):
+            if m.player in penalized:
+                out.append(Bid(m.player, (0,) * len(m.utilities), m.role))
+                continue
             bid = self.history[m.player].at(now - self.delay)
             out.append(bid if any(m.utilities) else Bid(m.player, m.utilities, m.role))
         return out
