@@ -28,6 +28,7 @@ class CircleParams:
     min_points: int = 15
     sectors: int = 12  # of the circle around the centre ...
     min_sectors: int = 5  # ... that must hold inliers (lines crossing it fill two to four)
+    max_range: float = 3500.0  # mm: farther points do not vote (the vote grid spans them all)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -99,11 +100,16 @@ def find_center_circle(ground: np.ndarray, distances: np.ndarray,
                        ) -> tuple[np.ndarray, np.ndarray] | None:
     """(centre x, y, inlier mask) of the centre circle among robot-frame ground points
     (N, 2) at `distances` (mm) from the camera, or None."""
-    if len(ground) < params.min_points:
+    near = np.asarray(distances) <= params.max_range  # a point just below the horizon
+    if np.count_nonzero(near) < params.min_points:  # lies km away: a grid too big to allocate
         return None
     found, cx, cy, inliers = _find(
-        np.ascontiguousarray(ground, dtype=np.float64),
-        np.ascontiguousarray(distances, dtype=np.float64), params.radius, params.cell,
+        np.ascontiguousarray(ground[near], dtype=np.float64),
+        np.ascontiguousarray(distances[near], dtype=np.float64), params.radius, params.cell,
         params.directions, params.voters, params.tolerance, params.tolerance_ratio,
         params.min_points, params.sectors, params.min_sectors)
-    return (np.array([cx, cy]), inliers) if found else None
+    if not found:
+        return None
+    on_circle = np.zeros(len(ground), dtype=bool)
+    on_circle[near] = inliers
+    return np.array([cx, cy]), on_circle
