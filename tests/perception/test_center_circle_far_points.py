@@ -1,6 +1,6 @@
 """The centre circle among ground points with one lying far off (a line pixel just below the
 horizon projects kilometres away): once a vote grid spanning it, too big to allocate (a
-MemoryError that ended a camera match under the 'combined' light, seed 110000)."""
+MemoryError that ended a camera match under the 'combined' light in an ablation run)."""
 
 import math
 
