@@ -14,6 +14,7 @@ reaches the match only (the writer runs in its own session), which closes the re
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import io
 import os
@@ -150,10 +151,8 @@ goes on while the writer process starts (~0.3-0.5 s: importing numpy) instead of
 
 
 def _widen(pipe: int) -> None:
-    try:
+    with contextlib.suppress(AttributeError, OSError):  # not Linux, or a lower limit: default
         fcntl.fcntl(pipe, fcntl.F_SETPIPE_SZ, PIPE_BYTES)
-    except (AttributeError, OSError):  # not Linux, or a lower limit: the default buffer
-        pass
 
 
 def _read(source: BinaryIO, n: int) -> bytes:
