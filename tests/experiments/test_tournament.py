@@ -20,6 +20,7 @@ from spqr.experiments.errors import TournamentError
 from spqr.experiments.summary import summarize
 from spqr.experiments.tournament import Callbacks, Tournament, pool_backend, run_tournament
 from spqr.experiments.tournament_job import TIMING_FIELDS
+from spqr.representations.game import Penalty
 
 TEAMS = ("baseline_mcl", "baseline")  # MCL: the matches draw on seeded randomness in numba
 SEEDS = (2, 3)
@@ -60,6 +61,11 @@ def test_each_row_has_the_seed_the_configs_and_the_score_sides_swapped_on_odd_se
         assert 0 < row["loc_error_mm"][mcl] < 1000 and row["loc_error_mm"][truth] is None
         shares = [s for s in row["possession"].values() if s is not None]
         assert not shares or sum(shares) == pytest.approx(1.0, abs=1e-3)
+        for side in ("red", "blue"):  # each penalty with its time, robot and kind
+            fouls = row["penalty_list"][side]
+            assert len(fouls) == row["penalties"][side]
+            assert all(0 <= t <= row["sim_seconds"] and 1 <= n <= 4 and Penalty(kind)
+                       for t, n, kind in fouls)
 
 
 def test_a_ray_cluster_plays_the_same_matches_as_the_process_pool(ray_cluster, reference,

@@ -45,20 +45,24 @@ class MatchJob:
 
 def play_match(job: MatchJob) -> dict[str, Any]:
     """Play the match (no replay) and return its row: the job, the score as `spqr match
-    --json` gives it, and per side possession, penalties and localization error."""
+    --json` gives it, and per side possession, penalties (and each one's time, robot number
+    and kind, to find the play behind them) and localization error."""
     match = Match(MatchConfig(seed=job.seed, half_duration=job.half_duration, halves=job.halves,
                               teams=(job.red, job.blue), perception=job.perception,
                               lighting=job.lighting))
     possession = Possession(match.world)
     result = match.run(progress=possession.sample)
     robots = result.stats.rows()
-    penalties = Counter(e["team"] for e in result.events if e["kind"] == "penalty")
+    fouls = [e for e in result.events if e["kind"] == "penalty"]
+    penalties = Counter(e["team"] for e in fouls)
     return {
         "seed": job.seed, "red": job.red, "blue": job.blue, "first_side": job.first_side,
         "half_duration": job.half_duration, "halves": job.halves, "perception": job.perception,
         "lighting": job.lighting, "score": result.score,
         "possession": possession.shares(),
         "penalties": {side: penalties[side] for side in SIDES},
+        "penalty_list": {side: [[e["time"], e["player"], e["detail"]] for e in fouls
+                                if e["team"] == side] for side in SIDES},
         "penalized_s": {side: round(sum(r["penalized_s"] for r in robots
                                         if r["robot"].startswith(side)), 1) for side in SIDES},
         "loc_error_mm": {side: team_error(robots, side) for side in SIDES},
