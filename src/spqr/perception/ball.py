@@ -35,7 +35,9 @@ class BallParams:
     small: float = 3.0  # px: below this radius the blob's area gives the circle
     pixel_sigma: float = 0.5  # px, radius error besides the fit's residual
     angle_sigma: float = 0.03  # rad, error of the camera matrix's pitch (gait sway)
-    max_height: float = 250.0  # mm: a ball centre higher than this is no ball
+    height_slack: float = 40.0  # mm a ball's centre may seem above its own height ...
+    height_sigmas: float = 2.0  # ... plus this many sigmas of that height (from its range)
+    candidates: int = 3  # orange blobs (the biggest) tried in turn
     inside_samples: int = 200  # blob and field pixels the circle fit checks
     edge_samples: int = 160  # edge points the circle fit scores on
     occluder_weight: float = 0.25  # weight of edge points not against the field
@@ -50,43 +52,44 @@ class BallSighting:
     circle: Circle | None
 
 
-def _ball_regions(blobs: Blobs, params: BallParams
-                  ) -> tuple[np.ndarray, tuple[int, int, int, int]] | None:
-    """The largest orange blob and those near it, and the crop (u0, v0, u1, v1) of their
-    bounding box widened by its size (clipped to the image)."""
+def _orange(blobs: Blobs, params: BallParams) -> np.ndarray:
+    """Indices of the orange blobs big enough to be a ball, largest first."""
     orange = blobs.of_color(Color.ORANGE)
-    orange = orange[blobs.regions["area"][orange] >= params.min_area]
-    if not len(orange):
-        return None
+    return orange[blobs.regions["area"][orange] >= params.min_area]
+
+
+def _ball_regions(blobs: Blobs, orange: np.ndarray, main: int, params: BallParams
+                  ) -> tuple[np.ndarray, tuple[int, int, int, int]]:
+    """The orange blobs near blob `main` (itself among them: indices into `orange`'s
+    regions), and the crop (u0, v0, u1, v1) of their bounding box widened by its size
+    (clipped to the image)."""
     regions = blobs.regions
-    main = regions[orange[0]]
-    size = max(int(main["u_max"] - main["u_min"]), int(main["v_max"] - main["v_min"])) + 1
+    first = regions[main]
+    size = max(int(first["u_max"] - first["u_min"]), int(first["v_max"] - first["v_min"])) + 1
     reach = params.join * 2 * size + 2
-    near = ((regions["u_min"][orange] <= main["u_max"] + reach)
-            & (regions["u_max"][orange] >= main["u_min"] - reach)
-            & (regions["v_min"][orange] <= main["v_max"] + reach)
-            & (regions["v_max"][orange] >= main["v_min"] - reach))
-    sel = regions[orange[near]]
+    near = ((regions["u_min"][orange] <= first["u_max"] + reach)
+            & (regions["u_max"][orange] >= first["u_min"] - reach)
+            & (regions["v_min"][orange] <= first["v_max"] + reach)
+            & (regions["v_max"][orange] >= first["v_min"] - reach))
+    group = orange[near]
+    sel = regions[group]
     u0, v0 = max(0, int(sel["u_min"].min()) - size), max(0, int(sel["v_min"].min()) - size)
     u1 = min(blobs.width, int(sel["u_max"].max()) + size + 1)
     v1 = min(blobs.height, int(sel["v_max"].max()) + size + 1)
-    return sel, (u0, v0, u1, v1)
+    return group, (u0, v0, u1, v1)
 
 
-def fit_ball(classes: np.ndarray, blobs: Blobs, params: BallParams = BallParams()
+def fit_ball(classes: np.ndarray, blobs: Blobs, group: np.ndarray,
+             crop: tuple[int, int, int, int], params: BallParams = BallParams()
              ) -> Circle | None:
-    """The ball's circle in the image (px), or None when there is no orange blob or its
-    circle takes in much carpet (`carpet_share`: no ball rather than one far off).
+    """The circle (px) of the orange blobs `group` in the `crop`, or None when it takes in
+    much carpet (`carpet_share`: no ball rather than one far off).
 
     Edge points against the field (green, white) are surely the ball's outline and count
     fully; the others may be an occluder's outline and count `occluder_weight`. The circle
     may not take in field pixels (it would be bigger than the ball), but it may reach into
     whatever stands in front of the ball."""
-    found = _ball_regions(blobs, params)
-    if found is None:
-        return None
-    sel, crop = found
-    runs = blobs.runs
+    sel, runs = blobs.regions[group], blobs.runs
     edges, weights, inside, outside, field_pixels, area, mean_u, mean_v = ball_points(
         classes, runs["v"], runs["u_start"], runs["u_end"], sel["first_run"],
         sel["run_count"], *crop, params.inside_samples, params.edge_samples,
@@ -95,6 +98,32 @@ def fit_ball(classes: np.ndarray, blobs: Blobs, params: BallParams = BallParams(
     if circle is not None and circle.radius >= params.small:
         return circle if carpet_share(classes, circle) <= params.max_carpet else None
     return Circle(float(mean_u), float(mean_v), math.sqrt(area / math.pi), 0.5, 1.0)
+
+
+def ball_circle(classes: np.ndarray, blobs: Blobs, projection: Projection,
+                params: BallParams = BallParams()) -> tuple[Circle | None, Circle | None]:
+    """(the ball's circle, the first circle refused for floating): the biggest orange blobs
+    are tried in turn (`candidates` of them), each with the blobs near it and then alone,
+    since a ghost under warm light (a goal read as orange) can be bigger than the ball in
+    front of it, or near enough to be joined to it."""
+    orange = _orange(blobs, params)
+    tried: set[int] = set()
+    refused = None
+    for main in orange[:params.candidates].tolist():
+        if main in tried:
+            continue
+        group, crop = _ball_regions(blobs, orange, main, params)
+        tried.update(group.tolist())
+        for members in (group, np.array([main])) if len(group) > 1 else (group,):
+            if members is not group:
+                crop = _ball_regions(blobs, members, main, params)[1]
+            circle = fit_ball(classes, blobs, members, crop, params)
+            if circle is None:
+                continue
+            if not floats(circle, projection, params):
+                return circle, refused
+            refused = refused or circle
+    return None, refused
 
 
 EDGE_BLUR = 1.5  # px
@@ -130,30 +159,47 @@ def angular_radius(circle: Circle, projection: Projection, samples: int = 8) -> 
     return total / samples
 
 
-def ball_range(circle: Circle, projection: Projection, params: BallParams) -> Estimate:
-    """Horizontal distance (mm) from the camera to the ball centre: by its apparent size,
-    and by the ground when the centre ray goes down to z = R, fused."""
+def size_range(circle: Circle, projection: Projection, params: BallParams) -> Estimate:
+    """Horizontal distance (mm) from the camera to the ball centre by its apparent size."""
     ray = projection.ray(circle.u, circle.v)
     flat = math.hypot(ray[0], ray[1])
     by_size = params.radius / math.sin(angular_radius(circle, projection)) * flat
     sigma_px = params.pixel_sigma + circle.residual
-    size = Estimate(by_size, by_size * sigma_px / max(circle.radius, 1e-6))
+    return Estimate(by_size, by_size * sigma_px / max(circle.radius, 1e-6))
+
+
+def ranges(circle: Circle, projection: Projection, params: BallParams
+           ) -> tuple[Estimate, Estimate]:
+    """Horizontal distance (mm) from the camera to the ball centre by its apparent size,
+    and that fused with the ground's when the centre ray goes down to z = R."""
+    size = size_range(circle, projection, params)
     fused = fuse([size, by_ground(projection, circle.u, circle.v, params.radius,
                                   params.angle_sigma)])
-    return fused if fused is not None else size
+    return size, fused if fused is not None else size
+
+
+def floats(circle: Circle, projection: Projection, params: BallParams) -> bool:
+    """Whether the ball's centre would be well above its height, placed by its size or by
+    both ranges fused: an orange patch on a goal or a jersey (the table's colours under warm
+    light) looks like a ball of some size, but a ball that size would hang in the air
+    there. The height's error is the range's pitch and size error along the centre ray."""
+    ray = projection.ray(circle.u, circle.v)
+    rise = ray[2] / max(math.hypot(ray[0], ray[1]), 1e-9)
+    for reach in ranges(circle, projection, params):
+        above = projection.height + reach.distance * rise - params.radius
+        sigma = math.hypot(reach.distance * params.angle_sigma, reach.sigma * rise)
+        if above > params.height_slack + params.height_sigmas * sigma:
+            return True
+    return False
 
 
 def detect_ball(classes: np.ndarray, blobs: Blobs, projection: Projection,
                 params: BallParams = BallParams()) -> BallSighting:
     """This frame's ball percept (robot frame) from the orange blobs."""
-    circle = fit_ball(classes, blobs, params)
+    circle, refused = ball_circle(classes, blobs, projection, params)
     if circle is None:
-        return BallSighting(BallPercept(), None)
-    reach = ball_range(circle, projection, params)
-    ray = projection.ray(circle.u, circle.v)
-    rise = ray[2] / max(math.hypot(ray[0], ray[1]), 1e-9)
-    if projection.height + reach.distance * rise > params.max_height:
-        return BallSighting(BallPercept(), circle)
+        return BallSighting(BallPercept(), refused)
+    reach = ranges(circle, projection, params)[1]
     x, y = projection.along_ray(circle.u, circle.v, reach.distance)
     distance, bearing = polar(x, y)
     confidence = (circle.support * min(1.0, circle.radius / params.small)
