@@ -39,7 +39,7 @@ class BallFilter(Module):
         self.last_time = frame.time
         kf = self.filter
         kf.predict(dt)
-        x, y = kf.state.mean[:2]
+        x, y = kf.state.mean[:2].tolist()
         near = math.hypot(x - pose.x, y - pose.y) < self.params.contact_radius
         motion = bb.get(MotionInfo)
         if near or (motion is not None and motion.posture is Posture.KICKING):
@@ -49,5 +49,4 @@ class BallFilter(Module):
             kf.observe(z, percept_covariance(pose.x, pose.y, pose.theta, percept.x, percept.y,
                                              pose.deviation, self.params))
         st = kf.state
-        bb[BallModel] = BallModel(float(st.mean[0]), float(st.mean[1]), float(st.mean[2]),
-                                  float(st.mean[3]), st.age, st.deviation)
+        bb[BallModel] = BallModel(*st.mean.tolist(), st.age, st.deviation)

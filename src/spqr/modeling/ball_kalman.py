@@ -19,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from spqr.modeling.ball_kalman_kernel import fuse, roll
+
 
 @dataclass(frozen=True, slots=True)
 class BallKalmanParams:
@@ -55,23 +57,17 @@ def percept_covariance(robot_x: float, robot_y: float, robot_theta: float, local
                        local_y: float, pose_deviation: float, p: BallKalmanParams) -> np.ndarray:
     """The 2x2 covariance of a percept at (local_x, local_y) in the robot frame, on the
     field: radial `distance_ratio` and tangential `bearing_sigma` errors turned into the
-    field frame, plus the pose's isotropic deviation."""
+    field frame (rot diag(radial^2, tangential^2) rot^T, written out), plus the pose's
+    isotropic deviation."""
     d = math.hypot(local_x, local_y)
-    radial = max(p.distance_ratio * d, p.min_sigma)
-    tangential = max(p.bearing_sigma * d, p.min_sigma)
+    radial = max(p.distance_ratio * d, p.min_sigma) ** 2
+    tangential = max(p.bearing_sigma * d, p.min_sigma) ** 2
     heading = robot_theta + math.atan2(local_y, local_x)
     c, s = math.cos(heading), math.sin(heading)
-    rot = np.array([[c, -s], [s, c]])
-    return rot @ np.diag([radial ** 2, tangential ** 2]) @ rot.T + np.eye(2) * pose_deviation ** 2
-
-
-def _white_acceleration(q: float, dt: float) -> np.ndarray:
-    """The process noise of dt s of white acceleration (variance q) on each axis
-    independently: q g g^T with g = (dt^2 / 2, dt), on (x, vx) and on (y, vy)."""
-    g0, g1 = 0.5 * dt * dt, dt
-    pp, pv, vv = q * (g0 * g0), q * (g0 * g1), q * (g1 * g1)
-    return np.array([[pp, 0.0, pv, 0.0], [0.0, pp, 0.0, pv],
-                     [pv, 0.0, vv, 0.0], [0.0, pv, 0.0, vv]])
+    pose = pose_deviation ** 2
+    xy = c * s * (radial - tangential)
+    return np.array([[c * c * radial + s * s * tangential + pose, xy],
+                     [xy, s * s * radial + c * c * tangential + pose]])
 
 
 class BallKalman:
@@ -89,20 +85,7 @@ class BallKalman:
         if dt <= 0.0:
             return
         p, st = self.params, self.state
-        x, y, vx, vy = st.mean
-        speed = math.hypot(vx, vy)
-        if speed > 1e-6:
-            t = min(dt, speed / p.deceleration)      # it stops after speed / deceleration
-            travelled = speed * t - 0.5 * p.deceleration * t * t
-            shrink = max(speed - p.deceleration * dt, 0.0) / speed
-            ux, uy = vx / speed, vy / speed
-            st.mean = np.array([x + ux * travelled, y + uy * travelled, vx * shrink, vy * shrink])
-            carry = travelled / speed                 # d position / d velocity along the roll
-        else:
-            shrink, carry = 1.0, dt
-        f = np.array([[1.0, 0.0, carry, 0.0], [0.0, 1.0, 0.0, carry],
-                      [0.0, 0.0, shrink, 0.0], [0.0, 0.0, 0.0, shrink]])
-        st.cov = f @ st.cov @ f.T + _white_acceleration(p.accel_sigma ** 2, dt)
+        roll(st.mean, st.cov, dt, p.deceleration, p.accel_sigma ** 2)
         st.age += dt
 
     def observe(self, z: np.ndarray, r: np.ndarray) -> bool:
@@ -111,21 +94,12 @@ class BallKalman:
         if st.age > p.forget_after:
             self.restart(z, r)
             return True
-        s = st.cov[:2, :2] + r
-        innovation = z - st.mean[:2]
-        if float(innovation @ np.linalg.solve(s, innovation)) > p.gate:
+        if fuse(st.mean, st.cov, z, r, p.gate, p.max_speed) > p.gate:
             self.rejections += 1
             self.rejected.append(z)
             if self.agree():
                 self.restart(np.mean(self.rejected, axis=0), r)
             return False
-        gain = st.cov[:, :2] @ np.linalg.inv(s)
-        st.mean = st.mean + gain @ innovation
-        st.cov = (np.eye(4) - gain[:, :2] @ np.eye(2, 4)) @ st.cov
-        st.cov = 0.5 * (st.cov + st.cov.T)
-        speed = math.hypot(st.mean[2], st.mean[3])
-        if speed > p.max_speed:
-            st.mean[2:] *= p.max_speed / speed
         st.age = 0.0
         self.rejected.clear()
         return True
