@@ -116,3 +116,11 @@ def test_summary_commands_come_out_whole_at_80_columns(tmp_path):
                            timeout=60)
     assert again.returncode == 0, again.stderr
     assert again.stdout.split() == [str(len(read_replay(out).frames)), "frames"]
+
+
+def test_real_time_factor_keeps_its_decimals_below_10x():
+    """A camera match at 0.77x or 0.4x must not print "1x" or "0x" real time."""
+    from spqr.cli import times_real_time
+
+    assert [times_real_time(f) for f in (0.04, 0.4, 0.77, 1.0, 4.26, 9.96, 37.4)] == [
+        "0.04x", "0.40x", "0.77x", "1.0x", "4.3x", "10x", "37x"]

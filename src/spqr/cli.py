@@ -162,7 +162,7 @@ def match(
     summary = {
         "score": result.score, "replay": str(result.replay), "frames": result.frames,
         "sim_seconds": round(result.sim_seconds, 1), "wall_seconds": round(result.wall_seconds, 2),
-        "real_time_factor": round(result.real_time_factor, 1), "robots": result.stats.rows(),
+        "real_time_factor": round(result.real_time_factor, 2), "robots": result.stats.rows(),
         "plan_logs": sorted(str(p) for p in config.plan_logs.glob("*.pnp.jsonl"))
         if config.plan_logs.is_dir() else [],
     }
@@ -187,6 +187,14 @@ def gamecontroller_link(port: int | None, version: int, address: str,
     return LinkConfig(port, check_version(version), address, numbers)
 
 
+def times_real_time(factor: float) -> str:
+    """A real-time factor as the summary prints it: two decimals below 1x, one below 10x
+    (rounded to a whole number, 0.77x read "1x" and 0.4x "0x"), whole above."""
+    if factor < 0.995:
+        return f"{factor:.2f}x"
+    return f"{factor:.1f}x" if factor < 9.95 else f"{factor:.0f}x"
+
+
 def print_summary(summary: dict[str, Any]) -> None:
     score = "  ".join(f"{team} {goals}" for team, goals in summary["score"].items())
     console.print(f"[bold]final score[/bold]  {score}")
@@ -205,7 +213,7 @@ def print_summary(summary: dict[str, Any]) -> None:
                       str(row["plans"] or "-"))
     console.print(table)
     console.print(f"{summary['sim_seconds']:.0f} s simulated in {summary['wall_seconds']:.1f} s "
-                  f"({summary['real_time_factor']:.0f}x real time)")
+                  f"({times_real_time(summary['real_time_factor'])} real time)")
     if "budget" in summary:
         print_budget(summary["budget"])
     for line in sight_lines(summary["robots"]):

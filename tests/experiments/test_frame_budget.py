@@ -37,6 +37,10 @@ def test_camera_match_budget_has_render_and_perception():
                               teams=("spqr", "baseline"), players_per_team=1))
     budget = FrameBudget().attach(match)
     result = match.run()
-    rows = {r.stage for r in budget.rows(result.frames, result.wall_seconds)}
-    assert {"render", "perception", "localization"} <= rows and "oracle" not in rows
+    rows = budget.rows(result.frames, result.wall_seconds)
+    assert {"render", "perception", "localization"} <= {r.stage for r in rows}
+    assert "oracle" not in {r.stage for r in rows}
+    # on two sight threads the perception row is the phase's wall time, not the sum of the
+    # threads' module times: the rows still add up to the match's wall time
+    assert math.isclose(sum(r.share for r in rows), 1.0, rel_tol=1e-6)
 

@@ -65,3 +65,27 @@ def test_header_and_summary_say_how_each_robot_saw():
         ("camera", "dynamic"), ("camera", "color_table")]
     oracle = Match(MatchConfig(seed=3, half_duration=1.0, halves=1, players_per_team=1))
     assert [(r["percepts"], r["segmenter"]) for r in oracle.stats.rows()] == [("oracle", None)] * 2
+
+
+def test_camera_match_is_the_same_on_one_thread_and_on_two(monkeypatch):
+    """Render and sight run on two threads (SPQR_RENDER_THREADS): each robot's image and
+    percepts depend on its own camera alone, so the match is the same frame for frame."""
+    import json
+
+    from spqr.representations.percepts import BallPercept, LinePercept
+
+    def play(threads: str) -> tuple[list[str], list[str]]:
+        monkeypatch.setenv("SPQR_RENDER_THREADS", threads)
+        match = Match(MatchConfig(seed=5, half_duration=1.0, halves=1, perception="camera",
+                                  teams=("spqr", "baseline"), players_per_team=2))
+        assert (match.sight_crew.workers if match.sight_crew else 1) == int(threads)
+        records, percepts = [], []
+        for _ in range(24):
+            records.append(json.dumps(match.step(), sort_keys=True))
+            percepts += [repr((a.blackboard[BallPercept], a.blackboard[LinePercept]))
+                         for a in match.agents]
+        return records, percepts
+
+    one, two = play("1"), play("2")
+    assert one == two
+    assert any("seen=True" in p for p in one[1])  # the robots do see, so the test compares sight

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Collection, Iterable, Mapping
 from dataclasses import dataclass
 from graphlib import CycleError, TopologicalSorter
 
@@ -115,14 +115,16 @@ class ModuleManager:
             cycle = " -> ".join(m.name for m in err.args[1])
             raise ModuleGraphError(f"module graph has a cycle: {cycle}") from None
 
-    def run(self, bb: Blackboard) -> None:
-        """One frame: every module's update, providers before their consumers, each on its
-        own view of `bb` (built on the first frame of a blackboard, then kept)."""
+    def run(self, bb: Blackboard, part: Collection[Module] | None = None) -> None:
+        """One frame: every module's update (or those in `part`), providers before their
+        consumers, each on its own view of `bb` (built on the first frame of a blackboard,
+        then kept)."""
         if bb is not self._board:
             self._steps = [(m, self.view(bb, m)) for m in self.order]
             self._board = bb
         for module, view in self._steps:
-            module.update(view)
+            if part is None or module in part:
+                module.update(view)
 
     @staticmethod
     def view(bb: Blackboard, module: Module) -> ModuleView:

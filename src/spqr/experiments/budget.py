@@ -88,9 +88,13 @@ class FrameBudget:
         if match.camera is not None:
             match.camera.render_team = self.timed("render", match.camera.render_team)
         match.perceive = self.timed("oracle", match.perceive)
+        threaded = match.sight_crew is not None
+        if threaded:  # the sight phase's wall time: its threads' module times would overlap
+            match.see_all = self.timed("perception", match.see_all)
         for agent in match.agents:
             for module in agent.manager.modules:
-                module.update = self.timed(module_stage(module), module.update)
+                if not (threaded and module in agent.sight):
+                    module.update = self.timed(module_stage(module), module.update)
         if match.network is not None:
             hub = match.network
             hub.receive = self.timed("coordination", hub.receive)

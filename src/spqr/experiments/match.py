@@ -22,6 +22,7 @@ from spqr.coordination.config import DEFAULT_RADIO, load_channel
 from spqr.coordination.match_wiring import NetworkedTeams
 from spqr.coordination.network import TeamNetwork
 from spqr.core import ConfigError, Representation
+from spqr.core.threads import ThreadCrew
 from spqr.experiments.fidelity import DEFAULT as DEFAULT_FIDELITY
 from spqr.experiments.fidelity import preset_files
 from spqr.experiments.gamecontroller_link import GameControllerLink, LinkConfig
@@ -172,6 +173,8 @@ class Match:
         # modules make the percepts from it and the head joint angles; oracle mode gives them.
         self.camera = (CameraRenderer(match_lighting(config.lighting, seed=config.seed))
                        if config.perception == "camera" else None)
+        self.sight_crew = (ThreadCrew(self.camera.workers, "sight")
+                           if self.camera is not None and self.camera.workers > 1 else None)
         self.recorder = None
         if config.record_camera is not None:
             from spqr.replay.camera_frames import CameraRecorder
@@ -203,8 +206,17 @@ class Match:
                       self.config.perception) for c, n in roster]
 
     def think_all(self, inputs: list[tuple[Any, ...]]) -> list[MotionRequest]:
-        """Every robot's cognition frame on its sensor inputs, in roster order."""
+        """Every robot's cognition frame on its sensor inputs, in roster order; with camera
+        perception every robot's sight first, on the renderer's threads (each robot's
+        percepts depend on its own image alone: the same whatever the thread count)."""
+        if self.sight_crew is not None:
+            self.see_all(inputs)
         return [agent.think(x) for agent, x in zip(self.agents, inputs, strict=True)]
+
+    def see_all(self, inputs: list[tuple[Any, ...]]) -> None:
+        """Every robot's sight modules (`Agent.see`) on the sight crew's threads."""
+        self.sight_crew.map(lambda _, pair: pair[0].see(pair[1]),
+                            list(zip(self.agents, inputs, strict=True)))
 
     def open_plan_logs(self, folder: Path, roster: list[tuple[TeamColor, int]]) -> None:
         """Tell every robot that plays plans where its log goes."""

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from spqr.core import Blackboard, ConfigError, ModuleManager, Representation
+from spqr.core import Blackboard, ConfigError, Module, ModuleManager, Representation
 from spqr.core.discovery import import_packages, load_entry_points
 from spqr.representations.camera import CameraImage
 from spqr.representations.coordination import TeamMessages
@@ -26,6 +26,8 @@ BODY_INPUTS: tuple[type[Representation], ...] = (
 )
 SENSOR_INPUTS = BODY_INPUTS + PERCEPTS
 CAMERA_INPUTS = BODY_INPUTS + (JointAngles,)
+SIGHT_INPUTS: tuple[type[Representation], ...] = (CameraImage, JointAngles)
+"""What the sight modules (`sight_modules`) may read: the camera image and the joint angles."""
 PERCEPTION_SOURCES = ("oracle", "camera")
 DEFAULT_CAMERA_MODULES = {"segmentation": "color_table", "camera_matrix": "camera_matrix",
                           "objects": "object_perception"}
@@ -76,6 +78,25 @@ def build_manager(team: str, perception: str = "oracle") -> ModuleManager:
                                         source=str(config.path))
 
 
+def sight_modules(manager: ModuleManager) -> frozenset[Module]:
+    """The modules that see: those that need nothing but the camera image, the joint angles
+    and each other's outputs (segmentation, blobs, camera matrix, object percepts), and read
+    no earlier frame. A robot's sight depends on nothing else of its stack or of any other
+    robot, so a match may run every robot's at once, on several threads."""
+    sight: set[Module] = set()
+    made: set[type[Representation]] = set(SIGHT_INPUTS)
+    grew = True
+    while grew:
+        grew = False
+        for module in manager.order:
+            if (module not in sight and module.requires and not module.uses
+                    and set(module.requires) <= made):
+                sight.add(module)
+                made.update(module.provides)
+                grew = True
+    return frozenset(sight)
+
+
 class Agent:
     """The robot stack of one player, stepped once per cognition frame."""
 
@@ -83,10 +104,22 @@ class Agent:
         self.manager = build_manager(team, perception)
         self.blackboard = Blackboard()
         self.blackboard[PlayerIdentity] = identity
+        self.sight = sight_modules(self.manager) if perception == "camera" else frozenset()
+        self._thought = frozenset(self.manager.modules) - self.sight
+        self._seen = False  # `see` ran this frame's sight modules
+
+    def see(self, inputs: Iterable[Representation]) -> None:
+        """Put this frame's sensor inputs on the blackboard and run the sight modules only;
+        `think` then runs the others."""
+        self.blackboard.update(inputs)
+        self.manager.run(self.blackboard, self.sight)
+        self._seen = True
 
     def think(self, inputs: Iterable[Representation]) -> MotionRequest:
-        """Put this frame's sensor inputs on the blackboard, run every module, return the request."""
+        """Put this frame's sensor inputs on the blackboard, run every module (those `see`
+        has not run this frame), return the request."""
         bb = self.blackboard
         bb.update(inputs)
-        self.manager.run(bb)
+        self.manager.run(bb, self._thought if self._seen else None)
+        self._seen = False
         return bb[MotionRequest]

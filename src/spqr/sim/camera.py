@@ -13,12 +13,12 @@ GIL, each thread draws into its own buffers, and every image is the one `render`
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from spqr.core.threads import ThreadCrew
 from spqr.field import ERS7, FIELD, ROBOT, Field, Pose2D
 from spqr.field.camera import CameraIntrinsics, camera_pose
 from spqr.representations.camera import CameraImage, PixelTruth
@@ -98,9 +98,8 @@ class CameraRenderer:
         self.table = gamma_table(self.response.gamma)
         self.buffers = FrameBuffers.of(h, w)
         self.workers = default_workers() if workers is None else max(1, int(workers))
-        self._spare = [FrameBuffers.of(h, w) for _ in range(self.workers - 1)]
-        self._pool: ThreadPoolExecutor | None = None
-        self._pool_pid = 0
+        self.crew = ThreadCrew(self.workers, "render")
+        self._buffers = [self.buffers] + [FrameBuffers.of(h, w) for _ in range(self.workers - 1)]
 
     def respond(self, time: float) -> None:
         """Follow the camera response at `time` (a lighting schedule may change it): the
@@ -174,24 +173,12 @@ class CameraRenderer:
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
         self.respond(time)  # before the threads: each then finds the response current
 
-        def rows(chunk: np.ndarray, buffers: FrameBuffers) -> list[tuple[CameraImage, PixelTruth]]:
-            return [self.render(bodies, teams, heads, ball, int(idx[row]), time, indices=idx,
-                                head_rates=None if head_rates is None else tuple(head_rates[row]),
-                                sway=sway, buffers=buffers)
-                    for row in chunk]
+        def draw(slot: int, row: int) -> tuple[CameraImage, PixelTruth]:
+            return self.render(bodies, teams, heads, ball, int(idx[row]), time, indices=idx,
+                               head_rates=None if head_rates is None else tuple(head_rates[row]),
+                               sway=sway, buffers=self._buffers[slot])
 
-        chunks = np.array_split(np.arange(len(idx)), min(self.workers, max(1, len(idx))))
-        if len(chunks) == 1:
-            return rows(chunks[0], self.buffers)
-        if self._pool is None or self._pool_pid != os.getpid():  # a forked child has no threads
-            self._pool = ThreadPoolExecutor(self.workers - 1, thread_name_prefix="render")
-            self._pool_pid = os.getpid()
-        others = [self._pool.submit(rows, chunk, buffers)
-                  for chunk, buffers in zip(chunks[1:], self._spare, strict=False)]
-        out = rows(chunks[0], self.buffers)
-        for job in others:
-            out += job.result()
-        return out
+        return self.crew.map(draw, range(len(idx)))
 
     def render_world(self, world: World, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
