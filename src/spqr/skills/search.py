@@ -12,11 +12,12 @@ from spqr.skills.positions import legal_target
 from spqr.skills.walk import walk_to
 
 
-def back_off(pose: Pose2D, ball: BallModel, gait: str = "normal") -> MotionRequest | None:
+def back_off(pose: Pose2D, ball: BallModel, gait: str = "normal",
+             reach: float = 250.0) -> MotionRequest | None:
     """A ball lost at the robot's feet is under the camera, where no head angle sees it: step
-    back until it is in view (None when it was last seen farther away)."""
+    back until it is in view (None when it was last seen farther away than `reach` mm)."""
     lx, ly = pose.to_local(ball.x, ball.y)
-    if math.hypot(lx, ly) < 250.0 and abs(ly) < 150.0 and lx > -50.0:
+    if math.hypot(lx, ly) < reach and abs(ly) < 150.0 and lx > -50.0:
         return MotionRequest(MotionType.WALK, -100.0, 0.0, 0.0, gait=gait)
     return None
 

@@ -73,6 +73,10 @@ class TurnSearch(LegsAction):
     the baseline's search (look, turn a circle, go where it was last seen)."""
 
     SHORT_OF_BALL = 500.0  # mm: close enough for the camera to find it
+    # mm: the own ball lost this close ahead may be at the chin; turning would carry it there
+    # past the 3 s of ball holding (a probe: a striker turned to a teammate's ball with its own
+    # at its chin, believed 280 mm ahead)
+    OWN_BALL_REACH, OWN_BALL_AGE = 400.0, 8.0   # mm, s (older: a stale memory)
 
     def done(self) -> bool:
         return self.world.ball.known
@@ -82,8 +86,11 @@ class TurnSearch(LegsAction):
         reported = w.teammates_ball()
         # a ball at the feet (last seen there, or reported there) is under the camera: step
         # back until it is in view, or the robot holds it
-        at_feet = w.ball if reported is None else BallModel(reported.x, reported.y)
-        if (step_back := back_off(w.pose, at_feet, w.gait)) is not None:
+        step_back = (back_off(w.pose, w.ball, w.gait, self.OWN_BALL_REACH)
+                     if w.ball.age < self.OWN_BALL_AGE else None)
+        if step_back is None and reported is not None:
+            step_back = back_off(w.pose, BallModel(reported.x, reported.y), w.gait)
+        if step_back is not None:
             return step_back
         if reported is not None:
             distance = math.hypot(reported.x - w.pose.x, reported.y - w.pose.y)

@@ -32,11 +32,12 @@ def kickable(w: SoccerWorld) -> bool:
 
 def ball_in_zone(w: SoccerWorld) -> bool:
     """The striker chases everywhere, the defender in its own half, the supporter in the
-    opponent half (the baseline's split of the field)."""
+    opponent half (the baseline's split of the field), each unless a teammate seen nearer
+    the ball plays it: then it holds its position (one chaser)."""
     if w.role is Role.DEFENDER:
-        return w.ball.known and w.ball.x < 0.0
+        return w.ball.known and w.ball.x < 0.0 and not w.teammate_at_ball()
     if w.role is Role.SUPPORTER:
-        return w.ball.known and w.ball.x > 0.0
+        return w.ball.known and w.ball.x > 0.0 and not w.teammate_at_ball()
     return w.ball.known
 
 

@@ -13,7 +13,9 @@ guards act on what the robot believes, each frame, after the action:
 - **illegal defender**: a field player that may not defend (not the striker) walks out of
   its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
-  penalty area, no walking into an opponent seen close ahead.
+  penalty area, no walking into an opponent seen close ahead;
+- **teammates**: a robot that is not the striker does not walk into a teammate seen close
+  ahead (pushed from the side for 0.8 s a robot falls; teammates caused most falls).
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import math
 
 from spqr.deliberation.soccer.world import SoccerWorld
 from spqr.field import FIELD
+from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
 from spqr.representations.percepts import SeenRobot
 from spqr.skills.positions import legal_target
@@ -44,8 +47,7 @@ def guard(request: MotionRequest, w: SoccerWorld, robots: list[SeenRobot]) -> Mo
     elif not w.may_defend and _in_own_area(w.pose.x, w.pose.y):
         x, y = legal_target(w.pose.x, w.pose.y, w.params)
         request = _keep_head(walk_to(w.pose, x, y, gait=w.gait), request)
-    elif (request.motion is MotionType.WALK and _in_opponent_area(w.pose.x, w.pose.y)
-          and _opponent_ahead(w, robots)):
+    elif request.motion is MotionType.WALK and _blocked_ahead(w, robots):
         request.vx = min(request.vx, 0.0)
     if request.motion is MotionType.WALK:
         request.vx, request.vy = _inside_lines(w, request.vx, request.vy)
@@ -67,9 +69,14 @@ def _in_opponent_area(x: float, y: float) -> bool:
             and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
-def _opponent_ahead(w: SoccerWorld, robots: list[SeenRobot]) -> bool:
+def _blocked_ahead(w: SoccerWorld, robots: list[SeenRobot]) -> bool:
+    """Walking forward would push the opponent keeper (in its area) or, but for the striker,
+    a teammate."""
+    keeper_area = _in_opponent_area(w.pose.x, w.pose.y)
+    yields = w.role is not Role.STRIKER
     ahead, side = CONTACT
-    return any(r.team is not w.team and 0.0 < r.x < ahead and abs(r.y) < side for r in robots)
+    return any(0.0 < r.x < ahead and abs(r.y) < side
+               and (yields if r.team is w.team else keeper_area) for r in robots)
 
 
 def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:

@@ -103,6 +103,7 @@ class PlanBehavior(Module):
                 set_play(BASELINE_NUMBER[role], game.phase, game.kickoff_team == me.team, w.pose),
                 w.pose, w.ball, frame.time), pose, w.ball, frame.time, self.params))
         else:
+            w.see_robots(bb[RobotPercept].robots)
             self.listen()
             if self.play is None or not self.tick_play():
                 self.tick(bb.get(PlanLogDirectory))

@@ -16,10 +16,13 @@ from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.game import TeamColor
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
+from spqr.representations.percepts import SeenRobot
 from spqr.skills import SkillParams
 from spqr.skills.kick import KickLine, kick_aim, kick_line, near_opponent_goal
 
 HOLD_ZONE = (0.0, 260.0, 120.0)  # mm ahead (from, to) and beside: the chin region, with margins
+TEAMMATE_AT_BALL = 700.0   # mm: a teammate seen this close to the ball, and nearer it, plays it
+TEAMMATE_MEMORY = 1.5      # s a teammate seen at the ball counts (percepts come and go)
 
 
 def in_hold_zone(lx: float, ly: float) -> bool:
@@ -57,6 +60,7 @@ class SoccerWorld:
     last_pass: float = -1e9               # when the last pass play started
     team: TeamColor | None = None
     at_ball_since: float | None = None    # since when the ball is believed under the chin
+    teammate_at_ball_seen: float = -1e9   # when a teammate was last seen playing the ball
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
@@ -67,6 +71,23 @@ class SoccerWorld:
             self.at_ball_since = time if self.at_ball_since is None else self.at_ball_since
         else:
             self.at_ball_since = None
+
+    def see_robots(self, robots: list[SeenRobot]) -> None:
+        """Note a teammate seen nearer the ball than this robot and close to it (robot frame)."""
+        if not self.ball.known:
+            return
+        lx, ly = self.ball_local()
+        mine = math.hypot(lx, ly)
+        for r in robots:
+            theirs = math.hypot(r.x - lx, r.y - ly)
+            if r.team is self.team and theirs < min(TEAMMATE_AT_BALL, mine):
+                self.teammate_at_ball_seen = self.time
+                return
+
+    def teammate_at_ball(self) -> bool:
+        """A teammate plays the ball (seen at it within `TEAMMATE_MEMORY` s): two robots
+        chasing one ball push each other over (teammates caused 7 of 8 falls in a probe)."""
+        return self.time - self.teammate_at_ball_seen < TEAMMATE_MEMORY
 
     def holding_for(self) -> float:
         """How long the ball has been believed in front of the chest (s), 0 when it is not."""
