@@ -82,14 +82,15 @@ class Channel:
             return
         self.sent += 1
         self.bytes_sent += len(data)
-        for receiver, queue in self._endpoints.items():
-            if receiver == sender:
-                continue
-            if sender in self.down or receiver in self.down:
-                self.lost += 1
-                continue
-            arrivals = self._radio.arrivals(sender, receiver, now)
-            self.lost += self._radio.copies(sender, receiver, now) - len(arrivals)
+        others = tuple(r for r in self._endpoints if r != sender)
+        reached = () if sender in self.down else tuple(r for r in others if r not in self.down)
+        self.lost += len(others) - len(reached)
+        if not reached:
+            return
+        for receiver, (copies, arrivals) in zip(reached, self._radio.fates(sender, reached, now),
+                                                strict=True):
+            self.lost += copies - len(arrivals)
+            queue = self._endpoints[receiver]
             for due in arrivals:
                 self._order += 1
                 heapq.heappush(queue, (due, self._order, data))

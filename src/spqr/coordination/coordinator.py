@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Collection
-from dataclasses import replace
 
 from spqr.coordination.assignment import Bid, by_number, greedy, vacant
 from spqr.coordination.config import CoordinationParams
@@ -130,7 +129,7 @@ class Coordinator:
                                                          m.ball_y, 0.0, age), age, m.player))
         ball = fuse(estimates) or own
         self.team_ball = TeamBall(ball.x, ball.y, ball.age, ball.player, ball.sigma)
-        return replace(seen, ball_x=ball.x, ball_y=ball.y, ball_age=ball.age)
+        return seen.with_ball(ball.x, ball.y, ball.age)
 
     def broadcast(self, now: float, seen: Situation, mine: tuple[int, ...]) -> bytes | None:
         """The packet of this frame if the rate limit allows it; a change between able and
@@ -139,9 +138,9 @@ class Coordinator:
         changed = last is not None and any(last.utilities) != any(mine)
         if not (self.rate.allow(now) or changed):
             return None
-        flags = (Flags.PENALIZED if seen.penalized else Flags(0)) | \
-            (Flags.FALLEN if seen.fallen else Flags(0)) | \
-            (Flags.BALL_SEEN if seen.ball_age == 0.0 else Flags(0))
+        flags = Flags((Flags.PENALIZED if seen.penalized else 0)
+                      | (Flags.FALLEN if seen.fallen else 0)
+                      | (Flags.BALL_SEEN if seen.ball_age == 0.0 else 0))
         self.seq += 1
         tokens = self.plan.take() if self.plan is not None else ()
         stamp, previous = self.announced.bids[-1] if self.announced.bids else (now, Bid(self.player, ()))

@@ -12,6 +12,9 @@ import zlib
 from collections.abc import Hashable
 from functools import lru_cache
 
+import numpy as np
+from numba import njit
+
 MASK = (1 << 64) - 1
 GOLDEN = 0x9E3779B97F4A7C15
 _TO_UNIT = 2.0 ** -32
@@ -49,3 +52,37 @@ def extend(h: int, *parts: int) -> int:
 def halves(h: int) -> tuple[float, float]:
     """Two uniforms in [0, 1) from one word (32 bits each)."""
     return (h >> 32) * _TO_UNIT, (h & 0xFFFFFFFF) * _TO_UNIT
+
+
+_GOLDEN64, _MUL1, _MUL2 = np.uint64(GOLDEN), np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB)
+_LOW32 = np.uint64(0xFFFFFFFF)
+FATE_COLUMNS = 7
+"""`fate_draws` columns: the duplicate draw, then (loss, jitter, reorder) of copies 0 and 1."""
+
+
+@njit(cache=True)
+def _mix64(x: np.uint64) -> np.uint64:
+    """`mix` on numba's wrapping uint64 arithmetic (the same words)."""
+    x = x + _GOLDEN64
+    x = (x ^ (x >> np.uint64(30))) * _MUL1
+    x = (x ^ (x >> np.uint64(27))) * _MUL2
+    return x ^ (x >> np.uint64(31))
+
+
+@njit(cache=True)
+def fate_draws(link_words: np.ndarray, ms: int) -> np.ndarray:
+    """Every uniform the radio may need for a packet sent at `ms` on each link (its
+    `word(seed, link, FATE)` in `link_words`), exactly as `spqr.coordination.radio` hashes
+    them one by one: base = extend(link, ms); the duplicate draw halves(extend(base, 7))[1];
+    copy c's loss and jitter halves(word(base, c)), its reorder halves(word(that))[0]."""
+    out = np.empty((link_words.shape[0], FATE_COLUMNS))
+    for i in range(link_words.shape[0]):
+        base = _mix64(link_words[i] ^ np.uint64(ms))
+        out[i, 0] = (_mix64(base ^ np.uint64(7)) & _LOW32) * _TO_UNIT
+        mixed = _mix64(base)
+        for copy in range(2):
+            h = _mix64(mixed ^ np.uint64(copy))
+            out[i, 1 + 3 * copy] = (h >> np.uint64(32)) * _TO_UNIT
+            out[i, 2 + 3 * copy] = (h & _LOW32) * _TO_UNIT
+            out[i, 3 + 3 * copy] = (_mix64(h) >> np.uint64(32)) * _TO_UNIT
+    return out

@@ -10,7 +10,9 @@ from __future__ import annotations
 from collections.abc import Hashable
 from dataclasses import dataclass, field
 
-from spqr.coordination.draws import extend, halves, key_word, word
+import numpy as np
+
+from spqr.coordination.draws import fate_draws, key_word, word
 from spqr.coordination.loss import BurstyLoss
 
 FATE = 3  # the purpose of a draw (loss.STATE is 1)
@@ -36,6 +38,8 @@ class Radio:
     seed: int = 0
     _links: dict[tuple[Hashable, Hashable], int] = field(default_factory=dict, compare=False,
                                                           repr=False)
+    _broadcasts: dict[tuple[Hashable, tuple[Hashable, ...]], np.ndarray] = field(
+        default_factory=dict, compare=False, repr=False)
 
     def link_word(self, link: tuple[Hashable, Hashable]) -> int:
         """word(seed, link, FATE): the part of every fate draw on this link that stays."""
@@ -44,27 +48,42 @@ class Radio:
             h = self._links[link] = word(self.seed, key_word(link), FATE)
         return h
 
+    def link_words(self, sender: Hashable, receivers: tuple[Hashable, ...]) -> np.ndarray:
+        """The `link_word`s of a broadcast's links, kept per (sender, receivers)."""
+        words = self._broadcasts.get((sender, receivers))
+        if words is None:
+            words = self._broadcasts[(sender, receivers)] = np.array(
+                [self.link_word((sender, r)) for r in receivers], dtype=np.uint64)
+        return words
+
+    def fates(self, sender: Hashable, receivers: tuple[Hashable, ...], now: float
+              ) -> list[tuple[int, list[float]]]:
+        """For each receiver: how many copies of a packet sent at `now` (to the ms) go out
+        (1, or 2: duplicated), and the due times (s) of those not lost, in copy order. One
+        compiled call draws every link's uniforms (`fate_draws`)."""
+        ms = round(now * 1000.0)
+        draws = fate_draws(self.link_words(sender, receivers), ms).tolist()
+        return [self._fate((sender, r), now, ms, d) for r, d in zip(receivers, draws, strict=True)]
+
+    def _fate(self, link: tuple[Hashable, Hashable], now: float, ms: int, draws: list[float]
+              ) -> tuple[int, list[float]]:
+        copies = 1 if self.duplicate <= 0.0 else 1 + (draws[0] < self.duplicate)
+        out = []
+        for copy in range(copies):
+            u_loss, u_jitter, u_reorder = draws[1 + 3 * copy:4 + 3 * copy]
+            if self.loss.lost_with(link, now, u_loss):
+                continue
+            due = ms / 1000.0 + self.delay + self.jitter * u_jitter
+            if self.reorder > 0.0 and u_reorder < self.reorder:
+                due += self.reorder_delay
+            out.append(due)
+        return copies, out
+
     def copies(self, sender: Hashable, receiver: Hashable, now: float) -> int:
         """How many copies of a packet sent at `now` go out on the link (1, or 2: duplicated)."""
-        if self.duplicate <= 0.0:
-            return 1
-        h = extend(self.link_word((sender, receiver)), round(now * 1000.0), 7)
-        return 1 + (halves(h)[1] < self.duplicate)
+        return self.fates(sender, (receiver,), now)[0][0]
 
     def arrivals(self, sender: Hashable, receiver: Hashable, now: float) -> list[float]:
         """The due times (s) of the copies of a packet sent at `now` (to the ms) that are not
         lost, in copy order; empty when every copy is lost."""
-        link = (sender, receiver)
-        ms = round(now * 1000.0)
-        base = extend(self.link_word(link), ms)
-        out = []
-        for copy in range(self.copies(sender, receiver, now)):
-            h = word(base, copy)
-            u_loss, u_jitter = halves(h)
-            if self.loss.lost_with(link, now, u_loss):
-                continue
-            due = ms / 1000.0 + self.delay + self.jitter * u_jitter
-            if self.reorder > 0.0 and halves(word(h))[0] < self.reorder:
-                due += self.reorder_delay
-            out.append(due)
-        return out
+        return self.fates(sender, (receiver,), now)[0][1]

@@ -16,11 +16,13 @@ import struct
 from collections import Counter
 from dataclasses import dataclass, field
 from enum import Enum
+from functools import lru_cache
 
 from spqr.coordination.message import (
     MAGIC,
     MAX_BYTES,
     MIN_BYTES,
+    SEEN_PACKETS,
     TAG_BYTES,
     VERSION,
     TeamMessage,
@@ -74,23 +76,9 @@ class TeamReceiver:
         return message
 
     def _check(self, data: bytes, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
-        if len(data) < MIN_BYTES:
-            return Rejection.TOO_SHORT, None, f"{len(data)} bytes"
-        if len(data) > MAX_BYTES:
-            return Rejection.TOO_LONG, None, f"{len(data)} bytes"
-        if data[:2] != MAGIC:
-            return Rejection.BAD_MAGIC, None, repr(data[:2])
-        if data[2] != VERSION:
-            return Rejection.BAD_VERSION, None, f"version {data[2]}"
-        if data[4] != self.team:
-            return Rejection.FOREIGN_TEAM, None, f"team {data[4]}"
-        body, tag = data[:-TAG_BYTES], data[-TAG_BYTES:]
-        if not hmac.compare_digest(sign(self.key, body), tag):
-            return Rejection.BAD_TAG, None, ""
-        try:
-            message = parse(body)
-        except (ValueError, IndexError, struct.error) as err:
-            return Rejection.MALFORMED, None, str(err)
+        reason, message, detail = authentic(data, self.team, self.key)
+        if reason is not None:
+            return reason, None, detail
         return self._judge(message, now)
 
     def _judge(self, m: TeamMessage, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
@@ -104,6 +92,30 @@ class TeamReceiver:
         if last is not None and not restarted and m.seq <= last.seq:
             return Rejection.REPLAYED, None, f"player {m.player} seq {m.seq} <= {last.seq}"
         return None, m, ""
+
+
+@lru_cache(maxsize=SEEN_PACKETS)
+def authentic(data: bytes, team: int, key: bytes
+              ) -> tuple[Rejection | None, TeamMessage | None, str]:
+    """The checks that depend on the bytes alone (size, magic, version, team, tag, layout),
+    kept per packet: every robot on the medium checks the same broadcast in a frame."""
+    if len(data) < MIN_BYTES:
+        return Rejection.TOO_SHORT, None, f"{len(data)} bytes"
+    if len(data) > MAX_BYTES:
+        return Rejection.TOO_LONG, None, f"{len(data)} bytes"
+    if data[:2] != MAGIC:
+        return Rejection.BAD_MAGIC, None, repr(data[:2])
+    if data[2] != VERSION:
+        return Rejection.BAD_VERSION, None, f"version {data[2]}"
+    if data[4] != team:
+        return Rejection.FOREIGN_TEAM, None, f"team {data[4]}"
+    body, tag = data[:-TAG_BYTES], data[-TAG_BYTES:]
+    if not hmac.compare_digest(sign(key, body), tag):
+        return Rejection.BAD_TAG, None, ""
+    try:
+        return None, parse(body), ""
+    except (ValueError, IndexError, struct.error) as err:
+        return Rejection.MALFORMED, None, str(err)
 
 
 def clock_difference(stamp: float, now: float) -> float:

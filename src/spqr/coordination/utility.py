@@ -66,6 +66,13 @@ class Situation:
         """Whether the robot can play a role at all."""
         return self.pose_valid and not self.penalized and not self.fallen
 
+    def with_ball(self, x: float, y: float, age: float) -> Situation:
+        """The same robot with another ball (the team's), built directly: `dataclasses.replace`
+        looks every field up by name (~3 µs, once per robot and frame)."""
+        return Situation(self.x, self.y, self.theta, self.deviation, x, y, self.ball_vx,
+                         self.ball_vy, age, self.pose_valid, self.penalized, self.fallen,
+                         self.ball_deviation)
+
 
 def confidence(s: Situation, p: UtilityParams) -> float:
     return 1.0 / (1.0 + s.deviation / p.deviation_scale)

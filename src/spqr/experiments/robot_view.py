@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import math
 import struct
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
 
-from spqr.coordination.message import TAG_BYTES, TeamMessage, parse
+from spqr.coordination.message import SEEN_PACKETS, TAG_BYTES, TeamMessage, parse
 from spqr.core import Blackboard
 from spqr.field import normalize_angle, normalized_angles
 from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
@@ -83,13 +84,13 @@ def message_view(bb: Blackboard, now: float, sign: float) -> dict[str, Any]:
     if sent is None:
         return out                  # this robot takes no part in team talk
     if sent.data is not None:
-        message = _decode(sent.data)
+        message = _decode(bytes(sent.data))
         if message is not None:
             out["sent"] = _message(message, now, sign)
     received = bb.get(TeamMessages)
     if received is not None and received.packets:
         team = bb[PlayerIdentity].team.code
-        decoded = [_decode(p) for p in received.packets]
+        decoded = [_decode(bytes(p)) for p in received.packets]
         heard = [_message(m, now, sign) for m in decoded if m is not None and m.team == team]
         if heard:
             out["heard"] = heard
@@ -99,7 +100,9 @@ def message_view(bb: Blackboard, now: float, sign: float) -> dict[str, Any]:
     return out
 
 
+@lru_cache(maxsize=SEEN_PACKETS)
 def _decode(data: bytes) -> TeamMessage | None:
+    """Kept per packet: every teammate's record decodes the same broadcast in a frame."""
     try:
         return parse(data[:-TAG_BYTES])
     except (ValueError, struct.error):
