@@ -18,11 +18,10 @@ import numpy as np
 
 from spqr.field import FIELD
 from spqr.field.model import Color
-from spqr.perception.ball_outline import ball_points
+from spqr.perception.ball_outline import ball_points, disc_carpet
 from spqr.perception.circle_fit import Circle, fit_circle
 from spqr.perception.projection import Projection, polar
 from spqr.perception.ranging import Estimate, by_ground, fuse
-from spqr.representations.camera import COLOR_CODE
 from spqr.representations.perception import Blobs
 from spqr.representations.percepts import BallPercept
 
@@ -101,11 +100,12 @@ def fit_ball(classes: np.ndarray, blobs: Blobs, group: np.ndarray,
 
 
 def ball_circle(classes: np.ndarray, blobs: Blobs, projection: Projection,
-                params: BallParams = BallParams()) -> tuple[Circle | None, Circle | None]:
-    """(the ball's circle, the first circle refused for floating): the biggest orange blobs
-    are tried in turn (`candidates` of them), each with the blobs near it and then alone,
-    since a ghost under warm light (a goal read as orange) can be bigger than the ball in
-    front of it, or near enough to be joined to it."""
+                params: BallParams = BallParams()
+                ) -> tuple[Circle | None, Estimate | None, Circle | None]:
+    """(the ball's circle, its fused range, the first circle refused for floating): the
+    biggest orange blobs are tried in turn (`candidates` of them), each with the blobs near
+    it and then alone, since a ghost under warm light (a goal read as orange) can be bigger
+    than the ball in front of it, or near enough to be joined to it."""
     orange = _orange(blobs, params)
     tried: set[int] = set()
     refused = None
@@ -120,10 +120,11 @@ def ball_circle(classes: np.ndarray, blobs: Blobs, projection: Projection,
             circle = fit_ball(classes, blobs, members, crop, params)
             if circle is None:
                 continue
-            if not floats(circle, projection, params):
-                return circle, refused
+            reach = ranges(circle, projection, params)
+            if not floats(circle, projection, reach, params):
+                return circle, reach[1], refused
             refused = refused or circle
-    return None, refused
+    return None, None, refused
 
 
 EDGE_BLUR = 1.5  # px
@@ -132,17 +133,9 @@ EDGE_BLUR = 1.5  # px
 def carpet_share(classes: np.ndarray, circle: Circle) -> float:
     """Share of the circle's pixels in the image that are carpet (green): the fit checks
     only its crop, and a ball partly behind a robot's legs can win a circle many times its
-    size that reaches out over the carpet (a ball 1 m away seen 4 m off)."""
-    h, w = classes.shape
-    u0, u1 = max(0, int(circle.u - circle.radius)), min(w, int(circle.u + circle.radius) + 1)
-    v0, v1 = max(0, int(circle.v - circle.radius)), min(h, int(circle.v + circle.radius) + 1)
-    if u0 >= u1 or v0 >= v1:
-        return 0.0
-    vv, uu = np.mgrid[v0:v1, u0:u1]
-    core = max(circle.radius - EDGE_BLUR, 0.0)  # the rim's pixels are partly carpet anyway
-    disc = (uu + 0.5 - circle.u) ** 2 + (vv + 0.5 - circle.v) ** 2 <= core ** 2
-    inside = classes[v0:v1, u0:u1][disc]
-    return float(np.mean(inside == COLOR_CODE[Color.GREEN])) if inside.size else 0.0
+    size that reaches out over the carpet (a ball 1 m away seen 4 m off). The rim's pixels
+    (`EDGE_BLUR`) are partly carpet anyway and are left out."""
+    return float(disc_carpet(classes, circle.u, circle.v, circle.radius, EDGE_BLUR))
 
 
 def angular_radius(circle: Circle, projection: Projection, samples: int = 8) -> float:
@@ -178,16 +171,17 @@ def ranges(circle: Circle, projection: Projection, params: BallParams
     return size, fused if fused is not None else size
 
 
-def floats(circle: Circle, projection: Projection, params: BallParams) -> bool:
+def floats(circle: Circle, projection: Projection, reach: tuple[Estimate, Estimate],
+           params: BallParams) -> bool:
     """Whether the ball's centre would be well above its height, placed by its size or by
-    both ranges fused: an orange patch on a goal or a jersey (the table's colours under warm
+    both ranges fused (`ranges`): an orange patch on a goal or a jersey (the table's colours under warm
     light) looks like a ball of some size, but a ball that size would hang in the air
     there. The height's error is the range's pitch and size error along the centre ray."""
     ray = projection.ray(circle.u, circle.v)
     rise = ray[2] / max(math.hypot(ray[0], ray[1]), 1e-9)
-    for reach in ranges(circle, projection, params):
-        above = projection.height + reach.distance * rise - params.radius
-        sigma = math.hypot(reach.distance * params.angle_sigma, reach.sigma * rise)
+    for r in reach:
+        above = projection.height + r.distance * rise - params.radius
+        sigma = math.hypot(r.distance * params.angle_sigma, r.sigma * rise)
         if above > params.height_slack + params.height_sigmas * sigma:
             return True
     return False
@@ -196,10 +190,9 @@ def floats(circle: Circle, projection: Projection, params: BallParams) -> bool:
 def detect_ball(classes: np.ndarray, blobs: Blobs, projection: Projection,
                 params: BallParams = BallParams()) -> BallSighting:
     """This frame's ball percept (robot frame) from the orange blobs."""
-    circle, refused = ball_circle(classes, blobs, projection, params)
-    if circle is None:
+    circle, reach, refused = ball_circle(classes, blobs, projection, params)
+    if circle is None or reach is None:
         return BallSighting(BallPercept(), refused)
-    reach = ranges(circle, projection, params)[1]
     x, y = projection.along_ray(circle.u, circle.v, reach.distance)
     distance, bearing = polar(x, y)
     confidence = (circle.support * min(1.0, circle.radius / params.small)
