@@ -13,7 +13,12 @@ from __future__ import annotations
 import numpy as np
 
 from spqr.perception.color_table import ColorTable, lookup
-from spqr.perception.dynamic_kernels import classify, features, sampled_statistics
+from spqr.perception.dynamic_kernels import (
+    classify,
+    feature_histograms,
+    pixel_features,
+    sampled_statistics,
+)
 from spqr.perception.dynamic_params import DynamicParams
 from spqr.perception.dynamic_table import (
     DynamicTable,
@@ -81,8 +86,11 @@ class DynamicSegmenter:
         self._gains_used = self.gains.copy()
         full = p.stats_step == 1
         if keep:
-            features(yuv, p.chroma_saturation, p.min_chroma, p.dark_value, self._gains_used,
-                     full, stats.hue, stats.hue_y, stats.y, stats.y_uv, hue, kind)
+            flat, hue, kind = yuv.reshape(-1), hue.reshape(-1), kind.reshape(-1)
+            pixel_features(flat, p.chroma_saturation, p.min_chroma, p.dark_value,
+                           self._gains_used, hue, kind)
+            if full:
+                feature_histograms(flat, hue, kind, stats.hue, stats.hue_y, stats.y, stats.y_uv)
         if not (keep and full):
             sampled_statistics(yuv, p.stats_step, p.chroma_saturation, p.min_chroma,
                                p.dark_value, self._gains_used, stats.hue, stats.hue_y, stats.y,

@@ -1,9 +1,10 @@
 """numba passes of the dynamic segmentation: statistics of an image, and classification.
 
-`features` stores each pixel's hue and kind so that `classify` needs no second HSV conversion
-(but for red-or-pink pixels, which need their saturation) and histograms them (hue of the
-chromatic ones with their Y, Y of the achromatic ones with their U and V sums);
-`sampled_statistics` only histograms every `step`-th row and column. `classify` maps
+`pixel_features` stores each pixel's hue and kind (one vectorized pass) so that `classify`
+needs no second HSV conversion (but for red-or-pink pixels, which need their saturation);
+`feature_histograms` histograms them (hue of the chromatic ones with their Y, Y of the
+achromatic ones with their U and V sums); `sampled_statistics` only histograms every
+`step`-th row and column. `classify` maps
 chromatic pixels through the hue lookup, sums the carpet's Y per block, then decides the
 pixels the hue cannot: achromatic ones are white when brighter than `ratio` x the carpet's
 Y of their block (or of the whole image), red-or-pink ones by saturation and brightness.
@@ -21,27 +22,36 @@ DARK, GREY, CHROMATIC = 0, 1, 2  # pixel kinds
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def features(yuv: np.ndarray, chroma_saturation: int, min_chroma: int, dark_value: int,
-             gains: np.ndarray, count: bool, hue_hist: np.ndarray, hue_y: np.ndarray,
-             y_hist: np.ndarray, y_uv: np.ndarray, hue_buf: np.ndarray, kind_buf: np.ndarray
-             ) -> None:
-    """Every pixel's hue and kind into the buffers; with `count`, the histograms of all."""
-    h, w, _ = yuv.shape
-    for r in range(h):
-        for c in range(w):
-            y, u, v = yuv[r, c, 0], yuv[r, c, 1], yuv[r, c, 2]
-            kind, hue = pixel_kind_hue(y, u, v, gains, dark_value, chroma_saturation,
-                                       min_chroma)
-            hue_buf[r, c] = hue
-            kind_buf[r, c] = kind
-            if count:  # (inline: a helper call per pixel costs array reference counting)
-                if kind == GREY:
-                    y_hist[y] += 1.0
-                    y_uv[y, 0] += u
-                    y_uv[y, 1] += v
-                elif kind == CHROMATIC:
-                    hue_hist[hue] += 1.0
-                    hue_y[hue] += y
+def pixel_features(flat: np.ndarray, chroma_saturation: int, min_chroma: int, dark_value: int,
+                   gains: np.ndarray, hue_buf: np.ndarray, kind_buf: np.ndarray) -> None:
+    """Every pixel's hue and kind (flat Y, U, V bytes in, one byte per pixel out): one
+    vectorized pass, no histogram in it (a scatter would keep the loop scalar)."""
+    g0, g1, g2 = gains[0], gains[1], gains[2]
+    limit = chroma_saturation - 0.5
+    for k in range(hue_buf.shape[0]):
+        kind, hue = pixel_kind_hue(np.float64(flat[3 * k]), flat[3 * k + 1] - 128.0,
+                                   flat[3 * k + 2] - 128.0, g0, g1, g2, dark_value, limit,
+                                   min_chroma)
+        hue_buf[k] = hue
+        kind_buf[k] = kind
+
+
+@numba.njit(cache=True, nogil=True)
+def feature_histograms(flat: np.ndarray, hue_buf: np.ndarray, kind_buf: np.ndarray,
+                       hue_hist: np.ndarray, hue_y: np.ndarray, y_hist: np.ndarray,
+                       y_uv: np.ndarray) -> None:
+    """The histograms of the stored kinds and hues: hue (and Y) of the chromatic pixels,
+    Y (and U, V) of the achromatic ones."""
+    for k in range(kind_buf.shape[0]):
+        kind, y = kind_buf[k], flat[3 * k]
+        if kind == GREY:
+            y_hist[y] += 1.0
+            y_uv[y, 0] += flat[3 * k + 1]
+            y_uv[y, 1] += flat[3 * k + 2]
+        elif kind == CHROMATIC:
+            hue = hue_buf[k]
+            hue_hist[hue] += 1.0
+            hue_y[hue] += y
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -50,11 +60,13 @@ def sampled_statistics(yuv: np.ndarray, step: int, chroma_saturation: int, min_c
                        hue_y: np.ndarray, y_hist: np.ndarray, y_uv: np.ndarray) -> None:
     """The histograms of every `step`-th row and column (the seed's half resolution)."""
     h, w, _ = yuv.shape
+    g0, g1, g2 = gains[0], gains[1], gains[2]
+    limit = chroma_saturation - 0.5
     for r in range(0, h, step):
         for c in range(0, w, step):
             y, u, v = yuv[r, c, 0], yuv[r, c, 1], yuv[r, c, 2]
-            kind, hue = pixel_kind_hue(y, u, v, gains, dark_value, chroma_saturation,
-                                       min_chroma)
+            kind, hue = pixel_kind_hue(np.float64(y), u - 128.0, v - 128.0, g0, g1, g2,
+                                       dark_value, limit, min_chroma)
             if kind == GREY:
                 y_hist[y] += 1.0
                 y_uv[y, 0] += u

@@ -59,28 +59,23 @@ def hsv_image(yuv: np.ndarray, gains: np.ndarray = NO_GAINS) -> np.ndarray:
     return out
 
 
-@numba.njit(inline="always", nogil=True)
-def pixel_kind_hue(y: int, u: int, v: int, gains: np.ndarray, dark_value: int,
-                   chroma_saturation: int, min_chroma: int) -> tuple[int, int]:
-    """(kind, hue) of one pixel, the hot path of `pixel_hsv`: kind 0 dark (value below
-    `dark_value`), 1 achromatic (saturation below `chroma_saturation` or chroma below
-    `min_chroma`, tested without a division), 2 chromatic; hue only for chromatic pixels."""
-    du, dv = u - 128.0, v - 128.0
-    r = min(255.0, max(0.0, (y + 1.140 * dv) * gains[0]))
-    g = min(255.0, max(0.0, (y - 0.395 * du - 0.581 * dv) * gains[1]))
-    b = min(255.0, max(0.0, (y + 2.032 * du) * gains[2]))
+@numba.njit(inline="always", nogil=True, error_model="numpy")
+def pixel_kind_hue(y: float, du: float, dv: float, g0: float, g1: float, g2: float,
+                   dark_value: int, saturation_limit: float, min_chroma: int) -> tuple[int, int]:
+    """(kind, hue) of one pixel (Y, U - 128, V - 128 as floats, R, G, B gains), the hot path
+    of `pixel_hsv`: kind 0 dark (value below `dark_value`), 1 achromatic (saturation below
+    `saturation_limit` + 0.5, as `pixel_hsv` rounds it, or chroma below `min_chroma`, tested
+    without a division), 2 chromatic; hue only for chromatic pixels, else 0.
+
+    Branch-free (every case computed, one selected) so that a loop over pixels vectorizes;
+    a division by a zero chroma gives inf there, never selected."""
+    r = min(255.0, max(0.0, (y + 1.140 * dv) * g0))
+    g = min(255.0, max(0.0, (y - 0.395 * du - 0.581 * dv) * g1))
+    b = min(255.0, max(0.0, (y + 2.032 * du) * g2))
     mx = max(r, max(g, b))
-    if mx + 0.5 < dark_value:
-        return 0, 0
     c = mx - min(r, min(g, b))
-    # sat = int(255 c / mx + 0.5) < chroma_saturation, as pixel_hsv rounds it
-    if c + 0.5 < min_chroma or 255.0 * c < (chroma_saturation - 0.5) * mx:
-        return 1, 0
     inv = 1.0 / c
-    if mx == r:
-        h = (g - b) * inv
-    elif mx == g:
-        h = 2.0 + (b - r) * inv
-    else:
-        h = 4.0 + (r - g) * inv
-    return 2, int(h * (256.0 / 6.0) + 256.5) & 255  # h >= -1: the sum is positive
+    h = (g - b) * inv if mx == r else ((2.0 + (b - r) * inv) if mx == g else (4.0 + (r - g) * inv))
+    grey = (c + 0.5 < min_chroma) | (255.0 * c < saturation_limit * mx)
+    kind = 0 if mx + 0.5 < dark_value else (1 if grey else 2)
+    return kind, (np.int64(h * (256.0 / 6.0) + 256.5) & 255) if kind == 2 else 0  # h >= -1

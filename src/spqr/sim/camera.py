@@ -25,8 +25,14 @@ from spqr.representations.camera import CameraImage, PixelTruth
 from spqr.sim import render_kernel as K
 from spqr.sim import state as S
 from spqr.sim.errors import SimError
-from spqr.sim.lighting import CameraResponse, Lighting, gamma_table, vignette_map
-from spqr.sim.render_scene import MATERIAL_LABEL, REFLECTANCE, robot_boxes, static_scene
+from spqr.sim.lighting import CameraResponse, Lighting, frame_light, gamma_table, vignette_map
+from spqr.sim.render_scene import (
+    MATERIAL_LABEL,
+    REFLECTANCE,
+    ROBOT_PARTS,
+    robot_boxes,
+    static_scene,
+)
 from spqr.sim.visibility import camera_in_world, chain_array, swayed_chains
 
 if TYPE_CHECKING:
@@ -60,6 +66,19 @@ class FrameBuffers:
         return cls(plane(np.float64), plane(np.int64), plane(np.int16), plane(np.float64),
                    plane(np.float64), plane(np.float64), image(np.float64), image(np.float64),
                    image(np.uint8), plane(np.uint8))
+
+
+@dataclass(frozen=True, slots=True)
+class TeamFrame:
+    """What every robot's image of one frame shares: all robots' blocks (`owner`: whose
+    each block is, as a row of the frame), the light array (before each robot's noise key
+    and motion blur) and spots, and each body's head chain (its sway applied)."""
+
+    boxes: np.ndarray
+    owner: np.ndarray
+    light: np.ndarray
+    spots: np.ndarray
+    chains: np.ndarray
 
 
 def default_workers() -> int:
@@ -153,15 +172,9 @@ class CameraRenderer:
         if len(rows) != 1 or len(idx) != len(bodies) or len(heads) != len(bodies):
             raise SimError(f"render: robot {robot_index} must be one of the {len(bodies)} "
                            f"rows of bodies and heads (indices {idx.tolist()})")
-        row = int(rows[0])
-        self.respond(time)
-        x, y, theta = (float(c) for c in bodies[row])
-        chain = self._chain if sway is None else swayed_chains(self._chain, sway[row:row + 1])[0]
-        cam = camera_in_world(x, y, theta, *(float(h) for h in heads[row]), chain)
-        blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
-        boxes = robot_boxes(np.asarray(bodies, float), np.asarray(teams), robot_index, idx)
-        return self.render_camera(cam, boxes, ball, time, noise_frame(time, robot_index),
-                                  blur, robot_index, buffers)
+        frame = self.team_frame(bodies, teams, idx, time, sway)
+        return self.draw_robot(frame, bodies, heads, ball, int(rows[0]), robot_index, time,
+                               head_rates, buffers)
 
     def render_team(self, bodies: np.ndarray, teams: np.ndarray, heads: np.ndarray,
                     ball: tuple[float, float], time: float, indices: np.ndarray | None = None,
@@ -171,14 +184,41 @@ class CameraRenderer:
         match loop's `bodies, teams, heads` of the robots on the field, `indices` = on_field;
         `head_rates` (n, 3) rad/s for motion blur, `sway` (n, 3) as for `render`)."""
         idx = np.arange(len(bodies)) if indices is None else np.asarray(indices)
-        self.respond(time)  # before the threads: each then finds the response current
+        frame = self.team_frame(bodies, teams, idx, time, sway)  # before the threads
 
         def draw(slot: int, row: int) -> tuple[CameraImage, PixelTruth]:
-            return self.render(bodies, teams, heads, ball, int(idx[row]), time, indices=idx,
-                               head_rates=None if head_rates is None else tuple(head_rates[row]),
-                               sway=sway, buffers=self._buffers[slot])
+            return self.draw_robot(frame, bodies, heads, ball, row, int(idx[row]), time,
+                                   None if head_rates is None else tuple(head_rates[row]),
+                                   self._buffers[slot])
 
         return self.crew.map(draw, range(len(idx)))
+
+    def team_frame(self, bodies: np.ndarray, teams: np.ndarray, indices: np.ndarray,
+                   time: float, sway: np.ndarray | None) -> TeamFrame:
+        """What every robot's image at `time` shares (made once a frame, not once a robot)."""
+        self.respond(time)
+        boxes = robot_boxes(np.asarray(bodies, float), np.asarray(teams), -1, indices)
+        light, spots = self.lighting.light_array(time, 0)
+        chains = (np.repeat(self._chain[None, :], len(bodies), axis=0) if sway is None
+                  else swayed_chains(self._chain, np.asarray(sway, float)))
+        return TeamFrame(boxes, np.repeat(np.arange(len(bodies)), len(ROBOT_PARTS)), light,
+                         spots, chains)
+
+    def draw_robot(self, frame: TeamFrame, bodies: np.ndarray, heads: np.ndarray,
+                   ball: tuple[float, float], row: int, robot_index: int, time: float,
+                   head_rates: tuple[float, float, float] | None = None,
+                   buffers: FrameBuffers | None = None) -> tuple[CameraImage, PixelTruth]:
+        """Row `row`'s image of a `team_frame` (robot `robot_index`: its own block is not
+        drawn, its noise pattern is its own)."""
+        b = self.buffers if buffers is None else buffers
+        x, y, theta = (float(c) for c in bodies[row])
+        cam = camera_in_world(x, y, theta, *(float(h) for h in heads[row]), frame.chains[row])
+        blur = self.blur(head_rates) if head_rates is not None else (0.0, 0.0)
+        light = frame_light(frame.light, noise_frame(time, robot_index), blur)
+        self.draw(cam, frame.boxes[frame.owner != row], np.asarray(ball, float), light,
+                  frame.spots, b)
+        return (CameraImage(b.yuv.copy(), time, robot_index),
+                PixelTruth(b.labels.copy(), b.objects.copy()))
 
     def render_world(self, world: World, robot_index: int, time: float
                      ) -> tuple[CameraImage, PixelTruth]:
@@ -193,19 +233,6 @@ class CameraRenderer:
             on = np.append(on, robot_index)
         return self.render(bodies, world.robots[on, S.TEAM], heads, world.ball_position,
                            robot_index, time, indices=on)
-
-    def render_camera(self, cam: np.ndarray, boxes: np.ndarray, ball: tuple[float, float],
-                      time: float, frame: int, blur: tuple[float, float] = (0.0, 0.0),
-                      robot_index: int = -1, buffers: FrameBuffers | None = None
-                      ) -> tuple[CameraImage, PixelTruth]:
-        """The image from a camera pose (3x4 or 4x4 camera -> global), robot blocks as
-        `boxes` (`render_scene.robot_boxes`)."""
-        b = self.buffers if buffers is None else buffers
-        self.respond(time)
-        self.draw(np.ascontiguousarray(cam[:3, :4]), boxes, np.asarray(ball, float),
-                  *self.lighting.light_array(time, frame, blur), b)
-        return (CameraImage(b.yuv.copy(), time, robot_index),
-                PixelTruth(b.labels.copy(), b.objects.copy()))
 
     def draw(self, cam: np.ndarray, boxes: np.ndarray, ball: np.ndarray, light: np.ndarray,
              spots: np.ndarray, buffers: FrameBuffers | None = None) -> None:

@@ -224,12 +224,21 @@ def pack_light(ill: Illuminant, cam: CameraResponse, seed: int, frame: int,
     a[L_INV_SOFT] = 1.0 / ill.dark_softness
     a[L_GAIN], a[L_GAMMA], a[L_SAT] = cam.gain, cam.gamma, cam.saturation
     a[L_NOISE_Y], a[L_NOISE_UV] = cam.noise_y, cam.noise_uv
-    a[L_SEED], a[L_FRAME] = seed % (2 ** 31), frame % (2 ** 31)
-    a[L_BLUR_U], a[L_BLUR_V] = blur
+    a[L_SEED] = seed % (2 ** 31)
     # spot rows: centre (mm), 1 / radius^2 (mm^-2), extra light relative to E_REF, radius
     spots = np.array([(s.x, s.y, 1.0 / s.radius ** 2, s.lux / E_REF, s.radius)
                       for s in ill.spots], dtype=float).reshape(-1, 5)
-    return a, spots
+    return frame_light(a, frame, blur), spots
+
+
+def frame_light(light: np.ndarray, frame: int, blur: tuple[float, float] = (0.0, 0.0)
+                ) -> np.ndarray:
+    """A copy of a light array for frame `frame` (its noise key) and image motion `blur` px:
+    the robots of one frame share the rest."""
+    out = light.copy()
+    out[L_FRAME] = frame % (2 ** 31)
+    out[L_BLUR_U], out[L_BLUR_V] = blur
+    return out
 
 
 def vignette_map(width: int, height: int, camera: CameraResponse) -> np.ndarray:

@@ -34,6 +34,8 @@ from spqr.sim.lighting import (
 GOLDEN = np.uint64(0x9E3779B97F4A7C15)
 MIX1 = np.uint64(0xBF58476D1CE4E5B9)
 MIX2 = np.uint64(0x94D049BB133111EB)
+BYTE_LANES = np.uint64(0x00FF00FF00FF00FF)  # the low byte of each 16-bit lane
+LANE = np.uint64(0xFFFF)
 SUM4_STD = 147.80  # std of the sum of four uniform bytes
 SUM2_STD = 104.51  # std of the sum of two
 
@@ -98,12 +100,12 @@ def motion_blur(linear, light, out) -> None:
 
 
 @njit(cache=True, inline='always')
-def _byte_sum(h: np.int64, first: int, count: int) -> float:
-    """Sum of `count` bytes of h from byte `first` (uniform 0..255 each)."""
-    total = 0
-    for k in range(first, first + count):
-        total += (h >> (8 * k)) & 255
-    return float(total)
+def byte_pair_sums(h: np.uint64) -> tuple[float, float, float]:
+    """(sum of bytes 0-3, of bytes 4-5, of bytes 6-7) of h, each byte uniform 0..255: the
+    neighbouring bytes added in 16-bit lanes at once (SWAR), exact integer sums."""
+    pairs = (h & BYTE_LANES) + ((h >> np.uint64(8)) & BYTE_LANES)  # b0+b1, b2+b3, b4+b5, b6+b7
+    low = (pairs & LANE) + ((pairs >> np.uint64(16)) & LANE)
+    return float(low), float((pairs >> np.uint64(32)) & LANE), float(pairs >> np.uint64(48))
 
 
 @njit(cache=True, inline='always')
@@ -122,10 +124,10 @@ def encode_pixel(r, g, b, j, i, width, key, sat, noise_y, noise_uv, table, yuv) 
     y = 0.299 * r + 0.587 * g + 0.114 * b
     u = 0.492 * sat * (b - y)
     v = 0.877 * sat * (r - y)
-    h = np.int64(mix64(key + np.uint64(j * width + i)))  # the same 64 bits, signed
-    y += noise_y * (_byte_sum(h, 0, 4) - 510.0)
-    u += noise_uv * (_byte_sum(h, 4, 2) - 255.0)
-    v += noise_uv * (_byte_sum(h, 6, 2) - 255.0)
+    y_sum, u_sum, v_sum = byte_pair_sums(mix64(key + np.uint64(j * width + i)))
+    y += noise_y * (y_sum - 510.0)
+    u += noise_uv * (u_sum - 255.0)
+    v += noise_uv * (v_sum - 255.0)
     yuv[j, i, 0] = int(min(255.0, max(0.0, y)) + 0.5)
     yuv[j, i, 1] = int(min(255.0, max(0.0, u + 128.0)) + 0.5)
     yuv[j, i, 2] = int(min(255.0, max(0.0, v + 128.0)) + 0.5)
