@@ -1,32 +1,23 @@
 """The compiled draws of a broadcast are the radio's counter-based hashes, word for word:
-the in-process channel (one call per broadcast) and a robot's UDP endpoint (one link at a
-time) must lose and delay the very same copies."""
+the in-process channel (one compiled call per broadcast) and a robot's UDP endpoint (one
+link at a time, hashed in Python) must lose and delay the very same copies."""
 
 import numpy as np
 from hypothesis import given
 from hypothesis import strategies as st
 
 from spqr.coordination.channel import ChannelParams
-from spqr.coordination.draws import FATE_COLUMNS, extend, fate_draws, halves, word
+from spqr.coordination.draws import FATE_COLUMNS, fate_draws, fate_row
 from spqr.coordination.radio import Radio
 
 WORDS = st.lists(st.integers(0, 2**64 - 1), min_size=1, max_size=8)
-
-
-def hashed_one_by_one(link: int, ms: int) -> list[float]:
-    base = extend(link, ms)
-    row = [halves(extend(base, 7))[1]]
-    for copy in range(2):
-        h = word(base, copy)
-        row += [*halves(h), halves(word(h))[0]]
-    return row
 
 
 @given(WORDS, st.integers(0, 2**40))
 def test_every_column_is_the_python_hash_chain(links, ms):
     draws = fate_draws(np.array(links, dtype=np.uint64), ms)
     assert draws.shape == (len(links), FATE_COLUMNS)
-    assert draws.tolist() == [hashed_one_by_one(link, ms) for link in links]
+    assert draws.tolist() == [fate_row(link, ms) for link in links]
 
 
 def test_a_broadcast_has_the_fates_of_its_links_asked_one_by_one():

@@ -54,10 +54,26 @@ def halves(h: int) -> tuple[float, float]:
     return (h >> 32) * _TO_UNIT, (h & 0xFFFFFFFF) * _TO_UNIT
 
 
+FATE_COLUMNS = 7
+"""A packet's fate draws on one link: the duplicate draw, then (loss, jitter, reorder) of
+copies 0 and 1."""
+
+
+def fate_row(link_word: int, ms: int) -> list[float]:
+    """Every uniform the radio may need for a packet sent at `ms` on a link whose
+    `word(seed, link, FATE)` is `link_word`: base = extend(link, ms); the duplicate draw
+    halves(extend(base, 7))[1]; copy c's loss and jitter halves(word(base, c)), its reorder
+    halves(word(that))[0]. `fate_draws` is the same for many links in one compiled call."""
+    base = extend(link_word, ms)
+    row = [halves(extend(base, 7))[1]]
+    for copy in range(2):
+        h = word(base, copy)
+        row += [*halves(h), halves(word(h))[0]]
+    return row
+
+
 _GOLDEN64, _MUL1, _MUL2 = np.uint64(GOLDEN), np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB)
 _LOW32 = np.uint64(0xFFFFFFFF)
-FATE_COLUMNS = 7
-"""`fate_draws` columns: the duplicate draw, then (loss, jitter, reorder) of copies 0 and 1."""
 
 
 @njit(cache=True)
@@ -71,10 +87,8 @@ def _mix64(x: np.uint64) -> np.uint64:
 
 @njit(cache=True)
 def fate_draws(link_words: np.ndarray, ms: int) -> np.ndarray:
-    """Every uniform the radio may need for a packet sent at `ms` on each link (its
-    `word(seed, link, FATE)` in `link_words`), exactly as `spqr.coordination.radio` hashes
-    them one by one: base = extend(link, ms); the duplicate draw halves(extend(base, 7))[1];
-    copy c's loss and jitter halves(word(base, c)), its reorder halves(word(that))[0]."""
+    """`fate_row` of every link of a broadcast (its link words), one row each: the same
+    words on numba's wrapping uint64 arithmetic."""
     out = np.empty((link_words.shape[0], FATE_COLUMNS))
     for i in range(link_words.shape[0]):
         base = _mix64(link_words[i] ^ np.uint64(ms))

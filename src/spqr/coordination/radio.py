@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from spqr.coordination.draws import fate_draws, key_word, word
+from spqr.coordination.draws import fate_draws, fate_row, key_word, word
 from spqr.coordination.loss import BurstyLoss
 
 FATE = 3  # the purpose of a draw (loss.STATE is 1)
@@ -81,9 +81,15 @@ class Radio:
 
     def copies(self, sender: Hashable, receiver: Hashable, now: float) -> int:
         """How many copies of a packet sent at `now` go out on the link (1, or 2: duplicated)."""
-        return self.fates(sender, (receiver,), now)[0][0]
+        return self._one(sender, receiver, now)[0]
 
     def arrivals(self, sender: Hashable, receiver: Hashable, now: float) -> list[float]:
         """The due times (s) of the copies of a packet sent at `now` (to the ms) that are not
         lost, in copy order; empty when every copy is lost."""
-        return self.fates(sender, (receiver,), now)[0][1]
+        return self._one(sender, receiver, now)[1]
+
+    def _one(self, sender: Hashable, receiver: Hashable, now: float) -> tuple[int, list[float]]:
+        """One link's fate, hashed in Python: a robot's own endpoint asks for a few links and
+        never waits for a kernel to compile."""
+        link, ms = (sender, receiver), round(now * 1000.0)
+        return self._fate(link, now, ms, fate_row(self.link_word(link), ms))
