@@ -8,7 +8,9 @@ correlated errors, confusions); every PLAYING frame, each percept of each red ro
 field is compared with what its true pose (`GroundTruthPose`) sees: a beacon with the beacon
 of its name, a post with the post of its goal and side (the nearer of the two when the side
 is unknown), a line segment with the field line that explains it best (within the line
-gate of its extent, as the line model associates). Per kind: the robust sigma (1.4826 x
+gate of its extent, as the line model associates; `spqr.localization.percept_errors`). A
+post of known side that fits the goal's other post is compared with that one and counted as
+swapped (`post_side_swapped_share`). Per kind: the robust sigma (1.4826 x
 median absolute deviation) beside the oracle's nominal sigma (`OracleConfig`), the median
 bias, and the share of outliers (beyond 4 robust sigmas: confusions, false lines, misreads).
 Tuning seeds (development range, docs/experiments.md): SEEDS.
@@ -26,8 +28,9 @@ import numpy as np  # noqa: E402
 
 from benchmarks.common import Figure, report  # noqa: E402
 from spqr.experiments.match import Match, MatchConfig  # noqa: E402
-from spqr.localization.field_map import FieldMap, field_map  # noqa: E402
+from spqr.localization.field_map import field_map  # noqa: E402
 from spqr.localization.params import MclParams  # noqa: E402
+from spqr.localization.percept_errors import PerceptErrors  # noqa: E402
 from spqr.representations.game import GamePhase  # noqa: E402
 from spqr.representations.modeling import GroundTruthPose  # noqa: E402
 from spqr.representations.percepts import LandmarkPercept, LinePercept  # noqa: E402
@@ -37,43 +40,9 @@ from spqr.sim.oracle_config import OracleConfig  # noqa: E402
 SEEDS = {"oracle": (41, 42), "camera": (41,)}
 HALF = {"oracle": 30.0, "camera": 20.0}
 RED = range(4)
-KINDS = ("beacon_bearing", "beacon_log_distance", "post_bearing", "post_log_distance",
-         "line_theta", "line_rho")
 
 
-def wrap(a: float) -> float:
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
-
-
-def seen_from(truth: GroundTruthPose, x: float, y: float) -> tuple[float, float]:
-    """True distance and bearing of a field point from the true pose."""
-    dx, dy = x - truth.x, y - truth.y
-    return math.hypot(dx, dy), wrap(math.atan2(dy, dx) - truth.theta)
-
-
-def line_error(truth: GroundTruthPose, seg, field: FieldMap, gate: float) -> tuple[float, float] | None:
-    """(theta, rho) error of a segment against its best field line from the true pose."""
-    c, s = math.cos(truth.theta), math.sin(truth.theta)
-    mx, my = 0.5 * (seg.x1 + seg.x2), 0.5 * (seg.y1 + seg.y2)
-    gx, gy = truth.x + c * mx - s * my, truth.y + s * mx + c * my
-    best, out = math.inf, None
-    for nx, ny, cst, ax, ay, bx, by in field.lines:
-        ux, uy = bx - ax, by - ay
-        length = math.hypot(ux, uy)
-        t = ((gx - ax) * ux + (gy - ay) * uy) / length
-        if t < -gate or t > length + gate:
-            continue
-        theta = math.atan2(ny, nx) - truth.theta
-        rho = cst - (nx * truth.x + ny * truth.y)
-        for turn, sign in ((0.0, 1.0), (math.pi, -1.0)):
-            dt, dr = wrap(seg.theta - theta - turn), seg.rho - sign * rho
-            cost = (dt / 0.1) ** 2 + (dr / 100.0) ** 2
-            if cost < best:
-                best, out = cost, (dt, dr)
-    return out
-
-
-def collect(seed: int, perception: str, errors: dict[str, list[float]]) -> None:
+def collect(seed: int, perception: str, errors: PerceptErrors) -> None:
     match = Match(MatchConfig(seed=seed, half_duration=HALF[perception], halves=1,
                               teams=("spqr", "baseline"), perception=perception))
     gate = MclParams().line_gate
@@ -86,26 +55,16 @@ def collect(seed: int, perception: str, errors: dict[str, list[float]]) -> None:
             if match.world.robots[i, S.POSTURE] == S.POSTURE_PENALIZED:
                 continue
             bb = match.agents[i].blackboard
-            truth, field = bb[GroundTruthPose], field_map(flips[match.world.slots[i].team])
-            marks = bb[LandmarkPercept]
-            for b in marks.beacons:
-                d, bearing = seen_from(truth, *field.beacons[b.name])
-                errors["beacon_bearing"].append(wrap(b.bearing - bearing))
-                errors["beacon_log_distance"].append(math.log(b.distance / d))
-            for p in marks.posts:
-                seen = [seen_from(truth, *xy) for xy in field.post_candidates(p.goal, p.side)]
-                d, bearing = min(seen, key=lambda db: abs(wrap(p.bearing - db[1])))
-                errors["post_bearing"].append(wrap(p.bearing - bearing))
-                if p.distance > 0:
-                    errors["post_log_distance"].append(math.log(p.distance / d))
-            for seg in bb[LinePercept].segments:
-                e = line_error(truth, seg, field, gate)
-                if e is None:
-                    errors["line_theta"].append(math.pi)     # no field line there: false
-                    errors["line_rho"].append(1e4)
-                else:
-                    errors["line_theta"].append(e[0])
-                    errors["line_rho"].append(e[1])
+            errors.add(bb[GroundTruthPose], bb[LandmarkPercept], bb[LinePercept],
+                       field_map(flips[match.world.slots[i].team]), gate)
+
+
+def kinds(e: PerceptErrors) -> dict[str, list[float]]:
+    """The error lists by kind; a false line (no field line there) as a pi / 10 m error."""
+    false = e.lines_false
+    return {"beacon_bearing": e.beacon_bearing, "beacon_log_distance": e.beacon_log_distance,
+            "post_bearing": e.post_bearing, "post_log_distance": e.post_log_distance,
+            "line_theta": e.line_theta + [math.pi] * false, "line_rho": e.line_rho + [1e4] * false}
 
 
 def robust(values: list[float]) -> dict[str, float]:
@@ -130,11 +89,12 @@ def main() -> None:
     figures, extra = [], {}
     perceptions = os.environ.get("SPQR_PERCEPT_SOURCES", "oracle,camera").split(",")
     for perception in perceptions:
-        errors: dict[str, list[float]] = {k: [] for k in KINDS}
+        errors = PerceptErrors()
         for seed in SEEDS[perception]:
             collect(seed, perception, errors)
-        stats = {k: robust(v) for k, v in errors.items() if v}
-        extra[perception] = stats
+        stats = {k: robust(v) for k, v in kinds(errors).items() if v}
+        swapped = errors.posts_swapped / max(errors.posts_sided, 1)
+        extra[perception] = stats | {"post_side_swapped_share": swapped}
         for kind, st in stats.items():
             figures.append(Figure(f"[{perception}] {kind}, robust sigma", st["robust_sigma"],
                                   "mm" if kind == "line_rho" else "rad or log",

@@ -15,7 +15,7 @@ from spqr.localization.filter import MonteCarloFilter
 from spqr.localization.observation import likelihoods, likelihoods_reference
 from spqr.localization.params import MclParams
 from spqr.localization.particles import ParticleSet
-from spqr.localization.percepts import NO_LINES, NO_MARKS, Observations
+from spqr.localization.percepts import NO_LINES, NO_MARKS, Observations, observations
 from spqr.sim.oracle import Oracle
 
 FIELD = field_map(False)
@@ -97,3 +97,33 @@ def test_the_compiled_kernel_computes_the_numpy_reference(poses, view):
     expected = likelihoods_reference(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines,
                                      FIELD.lines, model)
     np.testing.assert_allclose(out, expected, rtol=1e-9, atol=1e-300)
+
+
+def test_a_post_whose_side_perception_swapped_still_fits_at_the_swap_odds():
+    """A post reported as the left post that is the right one: trusted (post_side_swap 0)
+    the true pose gets the outlier floor; with the measured swap share it gets the swap
+    odds, and a correct report still beats a swapped one there."""
+    from dataclasses import replace
+
+    from spqr.field import Color
+    from spqr.representations.percepts import GoalPostPercept, LandmarkPercept, LinePercept, PostSide
+
+    pose = (0.0, 0.0, 0.0)  # the skyblue goal (team frame: at +x) ahead, 2.7 m
+    (rx, ry) = FIELD.posts[(Color.SKYBLUE, PostSide.RIGHT)]
+    distance, bearing = math.hypot(rx, ry), math.atan2(ry, rx)
+    seen = {side: LandmarkPercept(posts=[GoalPostPercept(Color.SKYBLUE, side, distance, bearing,
+                                                         1.0)])
+            for side in (PostSide.LEFT, PostSide.RIGHT)}
+    trusting, swapping = replace(MclParams(), post_side_swap=0.0), replace(MclParams(),
+                                                                          post_side_swap=0.1)
+    f = MonteCarloFilter(trusting, np.random.default_rng(0))
+    at = ParticleSet.from_poses(np.array([pose]))
+
+    def value(side, params):
+        return float(f.likelihood(observations(seen[side], LinePercept(), FIELD, params), FIELD,
+                                  at)[0])
+
+    assert value(PostSide.LEFT, trusting) == pytest.approx(MclParams().outlier, rel=0.05)
+    swapped = value(PostSide.LEFT, swapping)
+    assert swapped == pytest.approx(0.1 / 0.9, rel=0.2)
+    assert value(PostSide.RIGHT, swapping) > 5.0 * swapped

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -79,8 +80,11 @@ def test_percepts_with_one_landmark_give_a_donut_with_two_a_triangulation(exact_
     spread = np.hypot(ring[:, 0] - 1000.0, ring[:, 1] - 800.0)
     assert spread.max() > 1000.0  # a ring, not a point
     pose = (0.0, 0.0, 0.0)  # both posts of the skyblue goal in view
-    two = perceive(pose, exact_oracle, rng)
+    trusted = dataclasses.replace(MclParams(), post_side_swap=0.0)
+    two = perceive(pose, exact_oracle, rng, params=trusted)
     assert len(two.anchors) >= 2
+    # posts whose side perception may swap (the fitted default) are no anchors
+    assert MclParams().post_side_swap > 0.0 and len(perceive(pose, exact_oracle, rng).anchors) == 0
     exact = two.anchors.copy()
     exact[:, 4:] = 0.0  # no distance and bearing noise on the samples
     fix = sample_from_percepts(exact, 50, rng, 0.0, 0.0, (3000.0, 2000.0))

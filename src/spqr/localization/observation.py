@@ -8,9 +8,10 @@ line whose extent the observed segment lies on. Each observation's likelihood is
 `outlier` (a misread must not kill the right particles) and all are multiplied (eq. 4).
 
 Percept arrays (built by `spqr.localization.percepts`):
-  marks (K, 7): group, landmark x, y (team frame), distance (0: none), bearing, bearing
-      sigma, distance sigma (0: no distance term). Consecutive rows of one group are
-      alternatives (a post whose side is unknown): the best of them counts.
+  marks (K, 8): group, landmark x, y (team frame), distance (0: none), bearing, bearing
+      sigma, distance sigma (0: no distance term), prior cost (-log of the alternative's
+      odds). Consecutive rows of one group are alternatives (a post whose side is unknown,
+      or whose side perception may have swapped): the best of them, prior cost added, counts.
   lines (S, 6): theta, rho of the observed line, its segment's midpoint x, y (robot frame),
       and the theta and rho sigmas of this line (a short or far segment is less certain).
   field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
@@ -38,10 +39,11 @@ def _wrap(a: float) -> float:
 
 @njit(cache=True)
 def _mark_cost(x: float, y: float, th: float, row: np.ndarray) -> float:
-    """Half the squared normalised error of one marker row from pose (x, y, th)."""
+    """Half the squared normalised error of one marker row from pose (x, y, th), plus the
+    alternative's prior cost."""
     dx, dy = row[1] - x, row[2] - y
     db = _wrap(row[4] - (math.atan2(dy, dx) - th)) / row[5]
-    cost = 0.5 * db * db
+    cost = 0.5 * db * db + row[7]
     if row[6] > 0.0 and row[3] > 0.0:
         expected = max(math.hypot(dx, dy), 1.0)
         dd = math.log(row[3] / expected) / row[6]
@@ -109,7 +111,7 @@ def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks
         for row in marks[marks[:, 0] == group]:
             dx, dy = row[1] - px, row[2] - py
             db = np.angle(np.exp(1j * (row[4] - (np.arctan2(dy, dx) - pth)))) / row[5]
-            cost = 0.5 * db**2
+            cost = 0.5 * db**2 + row[7]
             if row[6] > 0.0 and row[3] > 0.0:
                 cost = cost + 0.5 * (np.log(row[3] / np.maximum(np.hypot(dx, dy), 1.0)) / row[6])**2
             best = np.minimum(best, cost)

@@ -6,8 +6,21 @@ import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
-from spqr.core.config import bind
+from spqr.core.config import CONFIG_DIR, bind, load_toml
 from spqr.core.errors import ConfigError
+
+FITTED = CONFIG_DIR / "localization_fit.toml"  # `python -m spqr.experiments.localization_fit`
+
+
+def _fitted() -> dict[str, float]:
+    """The observation models' sigmas fitted to camera perception (empty without the file)."""
+    if not FITTED.exists():
+        return {}
+    table = load_toml(FITTED).get("params", {}).get("monte_carlo", {})
+    return table if isinstance(table, dict) else {}
+
+
+FIT = _fitted()
 
 
 @dataclass(frozen=True, slots=True)
@@ -28,15 +41,19 @@ class MclParams:
     # follows what odometry never sees (pushes, a blocked walk: up to ~6 mm a frame)
     jitter_xy: float = 8.0
     jitter_theta: float = 0.004
-    # observation models, fitted to the calibrated percepts (docs/localization.md): a few
-    # times the percepts' core sigma (particles are few, and the errors have tails)
-    beacon_bearing_sigma: float = 0.03
-    beacon_distance_sigma: float = 0.08
-    post_bearing_sigma: float = 0.03
-    post_distance_sigma: float = 0.10  # 0 turns the post distance term off
-    line_theta_sigma: float = 0.12
-    line_rho_sigma: float = 120.0
-    line_endpoint_ratio: float = 0.05  # end point error / distance: widens short, far lines
+    # observation models, fitted to camera perception (FITTED, docs/localization.md): the
+    # percepts' robust sigmas, not sharper than the particles resolve
+    beacon_bearing_sigma: float = FIT.get("beacon_bearing_sigma", 0.03)
+    beacon_distance_sigma: float = FIT.get("beacon_distance_sigma", 0.08)
+    post_bearing_sigma: float = FIT.get("post_bearing_sigma", 0.03)
+    post_distance_sigma: float = FIT.get("post_distance_sigma", 0.10)  # 0: no distance term
+    # share of posts of known side that are the goal's other post (0: the side is trusted)
+    post_side_swap: float = FIT.get("post_side_swap", 0.0)
+    line_theta_sigma: float = FIT.get("line_theta_sigma", 0.12)
+    line_rho_sigma: float = FIT.get("line_rho_sigma", 120.0)
+    # the sigmas grow with the segment's distance: rho by this x distance (mm / mm)...
+    line_endpoint_ratio: float = FIT.get("line_endpoint_ratio", 0.05)
+    line_theta_growth: float = FIT.get("line_theta_growth", 0.00007)  # ...theta (rad / mm)
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
     outlier: float = 0.02  # likelihood floor of one observation (misreads, occlusions)
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
@@ -79,6 +96,9 @@ class MclParams:
                      "lost_quality"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
+        if not 0.0 <= self.post_side_swap < 0.5:
+            raise ConfigError(f"{where} post_side_swap: must be in [0, 0.5), got "
+                              f"{self.post_side_swap}")
         if self.alpha_slow >= self.alpha_fast:
             raise ConfigError(f"{where} alpha_slow ({self.alpha_slow}) must be smaller than "
                               f"alpha_fast ({self.alpha_fast})")

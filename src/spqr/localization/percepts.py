@@ -10,13 +10,14 @@ import numpy as np
 from spqr.localization.field_map import FieldMap
 from spqr.localization.params import MclParams
 from spqr.representations.percepts import (
+    GoalPostPercept,
     LandmarkPercept,
     LinePercept,
     LineSegmentPercept,
     PostSide,
 )
 
-NO_MARKS = np.zeros((0, 7))
+NO_MARKS = np.zeros((0, 8))
 NO_LINES = np.zeros((0, 6))
 
 
@@ -40,7 +41,8 @@ class Observations:
 def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap,
                  params: MclParams) -> Observations:
     """Beacons and posts (and a whole goal whose posts were not reported) as marker rows,
-    line segments as line rows."""
+    line segments as line rows. A post of known side has the goal's other post as an
+    alternative at the odds `post_side_swap` (perception swaps sides that often)."""
     marks: list[tuple[float, ...]] = []
     anchors: list[tuple[float, ...]] = []
     group = 0
@@ -49,7 +51,7 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
             continue
         x, y = field.beacons[b.name]
         marks.append((group, x, y, b.distance, b.bearing, params.beacon_bearing_sigma,
-                      params.beacon_distance_sigma))
+                      params.beacon_distance_sigma, 0.0))
         anchors.append((x, y, b.distance, b.bearing, params.beacon_distance_sigma,
                         params.beacon_bearing_sigma))
         group += 1
@@ -57,10 +59,11 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
     for p in landmarks.posts:
         post_goals.add(p.goal)
         candidates = field.post_candidates(p.goal, p.side)
-        for x, y in candidates:
+        for x, y, prior in _alternatives(candidates, field, p, params):
             marks.append((group, x, y, p.distance, p.bearing, params.post_bearing_sigma,
-                          params.post_distance_sigma))
-        if p.side is not PostSide.UNKNOWN and params.post_distance_sigma > 0.0:
+                          params.post_distance_sigma, prior))
+        if (p.side is not PostSide.UNKNOWN and params.post_distance_sigma > 0.0
+                and params.post_side_swap == 0.0):  # a post that may be the other is no anchor
             x, y = candidates[0]
             anchors.append((x, y, p.distance, p.bearing, params.post_distance_sigma,
                             params.post_bearing_sigma))
@@ -69,7 +72,7 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
         if g.complete and g.color not in post_goals and g.color in field.goals:
             x, y = field.goals[g.color]
             marks.append((group, x, y, g.distance, g.bearing, params.post_bearing_sigma,
-                          params.post_distance_sigma))
+                          params.post_distance_sigma, 0.0))
             group += 1
     line_rows = [_line_row(s, params) for s in lines.segments]
     return Observations(np.array(marks) if marks else NO_MARKS,
@@ -77,12 +80,26 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
                         np.array(anchors) if anchors else np.zeros((0, 6)))
 
 
+def _alternatives(candidates: list[tuple[float, float]], field: FieldMap, post: GoalPostPercept,
+                  params: MclParams) -> list[tuple[float, float, float]]:
+    """(x, y, prior cost) of each post the percept may be: its candidates, and for a post of
+    known side the goal's other post at the cost -log(swap odds) (not when `post_side_swap`
+    is 0: the side is trusted)."""
+    out = [(x, y, 0.0) for x, y in candidates]
+    swap = params.post_side_swap
+    if post.side is PostSide.UNKNOWN or swap <= 0.0:
+        return out
+    other = PostSide.RIGHT if post.side is PostSide.LEFT else PostSide.LEFT
+    return [*out, (*field.posts[(post.goal, other)], -math.log(swap / (1.0 - swap)))]
+
+
 def _line_row(s: LineSegmentPercept, params: MclParams) -> tuple[float, ...]:
-    """theta, rho, midpoint and sigmas of one segment: its end points are off by about
-    `line_endpoint_ratio` of their distance, which turns a short segment's direction by up
-    to 2 x that error / its length and shifts its rho by about that error."""
+    """theta, rho, midpoint and sigmas of one segment: the farther its midpoint, the less
+    certain both (the walk's sway pitches the camera the robot projects through):
+    sigma^2 = base^2 + (growth x distance)^2, `line_endpoint_ratio` for rho and
+    `line_theta_growth` for theta."""
     mx, my = 0.5 * (s.x1 + s.x2), 0.5 * (s.y1 + s.y2)
-    error = params.line_endpoint_ratio * math.hypot(mx, my)
-    length = max(math.hypot(s.x2 - s.x1, s.y2 - s.y1), 1.0)
-    return (s.theta, s.rho, mx, my, math.hypot(params.line_theta_sigma, 2.0 * error / length),
-            math.hypot(params.line_rho_sigma, error))
+    distance = math.hypot(mx, my)
+    return (s.theta, s.rho, mx, my,
+            math.hypot(params.line_theta_sigma, params.line_theta_growth * distance),
+            math.hypot(params.line_rho_sigma, params.line_endpoint_ratio * distance))
