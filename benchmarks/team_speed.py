@@ -7,6 +7,8 @@ spqr v spqr (oracle) >= 30x, spqr v spqr (camera perception, dynamic segmentatio
 The factors are simulated seconds over process CPU seconds (one core: robust to the other
 load of a shared machine) and over wall seconds. The "two cores" rows write the replay in a
 second process (`--replay-process`, the same bytes); their CPU time counts both processes.
+The camera match runs on one thread and on two (render and each robot's sight shared out,
+`SPQR_RENDER_THREADS`): the same match, two wall-clock figures.
 Seed 21 and these durations were never used to tune anything; the halves are short (a run
 takes a few minutes here), and a match's first seconds (READY, SET, kick-off) are in every
 figure. `python -m benchmarks.team_speed [SCALE]` scales every match's length (0.25: a
@@ -41,6 +43,7 @@ class Scenario:
     seconds: float  # of play, one half
     target: str
     replay_process: bool = False  # the replay written by a second process (two cores)
+    camera_threads: int = 1  # render and sight threads (SPQR_RENDER_THREADS), camera only
 
 
 SCENARIOS = (
@@ -50,7 +53,9 @@ SCENARIOS = (
     Scenario("spqr v spqr, oracle", ("spqr", "spqr"), "oracle", 30.0, ">= 30x"),
     Scenario("spqr v spqr, oracle, two cores", ("spqr", "spqr"), "oracle", 30.0, ">= 30x",
              replay_process=True),
-    Scenario("spqr v spqr, camera", ("spqr", "spqr"), "camera", 5.0, ">= 4x"),
+    Scenario("spqr v spqr, camera, one thread", ("spqr", "spqr"), "camera", 5.0, ">= 4x"),
+    Scenario("spqr v spqr, camera, two threads", ("spqr", "spqr"), "camera", 5.0, ">= 4x",
+             camera_threads=2),
 )
 
 
@@ -63,6 +68,7 @@ class Run:
 
 def play(scenario: Scenario, seconds: float, folder: Path) -> Run:
     """One match of the scenario with its replay; real-time factors and the budget."""
+    os.environ["SPQR_RENDER_THREADS"] = str(scenario.camera_threads)  # read by the renderer
     match = Match(MatchConfig(seed=SEED, half_duration=seconds, halves=1, teams=scenario.teams,
                               perception=scenario.perception,
                               out=folder / f"{scenario.perception}-{'-'.join(scenario.teams)}.gz",
