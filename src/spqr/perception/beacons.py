@@ -2,9 +2,12 @@
 
 Which colour is on top names the beacon (`Field.beacons`). The distance comes from the bands'
 height in the image (their edges are at 200, 300 and 400 mm above the carpet, FIELD.md), from
-the two edges not cut by the image border; with only one band whole, from the junction and
-that band's far edge; with both cut, from the apparent width of the cylinder. The blobs
-used here are the bands, so the goal detector must not take them for a goal.
+the two edges not cut by the image border in the column through the bands; with only one
+band whole, from the junction and that band's far edge; with both cut, from the apparent
+width of the cylinder. When the camera rolls (a pan with the neck pitched) the beacon slants
+in the image and a column cuts its bands at the wrong rows: then, when nothing cuts them, the
+bands' centroids (at 250 and 350 mm, on the beacon's axis) give it. The blobs used here are
+the bands, so the goal detector must not take them for a goal.
 """
 
 from __future__ import annotations
@@ -31,6 +34,9 @@ class BeaconParams:
     gap: float = 2.0  # px the centres may be farther apart than the bands' heights say ...
     gap_ratio: float = 0.25  # ... plus this share of them
     max_width_ratio: float = 2.5  # the wider band at most this many times the narrower
+    whole_ratio: float = 0.6  # a band smaller than this share of the other is partly hidden
+    max_slant: float = 0.1  # sin of the beacon's slant in the image up to which its band
+    # edges in one column give its range; beyond it (a rolled camera), the bands' centroids
 
 
 @dataclass(slots=True)
@@ -106,6 +112,25 @@ def _horizontal_range(projection: Projection, u: float, v_edges: tuple[float, fl
     return math.inf
 
 
+def _hidden(top: np.void, bottom: np.void, params: BeaconParams) -> tuple[bool, bool]:
+    """Whether the top (bottom) band is partly hidden (behind a robot, say): the bands are
+    alike, so one much smaller than the other has lost its far edge and shifted centroid."""
+    a_top, a_bottom = float(top["area"]), float(bottom["area"])
+    return (a_top < params.whole_ratio * a_bottom, a_bottom < params.whole_ratio * a_top)
+
+
+def _by_centres(projection: Projection, top: np.void, bottom: np.void, low: float,
+                high: float) -> float:
+    """Horizontal distance from the camera by the two bands' centroids, at the bands'
+    middle heights (the bands span low..high): they lie on the beacon's axis however the
+    camera rolls, where a column through the bands' boxes cuts a slanted beacon at the
+    wrong rows; inf when they are not apart."""
+    quarter = 0.25 * (high - low)
+    return projection.range_of_points((float(top["cu"]), float(top["cv"])),
+                                      (float(bottom["cu"]), float(bottom["cv"])),
+                                      high - quarter, low + quarter)
+
+
 def _by_width(projection: Projection, u0: float, u1: float, v: float, radius: float) -> float:
     """Horizontal distance from the camera to a cylinder's axis from its apparent width."""
     a, b = projection.ray(u0, v), projection.ray(u1, v)
@@ -130,8 +155,15 @@ def detect_beacons(blobs: Blobs, projection: Projection, params: BeaconParams = 
         v_mid = 0.5 * (int(t["v_max"]) + 1 + int(b["v_min"]))
         cut = (int(t["v_min"]) == 0, int(b["v_max"]) == blobs.height - 1,
                u0 == 0 or u1 == blobs.width)
-        reach = _horizontal_range(projection, u, (float(t["v_min"]), v_mid, float(b["v_max"]) + 1),
-                                  cut[:2], beacon.band_bottom, beacon.band_top)
+        hidden = _hidden(t, b, params)
+        up = _image_up(projection, u, v_mid)
+        if any(cut) or any(hidden) or abs(up[0]) < params.max_slant:
+            reach = _horizontal_range(projection, u, (float(t["v_min"]), v_mid,
+                                                      float(b["v_max"]) + 1),
+                                      (cut[0] or hidden[0], cut[1] or hidden[1]),
+                                      beacon.band_bottom, beacon.band_top)
+        else:
+            reach = _by_centres(projection, t, b, beacon.band_bottom, beacon.band_top)
         reach += beacon.radius  # the edges seen are on the near side of the cylinder
         if not math.isfinite(reach) and not cut[2]:
             reach = _by_width(projection, u0, u1, v_mid, beacon.radius)

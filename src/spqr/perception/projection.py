@@ -90,7 +90,13 @@ class Projection:
         """Horizontal distance (mm) from the camera to an upright object whose parts at
         heights z_top > z_bottom (mm) appear at rows v_top < v_bottom of column u:
         D = (z_top - z_bottom) / (tan e_top - tan e_bottom), whatever the camera height."""
-        spread = _slope(self.ray(u, v_top)) - _slope(self.ray(u, v_bottom))
+        return self.range_of_points((u, v_top), (u, v_bottom), z_top, z_bottom)
+
+    def range_of_points(self, top: tuple[float, float], bottom: tuple[float, float],
+                        z_top: float, z_bottom: float) -> float:
+        """As `range_between`, for two image points (u, v) of one vertical axis that need
+        not share a column (a rolled camera slants the axis)."""
+        spread = _slope(self.ray(*top)) - _slope(self.ray(*bottom))
         return (z_top - z_bottom) / spread if spread > 1e-9 else math.inf
 
     def along_ray(self, u: float, v: float, horizontal: float) -> tuple[float, float]:
