@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 from object_views import Scene, _table, angle_error, polar_of, render
 
-from conftest import TEST_SEED
 from spqr.field import FIELD
 from spqr.field.model import Color
 from spqr.perception.ball import detect_ball
@@ -20,13 +19,14 @@ from spqr.sim.camera import CameraRenderer
 from spqr.sim.lighting_schedule import load_schedule
 
 WARM_DIM = 102.0  # s into the schedule
+NOISE_SEED = 7  # the sensor noise (a development seed, as conftest.TEST_SEED)
 GOAL = FIELD.goals[Color.YELLOW]
 ORANGE = COLOR_CODE[Color.ORANGE]
 
 
 @cache
 def _renderer() -> CameraRenderer:
-    return CameraRenderer(load_schedule("combined", seed=TEST_SEED))
+    return CameraRenderer(load_schedule("combined", seed=NOISE_SEED))
 
 
 def _facing_goal(distance: float, y: float, ball: tuple[float, float] = (5000.0, 5000.0)
