@@ -177,10 +177,11 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
     k = params.post_columns
     cols = np.flatnonzero(bottom >= 0)
     left, right = int(cols[0]) > 0, int(cols[-1]) < blobs.width - 1  # not cut by the border
+    # the columns just inside each edge, within the image (a sliver at the border is narrower)
     reach_l, v_l, agree_l, ends_l = _post_range(projection, classes, (top, bottom), u_min,
-                                                u_min + k, goal.height, params)
-    reach_r, v_r, agree_r, ends_r = _post_range(projection, classes, (top, bottom), u_max - k,
-                                                u_max, goal.height, params)
+                                                min(u_min + k, blobs.width), goal.height, params)
+    reach_r, v_r, agree_r, ends_r = _post_range(projection, classes, (top, bottom),
+                                                max(u_max - k, 0), u_max, goal.height, params)
     edges_seen = int(left) + int(right)
     left, right = left and agree_l and ends_l, right and agree_r and ends_r
     near = [r for r, seen in ((reach_l, left), (reach_r, right)) if seen and r is not None]
