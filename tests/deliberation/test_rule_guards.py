@@ -98,24 +98,6 @@ def test_a_defender_inside_its_own_penalty_area_walks_out_and_the_striker_may_st
     assert striker[-1][0] == inside
 
 
-def test_the_opponent_keeper_out_of_view_close_by_is_not_walked_into_sideways_either():
-    """Probe (development seed 7): strikers pushed keepers they had seen a moment before,
-    closer than the camera sees, walking on or side-stepping into them."""
-    w = SoccerWorld()
-    w.team = TeamColor.RED
-    pose = Pose2D(FIELD.half_length - 500.0, 0.0, 0.0)
-    ball = BallModel(FIELD.half_length - 150.0, 0.0, 0.0, 0.0, 0.0)
-    w.new_frame(pose, ball, MotionInfo(), 0.0, Role.STRIKER)
-    w.see_robots([SeenRobot(TeamColor.BLUE, 450.0, 0.35, 420.0, 150.0)])
-    w.new_frame(Pose2D(pose.x + 150.0, 0.0, 0.0), ball, MotionInfo(), 1.0, Role.STRIKER)
-    w.see_robots([])                                      # 300 mm away now, out of view
-    sideways = guard(MotionRequest(MotionType.WALK, 0.0, 210.0), w, [])
-    assert sideways.vx * 270.0 + sideways.vy * 150.0 < 1e-6
-    w.new_frame(Pose2D(pose.x + 150.0, 0.0, 0.0), ball, MotionInfo(), 2.5, Role.STRIKER)
-    w.see_robots([])                                      # not seen for 2.5 s: forgotten
-    assert guard(MotionRequest(MotionType.WALK, 0.0, 210.0), w, []).vy == 210.0
-
-
 def test_no_walking_into_the_opponent_keeper_in_its_area():
     keeper = SeenRobot(TeamColor.BLUE, 250.0, 0.0, 250.0, 0.0)
     teammate = SeenRobot(TeamColor.RED, 250.0, 0.0, 250.0, 0.0)

@@ -13,11 +13,9 @@ guards act on what the robot believes, each frame, after the action:
 - **illegal defender**: a field player that may not defend (not the striker) walks out of
   its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
-  penalty area, no walking towards an opponent seen within `CONTACT`, nor towards one
-  seen in the last 2 s where the keeper stands (`KEEPER_ZONE`: it leaves the camera's view
-  as the robot closes in);
-- **teammates**: a robot that is not the striker does not walk towards a teammate seen within
-  `CONTACT` (pushed from the side for 0.8 s a robot falls; teammates caused most falls).
+  penalty area, no walking into an opponent seen close ahead;
+- **teammates**: a robot that is not the striker does not walk into a teammate seen close
+  ahead (pushed from the side for 0.8 s a robot falls; teammates caused most falls).
 """
 
 from __future__ import annotations
@@ -35,8 +33,7 @@ from spqr.skills.walk import walk_to
 HOLD_LIMIT = 1.5     # s with the ball in front of the chest before stepping back (rule: 3 s)
 LINE_GUARD = 200.0   # mm inside a line where walking outwards stops
 AREA_MARGIN = 60.0   # mm around the own penalty area that counts as inside
-CONTACT = 350.0      # mm between body centres within which walking towards a robot pushes it
-KEEPER_ZONE = (450.0, 600.0)  # mm from the opponent goal line, and beside the goal's centre
+CONTACT = (320.0, 200.0)  # mm ahead and beside an opponent that walking forward would push
 STEP_BACK = 150.0    # mm/s
 
 
@@ -50,8 +47,9 @@ def guard(request: MotionRequest, w: SoccerWorld, robots: list[SeenRobot]) -> Mo
     elif not w.may_defend and _in_own_area(w.pose.x, w.pose.y):
         x, y = legal_target(w.pose.x, w.pose.y, w.params)
         request = _keep_head(walk_to(w.pose, x, y, gait=w.gait), request)
+    elif request.motion is MotionType.WALK and _blocked_ahead(w, robots):
+        request.vx = min(request.vx, 0.0)
     if request.motion is MotionType.WALK:
-        request.vx, request.vy = _not_towards(request.vx, request.vy, _obstacles(w, robots))
         request.vx, request.vy = _inside_lines(w, request.vx, request.vy)
     return request
 
@@ -71,29 +69,14 @@ def _in_opponent_area(x: float, y: float) -> bool:
             and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
-def _obstacles(w: SoccerWorld, robots: list[SeenRobot]) -> list[tuple[float, float]]:
-    """The robots (robot frame) this one must not walk towards: in the opponent's penalty
-    area the opponents seen now or lately (the keeper), and but for the striker, teammates."""
-    near = [(r.x, r.y) for r in robots if r.team is w.team] if w.role is not Role.STRIKER else []
-    if _in_opponent_area(w.pose.x, w.pose.y):
-        near += [(r.x, r.y) for r in robots if r.team is not w.team]
-        near += [w.pose.to_local(x, y) for x, y, _ in w.opponents if _in_keeper_zone(x, y)]
-    return [(x, y) for x, y in near if 1.0 < math.hypot(x, y) < CONTACT]
-
-
-def _in_keeper_zone(x: float, y: float) -> bool:
-    """Where the opponent keeper stands (a remembered opponent elsewhere may have left)."""
-    return x > FIELD.half_length - KEEPER_ZONE[0] and abs(y) < KEEPER_ZONE[1]
-
-
-def _not_towards(vx: float, vy: float, obstacles: list[tuple[float, float]]) -> tuple[float, float]:
-    """The walk (robot frame) without its component towards each obstacle."""
-    for ox, oy in obstacles:
-        d = math.hypot(ox, oy)
-        along = (vx * ox + vy * oy) / d
-        if along > 0.0:
-            vx, vy = vx - along * ox / d, vy - along * oy / d
-    return vx, vy
+def _blocked_ahead(w: SoccerWorld, robots: list[SeenRobot]) -> bool:
+    """Walking forward would push the opponent keeper (in its area) or, but for the striker,
+    a teammate."""
+    keeper_area = _in_opponent_area(w.pose.x, w.pose.y)
+    yields = w.role is not Role.STRIKER
+    ahead, side = CONTACT
+    return any(0.0 < r.x < ahead and abs(r.y) < side
+               and (yields if r.team is w.team else keeper_area) for r in robots)
 
 
 def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:

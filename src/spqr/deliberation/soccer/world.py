@@ -23,9 +23,6 @@ from spqr.skills.kick import KickLine, kick_aim, kick_line, near_opponent_goal
 HOLD_ZONE = (0.0, 260.0, 120.0)  # mm ahead (from, to) and beside: the chin region, with margins
 TEAMMATE_AT_BALL = 700.0   # mm: a teammate seen this close to the ball, and nearer it, plays it
 TEAMMATE_MEMORY = 1.5      # s a teammate seen at the ball counts (percepts come and go)
-# an opponent seen within OPPONENT_RANGE mm counts where it was for OPPONENT_MEMORY s: closer
-# than ~350 mm it leaves the camera's view while the head tracks the ball
-OPPONENT_MEMORY, OPPONENT_RANGE = 2.0, 1000.0
 
 
 def in_hold_zone(lx: float, ly: float) -> bool:
@@ -64,7 +61,6 @@ class SoccerWorld:
     team: TeamColor | None = None
     at_ball_since: float | None = None    # since when the ball is believed under the chin
     teammate_at_ball_seen: float = -1e9   # when a teammate was last seen playing the ball
-    opponents: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, time seen
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
@@ -77,11 +73,7 @@ class SoccerWorld:
             self.at_ball_since = None
 
     def see_robots(self, robots: list[SeenRobot]) -> None:
-        """Remember the opponents seen close (team frame) and note a teammate seen nearer the
-        ball than this robot and close to it (percepts in the robot frame)."""
-        self.opponents = [o for o in self.opponents if self.time - o[2] < OPPONENT_MEMORY]
-        self.opponents += [(*self.pose.to_global(r.x, r.y), self.time) for r in robots
-                           if r.team is not self.team and r.distance < OPPONENT_RANGE]
+        """Note a teammate seen nearer the ball than this robot and close to it (robot frame)."""
         if not self.ball.known:
             return
         lx, ly = self.ball_local()
