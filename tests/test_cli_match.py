@@ -47,6 +47,7 @@ def test_same_seed_same_match(tmp_path):
     (("match", "--teams", "nobody", "baseline"), "unknown team 'nobody'"),
     (("match", "--perception", "sonar"), "--perception 'sonar'"),
     (("match", "--fidelity", "perfect"), "--fidelity 'perfect'"),
+    (("match", "--players", "0", "2"), "--players 0 2: expected 1..4 players per team"),
     (("match", "--oracle", "missing.toml"), "missing.toml: no such config file"),
     (("replay", "missing.jsonl.gz"), "missing.jsonl.gz: no such replay"),
     (("match", "--processes", "--profile"), "--profile times the robot stacks"),

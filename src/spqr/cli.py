@@ -16,6 +16,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
 from spqr.core.cli_errors import user_errors
+from spqr.core.errors import ConfigError
 
 app = typer.Typer(help="spqr: cognitive soccer robots (RoboCup 2005 four-legged) in simulation.",
                   no_args_is_help=True, pretty_exceptions_enable=False)
@@ -56,6 +57,9 @@ def match(
         help="oracle (percepts from the truth, with noise), or camera: render every "
              "robot's image and let its own perception modules see (the team's [camera] "
              "table).")] = "oracle",
+    players: Annotated[tuple[int, int], typer.Option(
+        help="Players of red and blue on the field, numbered 1..N (the keeper is 1): fewer "
+             "robots make a cheaper match, e.g. a short camera match.")] = (4, 4),
     lighting: Annotated[str, typer.Option(
         help="The light for --perception camera: a scenario or a schedule of "
              "configs/lighting.toml (e.g. constant, slow_dimming, combined).")] = "constant",
@@ -107,12 +111,13 @@ def match(
                           "coordination, plans, logging, sim) and print the budget per robot "
                           "and cognition frame (docs/speed.md).")] = False,
 ) -> None:
-    """Play one match (4 v 4) and write its replay."""
+    """Play one match (4 v 4 unless --players says otherwise) and write its replay."""
     from spqr.experiments.match import Match, MatchConfig
 
     out = out or default_replay_path(seed)
     config = MatchConfig(seed=seed, half_duration=duration, halves=halves, teams=teams,
                          perception="camera" if record_camera is not None else perception,
+                         numbers=roster_numbers(players), players_per_team=max(players),
                          out=out, plan_logs=plan_logs or plan_log_folder(out),
                          sim_params=sim_params, oracle=oracle,
                          gamecontroller=gamecontroller_link(
@@ -174,6 +179,14 @@ def match(
         print_summary(summary)
     if view:
         hold(server, err_console.print)
+
+
+def roster_numbers(players: tuple[int, int]) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """The player numbers of red and blue for `--players RED BLUE` (1..N each)."""
+    if not all(1 <= n <= 4 for n in players):
+        raise ConfigError(f"--players {players[0]} {players[1]}: expected 1..4 players per team")
+    red, blue = (tuple(range(1, n + 1)) for n in players)
+    return red, blue
 
 
 def gamecontroller_link(port: int | None, version: int, address: str,

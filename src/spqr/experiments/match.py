@@ -110,13 +110,13 @@ class MatchConfig:
         if not 1 <= self.players_per_team <= 4:
             raise ConfigError("players per team must be 1..4")
         for numbers in self.numbers or ():
-            if len(set(numbers)) != len(numbers) or not all(1 <= n <= 4 for n in numbers):
-                raise ConfigError(f"player numbers {numbers}: expected distinct numbers 1..4")
+            if not numbers or len(set(numbers)) != len(numbers) or not all(1 <= n <= 4 for n in numbers):
+                raise ConfigError(f"player numbers {numbers}: expected 1 to 4 distinct numbers 1..4")
         for team in self.teams:
             team_config_path(team)
         preset_files(self.fidelity)
         if self.record_camera is not None:
-            robots = 2 * self.players_per_team
+            robots = sum(len(numbers) for numbers in self.team_numbers())
             if not 0 <= self.record_camera < robots:
                 raise ConfigError(f"--record-camera {self.record_camera}: expected a robot index "
                                   f"0..{robots - 1} (the replay's robot order)")
@@ -126,6 +126,10 @@ class MatchConfig:
                 raise ConfigError("--camera-every must be >= 1")
         if self.particles_every < 1:
             raise ConfigError("particles_every must be >= 1")
+
+    def team_numbers(self) -> tuple[tuple[int, ...], tuple[int, ...]]:
+        """The player numbers of red and blue on the field."""
+        return self.numbers or (tuple(range(1, self.players_per_team + 1)),) * 2
 
     def to_dict(self) -> dict[str, Any]:
         return {k: (str(v) if isinstance(v, Path) else v)
@@ -159,8 +163,8 @@ class Match:
         self.world_rng, self.oracle_rng = (np.random.default_rng(s)
                                            for s in root.integers(2**63, size=2))
         colors = TEAM_COLORS
-        numbers = config.numbers or (tuple(range(1, config.players_per_team + 1)),) * 2
-        roster = [(c, n) for c, team in zip(colors, numbers, strict=True) for n in team]
+        roster = [(c, n) for c, team in zip(colors, config.team_numbers(), strict=True)
+                  for n in team]
         self.files = files = preset_files(config.fidelity) | {
             part: path for part in ("oracle", "radio", "sim_params")
             if (path := getattr(config, part)) is not None}
