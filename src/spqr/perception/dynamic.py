@@ -13,19 +13,14 @@ from __future__ import annotations
 import numpy as np
 
 from spqr.perception.color_table import ColorTable, lookup
-from spqr.perception.dynamic_kernels import (
-    classify,
-    feature_histograms,
-    pixel_features,
-    sampled_statistics,
-)
+from spqr.perception.dynamic_kernels import classify, feature_histograms, pixel_features
 from spqr.perception.dynamic_params import DynamicParams
 from spqr.perception.dynamic_table import (
     DynamicTable,
     Statistics,
     build_table,
     materialize,
-    prototype_codes,
+    prototype_bins,
 )
 from spqr.perception.errors import check_yuv
 
@@ -44,9 +39,9 @@ class DynamicSegmenter:
         self.stats = Statistics.empty()  # the statistics of the last rebuild
         self.hue_hist: np.ndarray | None = None  # the smoothed hue histogram clustered
         self.gains = np.ones(3)  # R, G, B white balance applied before HSV
-        self._gains_used = self.gains  # those of the last statistics
+        self.gains_used = self.gains  # those the last statistics (and classes) were made with
         self._pink_split = np.asarray(self.params.pink_split, np.float64)
-        self._prototypes = prototype_codes(self.params)
+        self._prototypes = prototype_bins(self.params)
         self._buffers = np.empty((2, 0, 0), np.uint8)  # hue and kind of every pixel
 
     @property
@@ -73,28 +68,26 @@ class DynamicSegmenter:
             return out
         t, p = self.table, self.params
         hue, kind = self._buffers
-        classify(hue, kind, yuv, self._gains_used, t.hue_class, t.white_ratio, t.green_y,
+        classify(hue, kind, yuv, self.gains_used, t.hue_class, t.white_ratio, t.green_y,
                  p.block, p.local_white, self._pink_split, out)
         return out
 
     def _statistics(self, yuv: np.ndarray, keep: bool) -> Statistics:
-        p = self.params
-        if keep and self._buffers.shape[1:] != yuv.shape[:2]:
-            self._buffers = np.empty((2, *yuv.shape[:2]), np.uint8)
-        stats = Statistics.empty()
+        """The histograms of every `stats_step`-th row and column; with `keep` every pixel's
+        hue and kind stay in the buffers for `classify`, else only the sample's are made."""
+        p, step = self.params, self.params.stats_step
+        sample = yuv if keep or step == 1 else np.ascontiguousarray(yuv[::step, ::step])
+        if self._buffers.shape[1:] != sample.shape[:2]:
+            self._buffers = np.empty((2, *sample.shape[:2]), np.uint8)
         hue, kind = self._buffers
-        self._gains_used = self.gains.copy()
-        full = p.stats_step == 1
-        if keep:
-            flat, hue, kind = yuv.reshape(-1), hue.reshape(-1), kind.reshape(-1)
-            pixel_features(flat, p.chroma_saturation, p.min_chroma, p.dark_value,
-                           self._gains_used, hue, kind)
-            if full:
-                feature_histograms(flat, hue, kind, stats.hue, stats.hue_y, stats.y, stats.y_uv)
-        if not (keep and full):
-            sampled_statistics(yuv, p.stats_step, p.chroma_saturation, p.min_chroma,
-                               p.dark_value, self._gains_used, stats.hue, stats.hue_y, stats.y,
-                               stats.y_uv)
+        self.gains_used = self.gains
+        pixel_features(sample.reshape(-1), p.chroma_saturation, p.min_chroma, p.dark_value,
+                       self.gains, hue.reshape(-1), kind.reshape(-1))
+        if sample is yuv and step > 1:  # every pixel's features, the histograms of a sample
+            sample, hue, kind = (np.ascontiguousarray(a[::step, ::step]) for a in (yuv, hue, kind))
+        stats = self.stats
+        feature_histograms(sample.reshape(-1), hue.reshape(-1), kind.reshape(-1), stats.hue,
+                           stats.hue_y, stats.y, stats.y_uv)
         return stats
 
     def _rebuild(self, stats: Statistics) -> None:
@@ -111,12 +104,15 @@ class DynamicSegmenter:
         self._balance(table.white_rgb)
         self.table, self.stats = table, stats
         if self.expands:
-            self.color_table = materialize(table, p, self._gains_used)
+            self.color_table = materialize(table, p, self.gains_used)
 
     def _balance(self, white_rgb: np.ndarray) -> None:
-        """Move the gains towards those that make the white pixels grey."""
+        """Move the gains towards those that make the white pixels grey (in Python floats:
+        numpy on three numbers cost more than the table)."""
         weight = self.params.white_balance
-        if weight <= 0.0 or min(white_rgb) <= 1.0:
+        rgb = white_rgb.tolist()
+        if weight <= 0.0 or min(rgb) <= 1.0:
             return
-        target = np.clip(white_rgb.sum() / (3.0 * white_rgb), *GAIN_LIMITS)
-        self.gains = (1.0 - weight) * self.gains + weight * target
+        total, (lo, hi) = rgb[0] + rgb[1] + rgb[2], GAIN_LIMITS
+        self.gains = np.array([(1.0 - weight) * gain + weight * min(hi, max(lo, total / (3.0 * c)))
+                               for gain, c in zip(self.gains.tolist(), rgb, strict=True)])

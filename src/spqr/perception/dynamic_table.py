@@ -59,15 +59,6 @@ class DynamicTable:
     white_rgb: np.ndarray  # (3,) mean R, G, B of the white pixels (zeros when none)
 
 
-def prototype_codes(params: DynamicParams) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(hue, class code, tolerance) of each prototype."""
-    names = sorted(params.prototypes)
-    return (np.array([params.prototypes[n] for n in names], dtype=np.int64),
-            np.array([COLOR_CODE[Color(n)] for n in names], dtype=np.int64),
-            np.array([params.tolerances.get(n, params.hue_tolerance) for n in names],
-                     dtype=np.int64))
-
-
 @numba.njit(cache=True, nogil=True)
 def _nearest(hue: int, hues: np.ndarray, codes: np.ndarray, tolerances: np.ndarray
              ) -> tuple[int, float]:
@@ -83,22 +74,39 @@ def _nearest(hue: int, hues: np.ndarray, codes: np.ndarray, tolerances: np.ndarr
 
 
 @numba.njit(cache=True, nogil=True)
-def hue_lookup(label: np.ndarray, peaks: np.ndarray, masses: np.ndarray, hues: np.ndarray,
-               codes: np.ndarray, tolerances: np.ndarray, confidence_mass: float,
+def _nearest_bins(hues: np.ndarray, codes: np.ndarray, tolerances: np.ndarray,
+                  classes: np.ndarray, offsets: np.ndarray) -> None:
+    for b in range(BINS):
+        classes[b], offsets[b] = _nearest(b, hues, codes, tolerances)
+
+
+def prototype_bins(params: DynamicParams) -> tuple[np.ndarray, np.ndarray]:
+    """(class, distance / tolerance) of the prototype nearest each hue bin (unknown beyond
+    its tolerance): fixed by the parameters, so a segmenter computes it once."""
+    names = sorted(params.prototypes)
+    classes, offsets = np.empty(BINS, dtype=np.int64), np.empty(BINS)
+    _nearest_bins(np.array([params.prototypes[n] for n in names], dtype=np.int64),
+                  np.array([COLOR_CODE[Color(n)] for n in names], dtype=np.int64),
+                  np.array([params.tolerances.get(n, params.hue_tolerance) for n in names],
+                           dtype=np.int64), classes, offsets)
+    return classes, offsets
+
+
+@numba.njit(cache=True, nogil=True)
+def hue_lookup(label: np.ndarray, peaks: np.ndarray, masses: np.ndarray,
+               nearest: np.ndarray, offsets: np.ndarray, confidence_mass: float,
                out: np.ndarray, confidence: np.ndarray) -> None:
     """Hue bin -> class: nearest prototype, then each cluster's bins take its peak's class;
     confidence per class from the best cluster's mass and its peak's offset."""
     for b in range(BINS):
-        out[b] = _nearest(b, hues, codes, tolerances)[0]
+        code = nearest[b]
+        out[b] = RED_OR_PINK if code == RED or code == PINK else code
     cluster_class = np.empty(peaks.shape[0], dtype=np.int64)
-    for b in range(BINS):
-        if out[b] == RED or out[b] == PINK:
-            out[b] = RED_OR_PINK
     for c in range(peaks.shape[0]):
-        code, offset = _nearest(peaks[c], hues, codes, tolerances)
+        code = nearest[peaks[c]]
         cluster_class[c] = code
         if code != UNKNOWN:
-            conf = min(1.0, masses[c] / confidence_mass) * (1.0 - offset)
+            conf = min(1.0, masses[c] / confidence_mass) * (1.0 - offsets[peaks[c]])
             confidence[code] = max(confidence[code], conf)
     for b in range(BINS):
         if label[b] >= 0:
@@ -129,15 +137,14 @@ def white_threshold(y_hist: np.ndarray, green_y: float, radius: int, min_mass: f
 
 @numba.njit(cache=True, nogil=True)
 def _build(hue_hist: np.ndarray, hue: np.ndarray, hue_y: np.ndarray, y_hist: np.ndarray,
-           y_uv: np.ndarray, hues: np.ndarray, codes: np.ndarray, tolerances: np.ndarray,
-           hue_radius: int, y_radius: int, min_mass: float, confidence_mass: float,
-           ratio: float, lo: float, hi: float, hue_class: np.ndarray, confidence: np.ndarray,
-           white_rgb: np.ndarray) -> tuple[float, float, np.ndarray, np.ndarray]:
+           y_uv: np.ndarray, nearest: np.ndarray, offsets: np.ndarray, hue_radius: int,
+           y_radius: int, min_mass: float, confidence_mass: float, ratio: float, lo: float,
+           hi: float, hue_class: np.ndarray, confidence: np.ndarray, white_rgb: np.ndarray
+           ) -> tuple[float, float, np.ndarray, np.ndarray]:
     """The table in one call: (ratio, carpet Y, hue clusters, Y clusters); fills
     hue_class, confidence and the white pixels' mean R, G, B."""
     label, peaks, masses = clusters(hue_hist, hue_radius, True, min_mass)
-    hue_lookup(label, peaks, masses, hues, codes, tolerances, confidence_mass, hue_class,
-               confidence)
+    hue_lookup(label, peaks, masses, nearest, offsets, confidence_mass, hue_class, confidence)
     count, total = 0.0, 0.0
     for b in range(BINS):
         if hue_class[b] == GREEN:
@@ -164,19 +171,18 @@ def _build(hue_hist: np.ndarray, hue: np.ndarray, hue_y: np.ndarray, y_hist: np.
 
 
 def build_table(stats: Statistics, params: DynamicParams, hue_hist: np.ndarray | None = None,
-                prototypes: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-                ) -> DynamicTable:
+                prototypes: tuple[np.ndarray, np.ndarray] | None = None) -> DynamicTable:
     """Cluster the hue (`hue_hist`, default the image's own) and Y distributions and map the
     clusters to colour classes; the carpet's Y is the image's own. `prototypes` is
-    `prototype_codes(params)`, given to skip building it again."""
-    hues, codes, tolerances = prototypes or prototype_codes(params)
+    `prototype_bins(params)`, given to skip building it again."""
+    nearest, offsets = prototypes or prototype_bins(params)
     hue_class = np.empty(BINS, dtype=np.uint8)
     confidence = np.zeros(len(COLOR_CLASSES), dtype=np.float32)
     white_rgb = np.zeros(3)
     lo, hi = params.white_ratio_range
     ratio, green_y, label, y_label = _build(
         stats.hue if hue_hist is None else hue_hist, stats.hue, stats.hue_y, stats.y,
-        stats.y_uv, hues, codes, tolerances, params.hue_radius, params.y_radius,
+        stats.y_uv, nearest, offsets, params.hue_radius, params.y_radius,
         params.min_mass, params.confidence_mass, params.white_ratio, lo, hi, hue_class,
         confidence, white_rgb)
     return DynamicTable(hue_class, ratio, green_y, confidence, label, y_label, ratio * green_y,

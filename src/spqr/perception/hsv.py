@@ -78,4 +78,5 @@ def pixel_kind_hue(y: float, du: float, dv: float, g0: float, g1: float, g2: flo
     h = (g - b) * inv if mx == r else ((2.0 + (b - r) * inv) if mx == g else (4.0 + (r - g) * inv))
     grey = (c + 0.5 < min_chroma) | (255.0 * c < saturation_limit * mx)
     kind = 0 if mx + 0.5 < dark_value else (1 if grey else 2)
-    return kind, (np.int64(h * (256.0 / 6.0) + 256.5) & 255) if kind == 2 else 0  # h >= -1
+    # int32, not int64: AVX2 converts 4 doubles to int32 in one instruction, int64 one by one
+    return kind, (np.int32(h * (256.0 / 6.0) + 256.5) & 255) if kind == 2 else 0  # h >= -1
