@@ -17,7 +17,8 @@ return): a generous baseline, which knows every kidnapping that the filter has t
 
 Kidnapping: KIDNAPS times per seed a red robot is teleported to a random pose on the field;
 the time until its error stays under BOUND for a second, beside (oracle) the same team with
-sensor resetting turned off (`ablations/spqr_no_resetting`), capped at RECOVERY_LIMIT.
+sensor resetting turned off (`ablations/spqr_no_resetting`), capped at RECOVERY_LIMIT; a
+kidnap cut short by a penalty of that robot or a goal is left out and counted (`cut_short`).
 
 Speed: one robot's frames (odometry and percepts) recorded from a match (SPEED_SEED),
 replayed through the filter with the numba kernel and with the numpy reference of the
@@ -122,18 +123,22 @@ def match_errors(seed: int, perception: str = "oracle", fidelity: str = "honest"
 
 def kidnap_recoveries(seed: int, perception: str = "oracle", fidelity: str = "honest",
                       team: str = TEAM, trials: int | None = None,
-                      limit: float = RECOVERY_LIMIT) -> list[float]:
+                      limit: float = RECOVERY_LIMIT) -> list[float | None]:
     """Seconds until a red robot teleported to a random pose (odometry does not see it) is
-    within BOUND of the truth for a whole second again; `limit` when it never is."""
+    within BOUND of the truth for a whole second again; `limit` when it never is; None for
+    a trial cut short, the robot penalized or play stopped (a goal) before either: the
+    referee then moves robots too, and what follows measures another kidnapping."""
     trials = trials or KIDNAPS[perception]
     match = Match(MatchConfig(seed=seed, half_duration=trials * (limit + 4.0) + 10.0, halves=1,
                               teams=(team, "baseline"), perception=perception,
                               fidelity=fidelity))
     rng = np.random.default_rng(seed)
-    while match.referee.state.phase is not GamePhase.PLAYING:
-        match.step(record=False)
-    out = []
+    out: list[float | None] = []
     for trial in range(trials):
+        while match.referee.state.phase is not GamePhase.PLAYING and not match.referee.finished:
+            match.step(record=False)
+        if match.referee.finished:
+            break
         for _ in range(90):  # 3 s to settle
             match.step(record=False)
         i = trial % 4
@@ -141,18 +146,24 @@ def kidnap_recoveries(seed: int, perception: str = "oracle", fidelity: str = "ho
             continue
         match.world.place_robot(i, rng.uniform(-2400, 2400), rng.uniform(-1500, 1500),
                                 rng.uniform(-math.pi, math.pi))
-        good, frames = 0, round(30 * limit)
-        for k in range(frames):
-            match.step(record=False)
-            bb = match.agents[i].blackboard
-            pose, truth = bb[RobotPose], bb[GroundTruthPose]
-            good = good + 1 if math.hypot(pose.x - truth.x, pose.y - truth.y) < BOUND else 0
-            if good >= 30:
-                out.append((k + 1 - 30) / 30)
-                break
-        else:
-            out.append(limit)
+        out.append(recovery_seconds(match, i, limit))
     return out
+
+
+def recovery_seconds(match: Match, i: int, limit: float) -> float | None:
+    """Robot i's time to be found again after its kidnapping (`kidnap_recoveries`)."""
+    good = 0
+    for k in range(round(30 * limit)):
+        match.step(record=False)
+        if (match.referee.state.phase is not GamePhase.PLAYING
+                or match.world.robots[i, S.POSTURE] == S.POSTURE_PENALIZED):
+            return None
+        bb = match.agents[i].blackboard
+        pose, truth = bb[RobotPose], bb[GroundTruthPose]
+        good = good + 1 if math.hypot(pose.x - truth.x, pose.y - truth.y) < BOUND else 0
+        if good >= 30:
+            return (k + 1 - 30) / 30
+    return limit
 
 
 def recorded_frames(seed: int = SPEED_SEED, robot: int = 2) -> list[tuple]:
@@ -225,7 +236,16 @@ def accuracy_figures(tag: str, e: dict[str, np.ndarray], ideal: dict[str, np.nda
     return figures
 
 
-def recovery_figure(tag: str, recover: np.ndarray, stuck: np.ndarray | None) -> Figure:
+def recoveries(perception: str, team: str = TEAM) -> tuple[np.ndarray, int]:
+    """The recovery times of the kidnaps over the seeds of a percept source, and how many
+    kidnaps were cut short (`kidnap_recoveries`)."""
+    trials = [t for seed in SEEDS[perception] for t in kidnap_recoveries(seed, perception,
+                                                                          team=team)]
+    return np.array([t for t in trials if t is not None]), trials.count(None)
+
+
+def recovery_figure(tag: str, recover: np.ndarray, stuck: np.ndarray | None,
+                    interrupted: int) -> Figure:
     return Figure(f"[{tag}] kidnap recovery time, median", float(np.median(recover)), "s",
                   "same filter without sensor resetting" if stuck is not None else
                   "recovery time, 95th percentile",
@@ -233,7 +253,8 @@ def recovery_figure(tag: str, recover: np.ndarray, stuck: np.ndarray | None) -> 
                   float(np.percentile(recover, 95)),
                   spread={"mean": float(recover.mean()), "p95": float(np.percentile(recover, 95)),
                           "max": float(recover.max()), "kidnaps": len(recover),
-                          "not_recovered": int(np.sum(recover >= RECOVERY_LIMIT))},
+                          "not_recovered": int(np.sum(recover >= RECOVERY_LIMIT)),
+                          "cut_short": interrupted},
                   target="<= 2 s")
 
 
@@ -247,12 +268,9 @@ def main() -> None:
         e, per_seed = accuracy(perception, "honest")
         figures += accuracy_figures(perception, e, ideal if perception == "oracle" else None,
                                     per_seed)
-        recover = np.array([t for seed in SEEDS[perception]
-                            for t in kidnap_recoveries(seed, perception)])
-        stuck = (np.array([t for seed in SEEDS[perception]
-                           for t in kidnap_recoveries(seed, perception, team=NO_RESETTING)])
-                 if perception == "oracle" else None)
-        figures.append(recovery_figure(perception, recover, stuck))
+        recover, interrupted = recoveries(perception)
+        stuck = recoveries(perception, NO_RESETTING)[0] if perception == "oracle" else None
+        figures.append(recovery_figure(perception, recover, stuck, interrupted))
         valid = e["valid"].astype(bool)
         extra[perception] = {
             "per_seed": per_seed, "valid_share": float(valid.mean()),
