@@ -199,3 +199,26 @@ def test_a_ball_rolling_into_the_goal_is_a_goal_and_stops_the_step():
     events = world.step(100)
     assert events.goal == 1 and events.ticks < 100
     assert world.ball_position[0] > 2700.0 + 42.0
+
+
+def test_commanding_all_robots_at_once_is_commanding_each_in_turn():
+    """`command_all` (the match loop's) moves the heads of all robots in one array step:
+    the world it leaves is the one of `command` called robot by robot, kicks included (they
+    draw from the world's rng in robot order)."""
+    roster = [(RED, n) for n in (1, 2, 3)] + [(TeamColor.BLUE, n) for n in (1, 2, 3)]
+    rng = np.random.default_rng(11)
+    frames = [[MotionRequest(MotionType(rng.choice(["walk", "kick", "stand"])),
+                             *rng.uniform(-300.0, 300.0, 2), rng.uniform(-1.0, 1.0),
+                             head_tilt=rng.uniform(-1.5, 0.3), head_pan=rng.uniform(-2.0, 2.0),
+                             head_nod=rng.uniform(-0.2, 0.8)) for _ in roster]
+              for _ in range(40)]
+    one, all_ = (World(roster, np.random.default_rng(5), PARAMS) for _ in range(2))
+    for requests in frames:
+        for i, request in enumerate(requests):
+            one.command(i, request, 4 * TICK)
+        all_.command_all(requests, 4 * TICK)
+        one.step(4)
+        all_.step(4)
+    assert np.array_equal(one.heads, all_.heads) and np.array_equal(one.robots, all_.robots)
+    assert np.array_equal(one.sway.offsets, all_.sway.offsets)
+    assert [s.head.tolist() for s in all_.slots] == all_.heads.tolist()  # the slots' views

@@ -339,7 +339,7 @@ class Match:
         on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
         bodies = np.ascontiguousarray(world.robots[on_field][:, [S.X, S.Y, S.TH]])
         teams = world.robots[on_field, S.TEAM].astype(np.int64)
-        heads = np.array([world.slots[i].head for i in on_field]).reshape(-1, 3)
+        heads = world.heads[on_field]
         playing = {i: row for row, i in enumerate(on_field.tolist())}  # robot -> its row here
         images, rendered, percepts_of = {}, [], {}
         sway = world.sway.offsets[on_field]
@@ -362,16 +362,14 @@ class Match:
             inputs.append((heard, frame_info, odometry[i], world.motion_info(i), truths[i],
                            *self.sensed(i, images, percepts_of)))
         views = []
-        ball = world.ball_position
-        sample = game.phase is GamePhase.PLAYING and self.stats.ball.samples(self.frame)
-        for i, (agent, request) in enumerate(zip(self.agents, self.think_all(inputs), strict=True)):
+        requests = self.think_all(inputs)
+        world.command_all(requests, dt)
+        if game.phase is GamePhase.PLAYING and self.stats.ball.samples(self.frame):
+            self.sample_balls(on_field.tolist(), percepts_of, bodies, heads)
+        for i, (agent, request) in enumerate(zip(self.agents, requests, strict=True)):
             flip, truth = flips[world.slots[i].team], truths[i]
-            world.command(i, request, dt)
             if game.phase is GamePhase.PLAYING and i in playing:
                 self.observe(i, agent, truth)
-                if sample:
-                    self.sample_ball(i, agent, percepts_of, tuple(bodies[playing[i]]),
-                                     tuple(heads[playing[i]]), ball)
             if record:
                 views.append(self.view(agent, flip, request, i not in playing, now))
         n_before = len(self.referee.events)
@@ -415,15 +413,21 @@ class Match:
         percepts = percepts_of.get(i, NOTHING_SEEN)
         return (percepts.ball, percepts.landmarks, percepts.lines, percepts.robots, NO_IMAGE)
 
-    def sample_ball(self, i: int, agent: Any, percepts_of: dict[int, Percepts],
-                    body: tuple[float, ...], head: tuple[float, ...], ball: tuple[float, float]
-                    ) -> None:
-        """Robot i's ball percept of this frame against the truth (the oracle's, or what its
-        own perception made of the image), for the summary's percept quality."""
-        percept = (percepts_of[i].ball if i in percepts_of
-                   else agent.blackboard.get(BallPercept))
-        if percept is not None:
-            self.stats.ball.observe(i, body, head, ball, percept)
+    def sample_balls(self, robots: list[int], percepts_of: dict[int, Percepts],
+                     bodies: np.ndarray, heads: np.ndarray) -> None:
+        """The ball percepts of this frame of the robots on the field (rows of bodies and
+        heads, where they were when the image was taken) against the truth (the oracle's, or
+        what their own perception made of the image), for the summary's percept quality."""
+        rows, percepts = [], []
+        for row, i in enumerate(robots):
+            percept = (percepts_of[i].ball if i in percepts_of
+                       else self.agents[i].blackboard.get(BallPercept))
+            if percept is not None:
+                rows.append(row)
+                percepts.append(percept)
+        if rows:
+            self.stats.ball.observe_team([robots[r] for r in rows], bodies[rows], heads[rows],
+                                         self.world.ball_position, percepts)
 
     def observe(self, i: int, agent: Agent, truth: GroundTruthPose) -> None:
         """Robot i's stack in this frame of play, for the summary statistics."""
@@ -472,7 +476,7 @@ class Match:
         """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""
         w = self.world
         bodies = np.round(w.robots[:, [S.X, S.Y, S.TH]], 3).tolist()
-        heads = np.round(np.array([s.head for s in w.slots]), 3).tolist()
+        heads = np.round(w.heads, 3).tolist()
         robots = [[*body, w.posture(i).value, head]
                   for i, (body, head) in enumerate(zip(bodies, heads, strict=True))]
         return {"robots": robots, "ball": np.round(w.ball, 1).tolist()}

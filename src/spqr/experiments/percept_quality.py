@@ -17,16 +17,28 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from spqr.experiments.schedule import FRAMES_PER_SECOND
-from spqr.field import FIELD, Pose2D
-from spqr.field.camera import CameraIntrinsics, camera_pose, global_to_pixel
+from spqr.field import FIELD, ROBOT, Pose2D
+from spqr.field.camera import CameraIntrinsics
 from spqr.perception.object_metrics import GATE
 from spqr.representations.percepts import BallPercept
+from spqr.sim.visibility import (
+    LN_CU,
+    LN_CV,
+    LN_FU,
+    LN_FV,
+    camera_in_world,
+    chain_array,
+    lens_array,
+    to_camera,
+)
 
 SAMPLE_EVERY = 5
-"""Frames between two samples (6 Hz): the projection costs ~20 us a robot."""
+"""Frames between two samples (6 Hz), when every robot on the field is sampled."""
 INTRINSICS = CameraIntrinsics.of()
+STANCE, LENS = chain_array(ROBOT), lens_array(ROBOT, 0.0)  # the true camera, standing
 
 
 class BallQuality:
@@ -46,18 +58,28 @@ class BallQuality:
                 ball: tuple[float, float], percept: BallPercept) -> None:
         """Robot i at true global `body` with joint angles `head`, the true ball at `ball`
         (global mm) when the image was taken, and what it perceived."""
-        pose = Pose2D(*body)
-        centre = np.array([ball[0], ball[1], FIELD.ball_radius])
-        visible = in_view(centre, camera_pose(pose, head))
-        self.sampled[i] += 1
-        self.in_view[i] += visible
-        if not percept.seen:
-            return
-        lx, ly = pose.to_local(*ball)
-        if visible and within_gate(math.hypot(lx, ly), math.atan2(ly, lx), percept):
-            self.right[i] += 1
-        else:
-            self.false[i] += 1
+        self.observe_team([i], np.array([body], float), np.array([head], float), ball,
+                          [percept])
+
+    def observe_team(self, robots: list[int], bodies: np.ndarray, heads: np.ndarray,
+                     ball: tuple[float, float], percepts: list[BallPercept]) -> None:
+        """`observe` for several robots of one frame: robots[m] at bodies[m] (x, y, theta)
+        with heads[m] (tilt, pan, nod), its view of the ball projected in one compiled call."""
+        visible = balls_in_view(np.ascontiguousarray(bodies, float),
+                                np.ascontiguousarray(heads, float), float(ball[0]),
+                                float(ball[1]), FIELD.ball_radius, STANCE, LENS,
+                                float(INTRINSICS.width), float(INTRINSICS.height))
+        for i, (x, y, theta), seen, percept in zip(robots, bodies.tolist(), visible.tolist(),
+                                                   percepts, strict=True):
+            self.sampled[i] += 1
+            self.in_view[i] += seen
+            if not percept.seen:
+                continue
+            lx, ly = Pose2D(x, y, theta).to_local(*ball)
+            if seen and within_gate(math.hypot(lx, ly), math.atan2(ly, lx), percept):
+                self.right[i] += 1
+            else:
+                self.false[i] += 1
 
     def recall(self, i: int) -> float | None:
         return round(float(self.right[i] / self.in_view[i]), 3) if self.in_view[i] else None
@@ -69,17 +91,26 @@ class BallQuality:
         return round(float(self.false[i] * SAMPLE_EVERY / minutes), 2)
 
 
-def in_view(centre: np.ndarray, camera: np.ndarray) -> bool:
-    """The ball at global `centre` (mm) is in front of the camera at 4x4 pose `camera` and
-    its image disc (radius f R / depth px) overlaps the frame."""
-    depth = float((centre - camera[:3, 3]) @ camera[:3, 0])
-    if depth <= FIELD.ball_radius:
-        return False
-    u, v, _ = global_to_pixel(centre, camera, INTRINSICS)
-    radius = INTRINSICS.fu * FIELD.ball_radius / depth
-    du = max(0.0, -float(u), float(u) - INTRINSICS.width)
-    dv = max(0.0, -float(v), float(v) - INTRINSICS.height)
-    return du * du + dv * dv < radius * radius
+@njit(cache=True)
+def balls_in_view(bodies: np.ndarray, heads: np.ndarray, ball_x: float, ball_y: float,
+                  radius: float, chain: np.ndarray, lens: np.ndarray, width: float,
+                  height: float) -> np.ndarray:
+    """Per robot m (body x, y, theta, head tilt, pan, nod), whether the ball at (ball_x,
+    ball_y) on the ground is in front of its camera (stance `chain`) and its image disc
+    (radius f R / depth px) overlaps the width x height frame."""
+    out = np.zeros(bodies.shape[0], np.bool_)
+    for m in range(bodies.shape[0]):
+        camera = camera_in_world(bodies[m, 0], bodies[m, 1], bodies[m, 2], heads[m, 0],
+                                 heads[m, 1], heads[m, 2], chain)
+        depth, side, up = to_camera(camera, ball_x, ball_y, radius)
+        if depth <= radius:
+            continue
+        u = lens[LN_CU] - lens[LN_FU] * side / depth
+        v = lens[LN_CV] - lens[LN_FV] * up / depth
+        disc = lens[LN_FU] * radius / depth
+        du, dv = max(0.0, -u, u - width), max(0.0, -v, v - height)
+        out[m] = du * du + dv * dv < disc * disc
+    return out
 
 
 def within_gate(distance: float, bearing: float, percept: BallPercept) -> bool:

@@ -48,10 +48,15 @@ def advance(u, g, v, observers, dts, bad, err, cols_u, cols_g, tau_g, f_u, rate_
     (inf: none, draw from the stationary distribution); cols_*: each draw's state column;
     per draw, tau_g the AR(1) time constant, f_u the bad share and rate_u its exit + entry
     rate (1 / (burst_length (1 - f)))."""
+    memory_g, keep_u = np.empty(g.shape[1]), np.empty(u.shape[1])
+    last_dt = np.nan
     for m in range(observers.shape[0]):
         o, dt = observers[m], dts[m]
+        if not dt == last_dt:  # observers of one frame share dt: their exps once a frame
+            _memories(dt, tau_g, f_u, rate_u, memory_g, keep_u)
+            last_dt = dt
         for j in range(g.shape[1]):
-            a = math.exp(-dt / tau_g[j]) if tau_g[j] > 0.0 else 0.0
+            a = memory_g[j]
             c = cols_g[j]
             e = a * err[o, c] + math.sqrt(1.0 - a * a) * g[m, j]
             err[o, c] = e
@@ -61,11 +66,21 @@ def advance(u, g, v, observers, dts, bad, err, cols_u, cols_g, tau_g, f_u, rate_
             if f <= 0.0:
                 continue
             c = cols_u[j]
-            keep = math.exp(-dt * rate_u[j])  # the chain's memory of its last state
+            keep = keep_u[j]  # the chain's memory of its last state
             p = f + (1.0 - f) * keep if bad[o, c] else f * (1.0 - keep)
             bad[o, c] = v[m, j] < p
             if bad[o, c]:
                 u[m, j] = 1.0
+
+
+@njit(cache=True)
+def _memories(dt, tau_g, f_u, rate_u, memory_g, keep_u) -> None:
+    """Per draw over dt s: the AR(1) coefficient of each normal and the burst chain's
+    memory of its state for each uniform (0 where the draw has no burst process)."""
+    for j in range(tau_g.shape[0]):
+        memory_g[j] = math.exp(-dt / tau_g[j]) if tau_g[j] > 0.0 else 0.0
+    for j in range(f_u.shape[0]):
+        keep_u[j] = math.exp(-dt * rate_u[j]) if f_u[j] > 0.0 else 0.0
 
 
 class PerceptMemory:
@@ -117,7 +132,7 @@ class PerceptMemory:
               ids: np.ndarray, time: float | None, period: float) -> None:
         """Transform each observer's draws u[m], g[m] in place (v[m]: fresh uniforms).
         observers: the ids of the observing rows; ids: the id of every robot row."""
-        key = tuple(int(i) for i in ids)
+        key = tuple(np.asarray(ids).tolist())
         cols_u, cols_g, tau_g, f_u, rate_u = self._layout(key)
         rows = np.asarray(observers, np.int64) + 1  # id -1 -> row 0
         self._grow(int(rows.max()) + 1, max(key) + 1 if key else 0)

@@ -15,6 +15,7 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numba import njit
 
 from spqr.field import ROBOT, camera_transform
 from spqr.sim import state as S
@@ -57,20 +58,37 @@ class BodySway:
             return
         if self.phase is None:
             self.phase = self.rng.random(len(self.activity))
-        r = world.robots
-        stepping = r[:, S.POSTURE] == S.POSTURE_WALKING
-        self.activity = np.clip(self.activity + np.where(stepping, dt, -dt) / FADE, 0.0, 1.0)
+        stepping = world.robots[:, S.POSTURE] == S.POSTURE_WALKING
         frequency, std = self.gait_table(world)
-        self.phase = (self.phase + frequency * dt * (self.activity > 0.0)) % 1.0
         a = math.exp(-dt / RESIDUAL_CORRELATION)
-        self.residue = a * self.residue + math.sqrt(1.0 - a * a) * self.rng.standard_normal(
-            self.residue.shape)
-        cycle = math.sqrt(2.0 * (1.0 - RESIDUAL * RESIDUAL)) * std
-        pitch_amp = cycle[:, 0]
-        # height in quadrature with pitch, so that the camera's height has the measured std
-        height_amp = np.sqrt(np.maximum(cycle[:, 2] ** 2 - (CAMERA_LEVER * pitch_amp) ** 2, 0.0))
-        angle = 2.0 * math.pi * self.phase
-        periodic = np.column_stack((pitch_amp * np.sin(2.0 * angle),
-                                    cycle[:, 1] * np.sin(angle),
-                                    height_amp * np.cos(2.0 * angle)))
-        self.offsets = self.activity[:, None] * (periodic + RESIDUAL * std * self.residue)
+        noise = self.rng.standard_normal(self.residue.shape)
+        sway_step(self.phase, self.activity, self.residue, self.offsets, stepping, frequency,
+                  std, noise, dt, a, math.sqrt(1.0 - a * a),
+                  math.sqrt(2.0 * (1.0 - RESIDUAL * RESIDUAL)), CAMERA_LEVER)
+
+
+@njit(cache=True)
+def sway_step(phase: np.ndarray, activity: np.ndarray, residue: np.ndarray,
+              offsets: np.ndarray, stepping: np.ndarray, frequency: np.ndarray,
+              std: np.ndarray, noise: np.ndarray, dt: float, keep: float, fresh: float,
+              cycle_share: float, lever: float) -> None:
+    """One frame of every robot's sway, in place: the activity fades in or out over FADE s,
+    the phase runs at the step frequency, the residue is an AR(1) (keep, fresh: its memory
+    and the weight of this frame's normal `noise`). The periodic part carries cycle_share of
+    each std; the camera height is in quadrature with the pitch (times `lever`), so that it
+    has the measured std. One loop instead of ~20 numpy calls on 8-row arrays."""
+    two_pi = 2.0 * math.pi
+    for i in range(phase.shape[0]):
+        act = min(max(activity[i] + (dt if stepping[i] else -dt) / FADE, 0.0), 1.0)
+        activity[i] = act
+        phase[i] = (phase[i] + frequency[i] * dt * (1.0 if act > 0.0 else 0.0)) % 1.0
+        for k in range(3):
+            residue[i, k] = keep * residue[i, k] + fresh * noise[i, k]
+        pitch_amp, roll_amp = cycle_share * std[i, 0], cycle_share * std[i, 1]
+        height_cycle, pitch_lift = cycle_share * std[i, 2], lever * pitch_amp
+        height_amp = math.sqrt(max(height_cycle * height_cycle - pitch_lift * pitch_lift, 0.0))
+        angle = two_pi * phase[i]
+        periodic = (pitch_amp * math.sin(2.0 * angle), roll_amp * math.sin(angle),
+                    height_amp * math.cos(2.0 * angle))
+        for k in range(3):
+            offsets[i, k] = act * (periodic[k] + RESIDUAL * std[i, k] * residue[i, k])

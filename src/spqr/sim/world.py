@@ -54,7 +54,7 @@ class RobotSlot:
 
     team: TeamColor
     number: int  # 1..4, 1 is the goalkeeper
-    head: np.ndarray = field(default_factory=lambda: np.zeros(3))  # tilt, pan, nod (rad)
+    head: np.ndarray  # tilt, pan, nod (rad): its row of `World.heads`
     odometry: OdometryData = field(default_factory=OdometryData)  # "truth" odometry only
     last_pose: Pose2D = field(default_factory=Pose2D)
     gait: str = "normal"
@@ -69,8 +69,10 @@ class World:
         self.field = field_model
         self.params = params or SimParams()
         self.rng = rng
-        self.slots = [RobotSlot(team, number) for team, number in teams]
-        n = len(self.slots)
+        n = len(teams)
+        self.heads = np.zeros((n, 3))  # tilt, pan, nod (rad); each slot's head is its row
+        self.slots = [RobotSlot(team, number, self.heads[i])
+                      for i, (team, number) in enumerate(teams)]
         self.robots = np.zeros((n, S.ROBOT_COLUMNS))
         self.ball = np.zeros(S.BALL_COLUMNS)
         self.push = np.zeros((n, n), dtype=np.int64)
@@ -89,9 +91,9 @@ class World:
             self._set_gait(i, "normal")
             slot.buffer.extend(MotionRequest() for _ in range(motion.latency_frames))
         head = [ROBOT.joint_limits[j] for j in ("head_tilt", "head_pan", "head_nod")]
-        self._head_speed = [j.max_speed for j in head]
-        self._head_low = [j.low for j in head]
-        self._head_high = [j.high for j in head]
+        self._head_speed = np.array([j.max_speed for j in head])
+        self._head_low = np.array([j.low for j in head])
+        self._head_high = np.array([j.high for j in head])
 
     def _kernel_params(self) -> np.ndarray:
         f, b, ball = self.field, self.params.body, self.params.ball
@@ -180,15 +182,33 @@ class World:
     def command(self, i: int, request: MotionRequest, dt: float) -> None:
         """Queue a motion request and execute the one whose buffer time is up: walk targets,
         a kick/block start, head motion over `dt` s."""
+        request = self._due(i, request)
+        self._move_heads(self.heads[i:i + 1], [request], dt)
+        self._execute(i, request)
+
+    def command_all(self, requests: list[MotionRequest], dt: float) -> None:
+        """`command` for every robot, in index order (kicks draw from the rng in that
+        order), with the heads of all moved at once."""
+        due = [self._due(i, request) for i, request in enumerate(requests)]
+        self._move_heads(self.heads, due, dt)
+        for i, request in enumerate(due):
+            self._execute(i, request)
+
+    def _due(self, i: int, request: MotionRequest) -> MotionRequest:
+        """The request robot i executes now: the oldest in its motion buffer, if it has one."""
         buffer = self.slots[i].buffer
-        if buffer:
-            buffer.append(request)
-            request = buffer.popleft()
+        if not buffer:
+            return request
+        buffer.append(request)
+        return buffer.popleft()
+
+    def _execute(self, i: int, request: MotionRequest) -> None:
+        """Walk targets or the start of a kick or block, unless a static action, a fall or a
+        penalty is running (it runs to its end)."""
         r = self.robots[i]
-        self._move_head(i, request, dt)
         posture = int(r[S.POSTURE])
         if posture not in (S.POSTURE_STANDING, S.POSTURE_WALKING):
-            return  # a static action, a fall or a penalty runs to its end
+            return
         if request.gait != self.slots[i].gait:
             self._set_gait(i, request.gait)
         if request.motion is MotionType.WALK:
@@ -200,13 +220,13 @@ class World:
         else:
             r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
 
-    def _move_head(self, i: int, request: MotionRequest, dt: float) -> None:
-        """Head joints move towards the request at most at their maximum speeds."""
-        head = self.slots[i].head
-        for k, target in enumerate((request.head_tilt, request.head_pan, request.head_nod)):
-            target = min(self._head_high[k], max(self._head_low[k], target))
-            step = self._head_speed[k] * dt
-            head[k] += min(step, max(-step, target - head[k]))
+    def _move_heads(self, heads: np.ndarray, requests: list[MotionRequest], dt: float) -> None:
+        """Head joints (rows of `heads`, in place) move towards the requests' angles, within
+        the joint limits, at most at their maximum speeds over dt s."""
+        targets = np.clip([(r.head_tilt, r.head_pan, r.head_nod) for r in requests],
+                          self._head_low, self._head_high)
+        step = self._head_speed * dt
+        heads += np.clip(targets - heads, -step, step)
 
     def _set_gait(self, i: int, gait: str) -> None:
         try:
