@@ -100,11 +100,29 @@ def test_a_defender_inside_its_own_penalty_area_walks_out_and_the_striker_may_st
 
 def test_no_walking_into_the_opponent_keeper_in_its_area():
     keeper = SeenRobot(TeamColor.BLUE, 250.0, 0.0, 250.0, 0.0)
-    teammate = SeenRobot(TeamColor.RED, 250.0, 0.0, 250.0, 0.0)
     in_area = Pose2D(FIELD.half_length - 400.0, 0.0, 0.0)
     w = SoccerWorld()
     w.team = TeamColor.RED
     w.new_frame(in_area, BallModel(FIELD.half_length - 200.0, 0.0, 0.0, 0.0, 5.0), MotionInfo(),
                 0.0, Role.STRIKER)
     assert guard(MotionRequest(MotionType.WALK, 200.0, 50.0), w, [keeper]).vx == 0.0
-    assert guard(MotionRequest(MotionType.WALK, 200.0, 50.0), w, [teammate]).vx == 200.0
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), w.ball, MotionInfo(), 0.1, Role.STRIKER)
+    assert guard(MotionRequest(MotionType.WALK, 200.0, 50.0), w, [keeper]).vx == 200.0
+
+
+def test_the_striker_keeps_out_of_its_own_area_when_two_teammates_are_in_it():
+    """The keeper and a fallen teammate in the area (their messages' poses): the striker
+    coming in would be the third robot, so it walks out; beside the keeper alone it stays."""
+    inside = Pose2D(-FIELD.half_length + 300.0, -300.0, 0.0)
+    ball = BallModel(-2000.0, 0.0, 0.0, 0.0, 0.0)
+    keeper, fallen = (1, -FIELD.half_length + 100.0, 0.0, False), (3, -2300.0, 400.0, True)
+
+    def stand(w):
+        w.teammates = mates
+        return MotionRequest(MotionType.STAND)
+
+    mates = [keeper, fallen]
+    front = -FIELD.half_length + FIELD.penalty_area_depth
+    assert play(inside, ball, Role.STRIKER, stand, 6.0)[-1][0].x > front
+    mates = [keeper]
+    assert play(inside, ball, Role.STRIKER, stand, 1.0)[-1][0] == inside

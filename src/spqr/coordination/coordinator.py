@@ -77,8 +77,11 @@ class Coordinator:
             assignment[self.player] = vacant(assignment, self.player, self.order,
                                              self.params.keeper_fixed, self.params.dynamic_roles)
         self.previous, self.role = assignment, assignment[self.player]
+        on_field = [(m.player, m.x, m.y, bool(m.flags & Flags.FALLEN)) for m in live
+                    if m.player != self.player and not m.penalized and m.player not in penalized]
         return RoleAssignment(self.role, sorted(assignment.items()),
-                              [u / UTILITY_SCALE for u in mine], sorted(assignment)), packet
+                              [u / UTILITY_SCALE for u in mine], sorted(assignment),
+                              on_field), packet
 
     def hear(self, packets: list[bytes], now: float) -> None:
         for data in packets:

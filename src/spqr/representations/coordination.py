@@ -30,7 +30,9 @@ class RoleAssignment(Representation):
     """This robot's role and its view of the whole team's assignment.
 
     `team_roles` lists (player number, role) for every live teammate including this robot;
-    `utilities` are this robot's own utilities in [0, 1] in `Role` order (without NONE).
+    `utilities` are this robot's own utilities in [0, 1] in `Role` order (without NONE);
+    `teammates` (player number, x, y, fallen) of every live teammate on the field as its
+    newest message put it (team frame, mm): where the robots the camera does not see are.
     """
 
     slot = "roles"  # [modules] roles = "<module providing RoleAssignment>"
@@ -39,6 +41,7 @@ class RoleAssignment(Representation):
     team_roles: list[tuple[int, Role]] = field(default_factory=list)
     utilities: list[float] = field(default_factory=list)
     live: list[int] = field(default_factory=list)
+    teammates: list[tuple[int, float, float, bool]] = field(default_factory=list)
 
     def holder(self, role: Role) -> int | None:
         """The player number that plays `role` in this robot's view, or None."""

@@ -10,19 +10,21 @@ guards act on what the robot believes, each frame, after the action:
   chest for `HOLD_LIMIT` s without a kick: step back until it is clear (the referee ends a
   hold once the ball has been out of the region for 0.25 s);
 - **leaving the field**: no velocity outwards within `LINE_GUARD` mm of a line;
-- **illegal defender**: a field player that may not defend (not the striker) walks out of
-  its own penalty area at once;
+- **illegal defender**: a field player that may not defend (not the striker, nor the striker
+  while two teammates are in the area already) walks out of its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
   penalty area, no walking into an opponent seen close ahead;
-- **teammates**: a robot that is not the striker does not walk into a teammate seen close
-  ahead (pushed from the side for 0.8 s a robot falls; teammates caused most falls).
+- **teammates**: no robot but the striker walks towards a teammate closer than `CLEARANCE`,
+  seen or where its messages put it, and the striker not towards the keeper or a fallen
+  teammate (pushed from the side for 0.8 s a robot falls, teammates caused most falls, and
+  a fallen robot pressed while getting up is penalized); it slides past instead.
 """
 
 from __future__ import annotations
 
 import math
 
-from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.deliberation.soccer.world import SoccerWorld, in_own_area
 from spqr.field import FIELD
 from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
@@ -32,8 +34,10 @@ from spqr.skills.walk import walk_to
 
 HOLD_LIMIT = 1.5     # s with the ball in front of the chest before stepping back (rule: 3 s)
 LINE_GUARD = 200.0   # mm inside a line where walking outwards stops
-AREA_MARGIN = 60.0   # mm around the own penalty area that counts as inside
+AREA_MARGIN = 60.0   # mm around the opponent's penalty area that counts as inside
 CONTACT = (320.0, 200.0)  # mm ahead and beside an opponent that walking forward would push
+CLEARANCE = 350.0    # mm centre to centre: closer, no walking towards a teammate (contact
+                     # at 134-240 mm, with the messages' pose errors of ~70 mm)
 STEP_BACK = 150.0    # mm/s
 
 
@@ -44,12 +48,13 @@ def guard(request: MotionRequest, w: SoccerWorld, robots: list[SeenRobot]) -> Mo
     if w.holding_for() > HOLD_LIMIT:
         request = _keep_head(MotionRequest(MotionType.WALK, -STEP_BACK, 0.0, 0.0, gait=w.gait),
                              request)
-    elif not w.may_defend and _in_own_area(w.pose.x, w.pose.y):
+    elif not w.may_defend and in_own_area(w.pose.x, w.pose.y):
         x, y = legal_target(w.pose.x, w.pose.y, w.params)
         request = _keep_head(walk_to(w.pose, x, y, gait=w.gait), request)
-    elif request.motion is MotionType.WALK and _blocked_ahead(w, robots):
+    elif request.motion is MotionType.WALK and _keeper_ahead(w, robots):
         request.vx = min(request.vx, 0.0)
     if request.motion is MotionType.WALK:
+        request.vx, request.vy = _clear_of_teammates(w, robots, request.vx, request.vy)
         request.vx, request.vy = _inside_lines(w, request.vx, request.vy)
     return request
 
@@ -59,24 +64,38 @@ def _keep_head(new: MotionRequest, old: MotionRequest) -> MotionRequest:
     return new
 
 
-def _in_own_area(x: float, y: float) -> bool:
-    return (x < -FIELD.half_length + FIELD.penalty_area_depth + AREA_MARGIN
-            and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
-
-
 def _in_opponent_area(x: float, y: float) -> bool:
     return (x > FIELD.half_length - FIELD.penalty_area_depth - AREA_MARGIN
             and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
-def _blocked_ahead(w: SoccerWorld, robots: list[SeenRobot]) -> bool:
-    """Walking forward would push the opponent keeper (in its area) or, but for the striker,
-    a teammate."""
-    keeper_area = _in_opponent_area(w.pose.x, w.pose.y)
-    yields = w.role is not Role.STRIKER
+def _keeper_ahead(w: SoccerWorld, robots: list[SeenRobot]) -> bool:
+    """Walking forward would push the opponent keeper (an opponent close ahead, in its area)."""
+    if not _in_opponent_area(w.pose.x, w.pose.y):
+        return False
     ahead, side = CONTACT
-    return any(0.0 < r.x < ahead and abs(r.y) < side
-               and (yields if r.team is w.team else keeper_area) for r in robots)
+    return any(0.0 < r.x < ahead and abs(r.y) < side and r.team is not w.team for r in robots)
+
+
+def _clear_of_teammates(w: SoccerWorld, robots: list[SeenRobot], vx: float, vy: float
+                        ) -> tuple[float, float]:
+    """The walk (robot frame) without its component towards each teammate within
+    `CLEARANCE`: the ones seen, and the others where their newest message puts them. The
+    striker, who plays the ball wherever it is while the others make way, makes way only
+    for the keeper and a fallen teammate (pressed while getting up, it is penalized)."""
+    if w.role is Role.STRIKER:
+        mates = [w.pose.to_local(x, y) for n, x, y, fallen in w.teammates
+                 if fallen or n == w.keeper]
+    else:
+        mates = [(r.x, r.y) for r in robots if r.team is w.team]
+        mates += [w.pose.to_local(x, y) for _, x, y, _ in w.teammates]
+    for lx, ly in mates:
+        d = math.hypot(lx, ly)
+        if 1.0 < d < CLEARANCE:
+            towards = (vx * lx + vy * ly) / d
+            if towards > 0.0:
+                vx, vy = vx - towards * lx / d, vy - towards * ly / d
+    return vx, vy
 
 
 def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:

@@ -85,15 +85,17 @@ class PlanBehavior(Module):
 
     def update(self, bb: Blackboard) -> None:
         game, me, pose, frame = bb[GameState], bb[PlayerIdentity], bb[RobotPose], bb[FrameInfo]
-        role = bb[RoleAssignment].role
+        roles = bb[RoleAssignment]
+        role = roles.role
         if role is Role.NONE:
             role = NUMBER_ROLE.get(me.number, Role.SUPPORTER)
         w = self.world
         w.number, w.team = me.number, me.team
         w.new_frame(Pose2D(pose.x, pose.y, pose.theta), bb[BallModel], bb[MotionInfo],
                     frame.time, role, bb.get(TeamBall))
+        w.teammates, w.keeper = roles.teammates, roles.holder(Role.GOALKEEPER)
         self.names = {name: n for name, r in PLAY_ROLES.items()
-                      if (n := bb[RoleAssignment].holder(r)) is not None}
+                      if (n := roles.holder(r)) is not None}
         w.supporter = self.names.get("supporter") if len(self.names) == 2 else None
         penalized = game.penalized(me.team, me.number)
         if game.phase is not GamePhase.PLAYING or penalized:

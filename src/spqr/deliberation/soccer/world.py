@@ -23,6 +23,8 @@ from spqr.skills.kick import KickLine, kick_aim, kick_line, near_opponent_goal
 HOLD_ZONE = (0.0, 260.0, 120.0)  # mm ahead (from, to) and beside: the chin region, with margins
 TEAMMATE_AT_BALL = 700.0   # mm: a teammate seen this close to the ball, and nearer it, plays it
 TEAMMATE_MEMORY = 1.5      # s a teammate seen at the ball counts (percepts come and go)
+AREA_MARGIN = 60.0         # mm around the own penalty area that counts as inside
+MAX_IN_AREA = 2            # robots of a team in its own penalty area (the keeper counts)
 
 
 def in_hold_zone(lx: float, ly: float) -> bool:
@@ -30,6 +32,12 @@ def in_hold_zone(lx: float, ly: float) -> bool:
     40-185 mm ahead, 60 mm beside)."""
     near, far, side = HOLD_ZONE
     return near < lx < far and abs(ly) < side
+
+
+def in_own_area(x: float, y: float) -> bool:
+    """Inside the own penalty area, or within `AREA_MARGIN` of it (team frame)."""
+    return (x < -FIELD.half_length + FIELD.penalty_area_depth + AREA_MARGIN
+            and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
 def on_field(ball: BallModel) -> BallModel:
@@ -61,6 +69,8 @@ class SoccerWorld:
     team: TeamColor | None = None
     at_ball_since: float | None = None    # since when the ball is believed under the chin
     teammate_at_ball_seen: float = -1e9   # when a teammate was last seen playing the ball
+    teammates: list[tuple[int, float, float, bool]] = field(default_factory=list)  # messages'
+    keeper: int | None = None             # the teammate playing goalkeeper
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
@@ -116,8 +126,12 @@ class SoccerWorld:
 
     @property
     def may_defend(self) -> bool:
-        """The one field player allowed into its own penalty area beside the keeper."""
-        return self.role in (Role.STRIKER, Role.GOALKEEPER)
+        """The one field player allowed into its own penalty area beside the keeper: the
+        striker, unless two teammates are in it already (a fallen one beside the keeper made
+        the striker coming in the third robot, 6 of 9 penalties in a probe)."""
+        if self.role is Role.STRIKER:
+            return sum(in_own_area(x, y) for _, x, y, _ in self.teammates) < MAX_IN_AREA
+        return self.role is Role.GOALKEEPER
 
     def kick_offset(self) -> tuple[float, float, float]:
         """Ball ahead (mm), ball beside the kick's line (mm), heading error to the aim (rad)."""
