@@ -4,7 +4,7 @@ penalty area unless it may defend, and does not walk into the opponent keeper in
 
 import math
 
-from spqr.deliberation.soccer.guards import HOLD_LIMIT, LINE_GUARD, guard
+from spqr.deliberation.soccer.guards import HOLD_LIMIT, LINE_GUARD, MOUTH_GUARD, guard
 from spqr.deliberation.soccer.world import SoccerWorld, in_hold_zone
 from spqr.field import FIELD, Pose2D
 from spqr.representations.coordination import Role
@@ -77,6 +77,24 @@ def test_the_keeper_chasing_a_ball_past_its_goal_line_stops_inside_the_field():
     frames = play(Pose2D(-2300.0, 300.0, math.pi), ball, Role.GOALKEEPER, chase, 8.0)
     assert min(p.x for p, _ in frames) >= -FIELD.half_length + LINE_GUARD - 10.0
     assert frames[-1][0].y > 400.0  # still free to move along the line
+
+
+def test_a_ball_on_the_goal_line_in_the_opponent_mouth_stays_within_reach():
+    """Before the mouth only `MOUTH_GUARD` holds the striker back (leaving the field needs all
+    four paws beyond the line), so it can push a ball resting on the line in; beside the
+    mouth the line guard stops it as before."""
+
+    def push(w):
+        return MotionRequest(MotionType.WALK, 200.0, 0.0, 0.0)
+
+    start = Pose2D(FIELD.half_length - 400.0, 300.0, 0.0)
+    in_mouth = play(start, BallModel(FIELD.half_length - 50.0, 330.0, 0.0, 0.0, 0.0),
+                    Role.STRIKER, push, 4.0)
+    beside = play(start, BallModel(FIELD.half_length - 50.0, 600.0, 0.0, 0.0, 0.0),
+                  Role.STRIKER, push, 4.0)
+    reach = max(p.x for p, _ in in_mouth)
+    assert FIELD.half_length - MOUTH_GUARD - 10.0 < reach <= FIELD.half_length - MOUTH_GUARD + 10.0
+    assert max(p.x for p, _ in beside) <= FIELD.half_length - LINE_GUARD + 10.0
 
 
 def test_a_ball_believed_beyond_a_line_is_played_where_the_referee_would_put_it():

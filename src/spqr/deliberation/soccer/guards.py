@@ -9,7 +9,10 @@ guards act on what the robot believes, each frame, after the action:
 - **ball holding** (ball in the chin region > 3 s): the believed ball has been in front of the
   chest for `HOLD_LIMIT` s without a kick: step back until it is clear (the referee ends a
   hold once the ball has been out of the region for 0.25 s);
-- **leaving the field**: no velocity outwards within `LINE_GUARD` mm of a line;
+- **leaving the field**: no velocity outwards within `LINE_GUARD` mm of a line, `MOUTH_GUARD`
+  mm before the opponent goal's mouth (leaving needs all four paws beyond the line; with the
+  wider guard a ball resting on the goal line was out of reach and the striker dithered
+  before it for minutes);
 - **illegal defender**: a field player that may not defend (not the striker, nor the striker
   while two teammates are in the area already) walks out of its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
@@ -34,6 +37,7 @@ from spqr.skills.walk import walk_to
 
 HOLD_LIMIT = 1.5     # s with the ball in front of the chest before stepping back (rule: 3 s)
 LINE_GUARD = 200.0   # mm inside a line where walking outwards stops
+MOUTH_GUARD = 80.0   # mm before the opponent goal's mouth, where it stops
 AREA_MARGIN = 60.0   # mm around the opponent's penalty area that counts as inside
 CONTACT = (320.0, 200.0)  # mm ahead and beside an opponent that walking forward would push
 CLEARANCE = 350.0    # mm centre to centre: closer, no walking towards a teammate (contact
@@ -102,7 +106,8 @@ def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:
     """The walk (robot frame) without its component out of the field near a line."""
     c, s = math.cos(w.pose.theta), math.sin(w.pose.theta)
     fx, fy = vx * c - vy * s, vx * s + vy * c
-    if abs(w.pose.x) > FIELD.half_length - LINE_GUARD and fx * w.pose.x > 0.0:
+    mouth = w.pose.x > 0.0 and w.ball.known and abs(w.ball.y) < FIELD.goal_width / 2
+    if abs(w.pose.x) > FIELD.half_length - (MOUTH_GUARD if mouth else LINE_GUARD) and fx * w.pose.x > 0.0:
         fx = 0.0
     if abs(w.pose.y) > FIELD.half_width - LINE_GUARD and fy * w.pose.y > 0.0:
         fy = 0.0
