@@ -15,6 +15,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 import spqr
@@ -84,7 +85,7 @@ def report(name: str, figures: list[Figure], seed: int | None = None, extra: dic
         table.add_column(col)
     for f in figures:
         table.add_row(
-            f.name, f"{f.value:.4g} {f.unit}", f.baseline_name, f"{f.baseline:.4g} {f.unit}",
+            escape(f.name), f"{f.value:.4g} {f.unit}", escape(f.baseline_name), f"{f.baseline:.4g} {f.unit}",
             f"{f.ratio:.3g}", f.target,
         )
     Console(width=160).print(table)

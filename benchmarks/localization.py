@@ -259,7 +259,7 @@ def recovery_figure(tag: str, recover: np.ndarray, stuck: np.ndarray | None,
 
 
 def main() -> None:
-    start = time.perf_counter()
+    start, cpu_start, load_start = time.perf_counter(), time.process_time(), os.getloadavg()
     sources = os.environ.get("SPQR_LOC_SOURCES", "oracle,camera").split(",")
     figures, extra = [], {"seeds": {p: list(SEEDS[p]) for p in sources}, "team": TEAM,
                           "half_seconds": {p: HALF[p] for p in sources}}
@@ -290,6 +290,8 @@ def main() -> None:
                                   "max": fast.max / len(frames) * 1e3}, target="<= 0.3 ms"))
     extra["timed_frames"] = len(frames)
     extra["wall_seconds"] = time.perf_counter() - start
+    extra["cpu_seconds"] = time.process_time() - cpu_start
+    extra["load_average_1min"] = {"start": load_start[0], "end": os.getloadavg()[0]}
     report("localization", figures, seed=SEEDS[sources[0]][0], extra=extra)
 
 

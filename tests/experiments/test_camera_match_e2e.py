@@ -14,8 +14,9 @@ from spqr.replay import read_replay
 SEED = 1801  # a development seed
 HALF = 40  # s of play (the goal comes after ~22 s): ~37 s CPU for the 3 camera robots
 # benchmarks/localization.py, camera source: the spqr team's mean MCL position error while
-# playing, 163 mm on held-out seed 150111 (docs/localization.md); the test allows twice it.
-CAMERA_BENCHMARK_MM = 163.0
+# playing, 172 mm on held-out seed 150111 (benchmarks/results/localization.json, run on main
+# ae29173, docs/localization.md); the test allows twice it: rerun it and tighten this.
+CAMERA_BENCHMARK_MM = 172.0
 SPQR, BASELINE = ("red 1", "red 2"), ("blue 1",)
 
 
