@@ -10,7 +10,7 @@ angles, objects. Baseline: the same table applied with numpy (index arithmetic a
 `cv2.LUT` cannot index a 3-D table) + `cv2.connectedComponentsWithStats` (4-connected) per
 colour class, on 20 rendered frames of the `osaka` light (seed 2026; random views, so the
 ball is in few of them: a match's views, where it is in most, cost more), one thread. Each
-is timed as wall time (median of 7) and as CPU time of this process (least of 7): on a
+is timed as wall time (median of 7) and as CPU time of this process (least of 21): on a
 shared, oversubscribed machine the CPU time is the steadier figure.
 """
 
@@ -65,7 +65,7 @@ def opencv_baseline(images: list[np.ndarray], cells: np.ndarray) -> None:
             cv2.connectedComponentsWithStats((classes == code).view(np.uint8), connectivity=4)
 
 
-def cpu_time(fn: Callable[[], object], repeats: int = 7) -> float:
+def cpu_time(fn: Callable[[], object], repeats: int = 21) -> float:
     """Least CPU seconds of this process per call (after one warm-up call)."""
     fn()
     best = float("inf")

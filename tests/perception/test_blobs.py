@@ -38,6 +38,13 @@ def test_regions_match_scipy_labelling_on_any_image(classes):
     assert_same_regions(classes)
 
 
+@given(arrays(np.uint8, st.tuples(st.integers(1, 6), st.sampled_from([8, 16, 40])),
+              elements=st.sampled_from([0, 0, 0, 1, 8])))
+def test_regions_match_scipy_labelling_when_runs_span_whole_words(classes):
+    """Rows a multiple of 8 wide are scanned 8 pixels at a time: long runs cross words."""
+    assert_same_regions(classes)
+
+
 def test_each_region_owns_its_runs_and_pixels(constant_frames):
     _, truth = constant_frames[0]
     blobs = find_blobs(truth.labels)
@@ -74,6 +81,7 @@ def test_blobs_survive_a_replay_round_trip(constant_frames):
     (np.zeros((4, 5), np.int32), "dtype int32"),
     (np.zeros((4, 5, 3), np.uint8), "shape (4, 5, 3)"),
     (np.full((4, 5), 9, np.uint8), "code 9"),
+    (np.pad(np.full((1, 1), 12, np.uint8), ((1, 0), (11, 4))), "code 12 at (u 11, v 1)"),
     ([[0, 1]], "numpy array"),
 ])
 def test_bad_class_images_are_clear_errors(bad, problem):

@@ -1,6 +1,7 @@
 """The dynamic segmentation's fast passes against plain readings of its rules: clustering
-against a climb from every bin, statistics against numpy histograms of `hsv_image`, and
-the classes against the table's rules applied with numpy (the same classes, exactly)."""
+against a climb from every bin, the float32 pixel pass against `hsv_image` over the YUV
+cube, statistics against numpy histograms of `hsv_image`, and the classes against the
+table's rules applied with numpy (on rendered frames: the same classes, exactly)."""
 
 import dataclasses
 
@@ -89,6 +90,24 @@ def numpy_statistics(yuv, params, gains):
             np.bincount(y[grey], minlength=256),
             np.column_stack([np.bincount(y[grey], weights=yuv[..., c][grey], minlength=256)
                              for c in (1, 2)]))
+
+
+@pytest.mark.parametrize("gains", [(1.0, 1.0, 1.0), (1.12, 0.97, 0.86)])
+def test_float32_features_are_those_of_hsv_image_but_at_hue_bin_edges(gains):
+    """Every other Y, U, V value (2.1 M colours): the float32 pass gives `hsv_image`'s
+    float64 kind everywhere but on a handful, and its hue but on < 0.01 %, one bin off."""
+    params, gains = DynamicParams(), np.asarray(gains)
+    levels = np.arange(0, 256, 2, dtype=np.uint8)
+    yuv = np.stack(np.meshgrid(levels, levels, levels, indexing="ij"), -1).reshape(-1, 1, 3)
+    hue, kind = np.empty(len(yuv), np.uint8), np.empty(len(yuv), np.uint8)
+    pixel_features(yuv.reshape(-1), params.chroma_saturation, params.min_chroma,
+                   params.dark_value, gains, hue, kind)
+    want_kind, want_hue = (a.reshape(-1) for a in kinds_and_hues(yuv, params, gains))
+    assert np.count_nonzero(kind != want_kind) <= 2
+    chromatic = (kind == 2) & (want_kind == 2)
+    off = (hue.astype(int) - want_hue)[chromatic] % 256
+    assert np.count_nonzero(off) < 1e-4 * len(yuv)
+    assert set(off.tolist()) <= {0, 1, 255}
 
 
 def test_statistics_are_the_histograms_of_hsv_image(warm_frames):

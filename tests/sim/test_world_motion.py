@@ -222,3 +222,4 @@ def test_commanding_all_robots_at_once_is_commanding_each_in_turn():
     assert np.array_equal(one.heads, all_.heads) and np.array_equal(one.robots, all_.robots)
     assert np.array_equal(one.sway.offsets, all_.sway.offsets)
     assert [s.head.tolist() for s in all_.slots] == all_.heads.tolist()  # the slots' views
+    assert all_.odometry_all() == [one.odometry(i) for i in range(len(roster))]

@@ -8,13 +8,15 @@ centroid are summed over their runs. One numba pass; `blobs_reference` is the sl
 
 from __future__ import annotations
 
+import functools
+import sys
 from collections.abc import Iterable
 
 import numba
 import numpy as np
 
 from spqr.field.model import Color
-from spqr.perception.errors import check_classes
+from spqr.perception.errors import PerceptionError, check_classes
 from spqr.representations.camera import COLOR_CLASSES, COLOR_CODE
 from spqr.representations.perception import REGION_DTYPE, RUN_DTYPE, Blobs
 
@@ -26,17 +28,27 @@ def find_blobs(classes: np.ndarray, skipped: Iterable[int] = DEFAULT_SKIPPED,
     """Runs and 4-connected regions of every colour class not in `skipped` (codes)."""
     check_classes(classes)
     skipped = tuple(sorted(int(c) for c in skipped))
+    runs, regions = blob_kernel(np.ascontiguousarray(classes), _skip_mask(skipped))
+    return Blobs(runs, regions, int(classes.shape[1]), int(classes.shape[0]), skipped, time)
+
+
+@functools.cache
+def _skip_mask(skipped: tuple[int, ...]) -> np.ndarray:
+    """Per class code: has it no runs? (Made once per set of codes; never written.)"""
     skip = np.zeros(len(COLOR_CLASSES), dtype=np.bool_)
     skip[list(skipped)] = True
-    runs, regions = blob_kernel(np.ascontiguousarray(classes), skip)
-    return Blobs(runs, regions, int(classes.shape[1]), int(classes.shape[0]), skipped, time)
+    return skip
 
 
 def blob_kernel(classes: np.ndarray, skip: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(runs, regions) structured arrays of a C-contiguous uint8 class image."""
     h, w = classes.shape
     raw = np.empty((h * w, 4), dtype=np.int32)
-    n_runs = _encode(classes, skip, raw)
+    n_runs = _encode(classes, _words(classes), skip, raw)
+    if n_runs < 0:
+        v, u = divmod(-1 - n_runs, w)
+        raise PerceptionError(f"class image: code {classes[v, u]} at (u {u}, v {v}) is no "
+                              f"colour class (0..{len(skip) - 1})")
     region_of = np.empty(n_runs, dtype=np.int32)
     stats = np.empty((n_runs, 8), dtype=np.int64)
     n_regions = _connect(raw, n_runs, region_of, stats)
@@ -46,18 +58,47 @@ def blob_kernel(classes: np.ndarray, skip: np.ndarray) -> tuple[np.ndarray, np.n
     return runs, regions
 
 
-@numba.njit(cache=True, nogil=True)
-def _encode(classes: np.ndarray, skip: np.ndarray, raw: np.ndarray) -> int:
-    """Rows -> runs (v, u_start, u_end, colour) in raster order; returns their number."""
+def _words(classes: np.ndarray) -> np.ndarray:
+    """The rows as little-endian 8-byte words, for `_encode` to pass over 8 equal pixels at
+    once; no words (the byte loop alone) when a row is no whole number of them."""
     h, w = classes.shape
+    if w % 8 or sys.byteorder != "little":
+        return np.empty((h, 0), np.uint64)
+    return classes.view(np.uint64)
+
+
+ALL_BYTES = np.uint64(0x0101010101010101)
+LOW_BYTE = np.uint64(0xFF)
+
+
+@numba.njit(cache=True, nogil=True)
+def _encode(classes: np.ndarray, words: np.ndarray, skip: np.ndarray, raw: np.ndarray) -> int:
+    """Rows -> runs (v, u_start, u_end, colour) in raster order; returns their number, or
+    -1 - the flat index of a pixel whose code is no class (a bad code starts a run)."""
+    h, w = classes.shape
+    whole = words.shape[1] * 8  # the columns the words cover
     n = 0
     for v in range(h):
         u = 0
         while u < w:
             c = classes[v, u]
+            if c >= skip.shape[0]:
+                return -1 - (v * w + u)
             start = u
             u += 1
-            while u < w and classes[v, u] == c:
+            same = np.uint64(c) * ALL_BYTES
+            while u < w:
+                if u & 7 == 0 and u < whole:  # a whole word: 8 pixels in one compare
+                    diff = words[v, u >> 3] ^ same
+                    if diff == 0:
+                        u += 8
+                        continue
+                    while diff & LOW_BYTE == 0:  # the first pixel is the lowest byte
+                        diff >>= np.uint64(8)
+                        u += 1
+                    break
+                if classes[v, u] != c:
+                    break
                 u += 1
             if not skip[c]:
                 raw[n, 0] = v

@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from spqr.perception.dynamic_table import ACHROMATIC, GREEN, PINK, RED, RED_OR_PINK, UNKNOWN, WHITE
-from spqr.perception.hsv import pixel_hsv, pixel_kind_hue
+from spqr.perception.hsv import F32, pixel_hsv, pixel_kind_hue
 
 DARK, GREY, CHROMATIC = 0, 1, 2  # pixel kinds
 
@@ -24,13 +24,13 @@ DARK, GREY, CHROMATIC = 0, 1, 2  # pixel kinds
 def pixel_features(flat: np.ndarray, chroma_saturation: int, min_chroma: int, dark_value: int,
                    gains: np.ndarray, hue_buf: np.ndarray, kind_buf: np.ndarray) -> None:
     """Every pixel's hue and kind (flat Y, U, V bytes in, one byte per pixel out): one
-    vectorized pass, no histogram in it (a scatter would keep the loop scalar)."""
-    g0, g1, g2 = gains[0], gains[1], gains[2]
-    limit = chroma_saturation - 0.5
+    vectorized float32 pass, no histogram in it (a scatter would keep the loop scalar)."""
+    g0, g1, g2 = F32(gains[0]), F32(gains[1]), F32(gains[2])
+    limit, dark, chroma = F32(chroma_saturation - 0.5), F32(dark_value), F32(min_chroma)
     for k in range(hue_buf.shape[0]):
-        kind, hue = pixel_kind_hue(np.float64(flat[3 * k]), flat[3 * k + 1] - 128.0,
-                                   flat[3 * k + 2] - 128.0, g0, g1, g2, dark_value, limit,
-                                   min_chroma)
+        kind, hue = pixel_kind_hue(F32(flat[3 * k]), F32(flat[3 * k + 1]) - F32(128.0),
+                                   F32(flat[3 * k + 2]) - F32(128.0), g0, g1, g2, dark, limit,
+                                   chroma)
         hue_buf[k] = hue
         kind_buf[k] = kind
 
@@ -93,31 +93,52 @@ def _block_carpet(total: np.ndarray, count: np.ndarray, green_y: float, block: i
     return carpet
 
 
+@numba.njit(cache=True, nogil=True)
+def _hue_classes(hue_buf: np.ndarray, kind_buf: np.ndarray, yuv: np.ndarray,
+                 hue_class: np.ndarray, block: int, out: np.ndarray
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Each pixel's class as far as kind and hue say (placeholders for achromatic and
+    red-or-pink ones), and the (sum of Y, count) of the carpet pixels of each block.
+
+    One lookup in a (kind, hue) table, no branch per pixel; the sums go per column first
+    and into their blocks once per block row (summing into the block at each pixel made
+    each add wait for the previous one)."""
+    h, w = out.shape
+    by_feature = np.empty(3 * 256, np.uint8)  # kind * 256 + hue -> class
+    by_feature[DARK * 256:(DARK + 1) * 256] = UNKNOWN
+    by_feature[GREY * 256:(GREY + 1) * 256] = ACHROMATIC
+    by_feature[CHROMATIC * 256:] = hue_class
+    kinds, hues, codes, flat = kind_buf.reshape(-1), hue_buf.reshape(-1), out.reshape(-1), yuv.reshape(-1)
+    total = np.zeros(((h + block - 1) // block, (w + block - 1) // block), np.int64)
+    count = np.zeros_like(total)
+    column_y, column_n = np.zeros(w, np.int64), np.zeros(w, np.int64)
+    col_block = np.arange(w) // block  # no integer division per pixel: it costs ~40 cycles
+    for r in range(h):
+        for c in range(w):
+            q = r * w + c
+            code = by_feature[(np.int64(kinds[q]) << 8) | np.int64(hues[q])]
+            codes[q] = code
+            green = code == GREEN
+            column_y[c] += np.int64(flat[3 * q]) if green else 0
+            column_n[c] += 1 if green else 0
+        if (r + 1) % block == 0 or r == h - 1:
+            rb = r // block
+            for c in range(w):
+                total[rb, col_block[c]] += column_y[c]
+                count[rb, col_block[c]] += column_n[c]
+                column_y[c], column_n[c] = 0, 0
+    return total, count
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def classify(hue_buf: np.ndarray, kind_buf: np.ndarray, yuv: np.ndarray, gains: np.ndarray,
              hue_class: np.ndarray, ratio: float, green_y: float, block: int, local: bool,
              pink_split: np.ndarray, out: np.ndarray) -> None:
     """Class of every pixel from the stored hue and kind."""
     h, w = out.shape
-    bh, bw = (h + block - 1) // block, (w + block - 1) // block
-    col_block = np.arange(w) // block  # no division per pixel
-    total = np.zeros((bh, bw), np.int64)
-    count = np.zeros((bh, bw), np.int64)
-    for r in range(h):
-        rb = r // block
-        for c in range(w):
-            kind = kind_buf[r, c]
-            if kind == DARK:
-                out[r, c] = UNKNOWN
-            elif kind == GREY:
-                out[r, c] = ACHROMATIC
-            else:
-                k = hue_class[hue_buf[r, c]]
-                out[r, c] = k
-                if k == GREEN:
-                    total[rb, col_block[c]] += yuv[r, c, 0]
-                    count[rb, col_block[c]] += 1
+    total, count = _hue_classes(hue_buf, kind_buf, yuv, hue_class, block, out)
     carpet = _block_carpet(total, count, green_y, block, local)
+    bh, bw = carpet.shape
     white_from = np.empty((bh, w), np.int64)  # per block row and column
     for i in range(bh):
         for j in range(bw):
@@ -131,7 +152,7 @@ def classify(hue_buf: np.ndarray, kind_buf: np.ndarray, yuv: np.ndarray, gains: 
             if k == ACHROMATIC:
                 out[r, c] = WHITE if yuv[r, c, 0] >= white_from[rb, c] else UNKNOWN
             elif k == RED_OR_PINK:
-                brightness = yuv[r, c, 0] / carpet[rb, col_block[c]]
+                brightness = yuv[r, c, 0] / carpet[rb, c // block]  # rare: a division
                 sat = pixel_hsv(yuv[r, c, 0], yuv[r, c, 1], yuv[r, c, 2], gains)[1]
                 score = pink_split[0] * sat + pink_split[1] * brightness
                 out[r, c] = PINK if score >= pink_split[2] else RED

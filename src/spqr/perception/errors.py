@@ -3,7 +3,6 @@
 import numpy as np
 
 from spqr.core.errors import SpqrError
-from spqr.representations.camera import COLOR_CLASSES
 
 
 class PerceptionError(SpqrError):
@@ -21,13 +20,11 @@ def check_yuv(yuv: object, where: str = "image") -> None:
 
 
 def check_classes(classes: object, where: str = "class image") -> None:
-    """A class image must be H x W uint8 codes into COLOR_CLASSES."""
+    """A class image must be H x W uint8 (its codes are checked by the pass that reads every
+    pixel anyway: `find_blobs`)."""
     if not isinstance(classes, np.ndarray):
         raise PerceptionError(f"{where}: expected a numpy array, got {type(classes).__name__}")
     if classes.ndim != 2 or classes.shape[0] == 0 or classes.shape[1] == 0:
         raise PerceptionError(f"{where}: expected an H x W class image, got shape {classes.shape}")
     if classes.dtype != np.uint8:
         raise PerceptionError(f"{where}: expected uint8 colour-class codes, got dtype {classes.dtype}")
-    if classes.max(initial=0) >= len(COLOR_CLASSES):
-        raise PerceptionError(f"{where}: code {int(classes.max())} is no colour class "
-                              f"(0..{len(COLOR_CLASSES) - 1})")

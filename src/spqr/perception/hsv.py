@@ -59,24 +59,31 @@ def hsv_image(yuv: np.ndarray, gains: np.ndarray = NO_GAINS) -> np.ndarray:
     return out
 
 
+F32 = np.float32
+
+
 @numba.njit(inline="always", nogil=True, error_model="numpy")
-def pixel_kind_hue(y: float, du: float, dv: float, g0: float, g1: float, g2: float,
-                   dark_value: int, saturation_limit: float, min_chroma: int) -> tuple[int, int]:
-    """(kind, hue) of one pixel (Y, U - 128, V - 128 as floats, R, G, B gains), the hot path
-    of `pixel_hsv`: kind 0 dark (value below `dark_value`), 1 achromatic (saturation below
-    `saturation_limit` + 0.5, as `pixel_hsv` rounds it, or chroma below `min_chroma`, tested
-    without a division), 2 chromatic; hue only for chromatic pixels, else 0.
+def pixel_kind_hue(y: np.float32, du: np.float32, dv: np.float32, g0: np.float32,
+                   g1: np.float32, g2: np.float32, dark_value: np.float32,
+                   saturation_limit: np.float32, min_chroma: np.float32) -> tuple[int, int]:
+    """(kind, hue) of one pixel (Y, U - 128, V - 128, R, G, B gains, thresholds: all
+    float32), the hot path of `pixel_hsv`: kind 0 dark (value below `dark_value`), 1
+    achromatic (saturation below `saturation_limit` + 0.5, as `pixel_hsv` rounds it, or
+    chroma below `min_chroma`, tested without a division), 2 chromatic; hue only for
+    chromatic pixels, else 0.
 
     Branch-free (every case computed, one selected) so that a loop over pixels vectorizes;
-    a division by a zero chroma gives inf there, never selected."""
-    r = min(255.0, max(0.0, (y + 1.140 * dv) * g0))
-    g = min(255.0, max(0.0, (y - 0.395 * du - 0.581 * dv) * g1))
-    b = min(255.0, max(0.0, (y + 2.032 * du) * g2))
+    a division by a zero chroma gives inf there, never selected. float32, not `pixel_hsv`'s
+    float64: twice the pixels per AVX2 instruction (0.13 -> 0.06 ms a frame); int32, as
+    AVX2 converts to int32 in one instruction and to int64 one lane at a time."""
+    r = min(F32(255.0), max(F32(0.0), (y + F32(1.140) * dv) * g0))
+    g = min(F32(255.0), max(F32(0.0), (y - F32(0.395) * du - F32(0.581) * dv) * g1))
+    b = min(F32(255.0), max(F32(0.0), (y + F32(2.032) * du) * g2))
     mx = max(r, max(g, b))
     c = mx - min(r, min(g, b))
-    inv = 1.0 / c
-    h = (g - b) * inv if mx == r else ((2.0 + (b - r) * inv) if mx == g else (4.0 + (r - g) * inv))
-    grey = (c + 0.5 < min_chroma) | (255.0 * c < saturation_limit * mx)
-    kind = 0 if mx + 0.5 < dark_value else (1 if grey else 2)
-    # int32, not int64: AVX2 converts 4 doubles to int32 in one instruction, int64 one by one
-    return kind, (np.int32(h * (256.0 / 6.0) + 256.5) & 255) if kind == 2 else 0  # h >= -1
+    inv = F32(1.0) / c
+    h = (g - b) * inv if mx == r else ((F32(2.0) + (b - r) * inv) if mx == g
+                                       else (F32(4.0) + (r - g) * inv))
+    grey = (c + F32(0.5) < min_chroma) | (F32(255.0) * c < saturation_limit * mx)
+    kind = 0 if mx + F32(0.5) < dark_value else (1 if grey else 2)
+    return kind, (np.int32(h * F32(256.0 / 6.0) + F32(256.5)) & 255) if kind == 2 else 0

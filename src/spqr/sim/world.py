@@ -14,6 +14,7 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from spqr.field import FIELD, ROBOT, Field, Pose2D, normalize_angle
 from spqr.field.walk import ODOMETRY_WINDOW
@@ -221,12 +222,9 @@ class World:
             r[S.CVX] = r[S.CVY] = r[S.CVW] = 0.0
 
     def _move_heads(self, heads: np.ndarray, requests: list[MotionRequest], dt: float) -> None:
-        """Head joints (rows of `heads`, in place) move towards the requests' angles, within
-        the joint limits, at most at their maximum speeds over dt s."""
-        targets = np.clip([(r.head_tilt, r.head_pan, r.head_nod) for r in requests],
-                          self._head_low, self._head_high)
-        step = self._head_speed * dt
-        heads += np.clip(targets - heads, -step, step)
+        """Head joints (rows of `heads`, in place) move towards the requests' angles."""
+        targets = np.array([(r.head_tilt, r.head_pan, r.head_nod) for r in requests], float)
+        move_heads(heads, targets, self._head_low, self._head_high, self._head_speed, dt)
 
     def _set_gait(self, i: int, gait: str) -> None:
         try:
@@ -299,12 +297,27 @@ class World:
         return slot.odometry
 
     def odometry_all(self) -> list[OdometryData]:
-        """Every robot's odometry this frame."""
+        """Every robot's odometry this frame (the walk's counts of all in one array read)."""
+        if self.params.motion.odometry == "walk":
+            return [OdometryData(x, y, theta)
+                    for x, y, theta in self.robots[:, [S.OX, S.OY, S.OTH]].tolist()]
         return [self.odometry(i) for i in range(len(self.slots))]
 
     def walk_speed(self, i: int) -> float:
         r = self.robots[i]
         return math.hypot(r[S.VX], r[S.VY])
+
+
+@njit(cache=True)
+def move_heads(heads: np.ndarray, targets: np.ndarray, low: np.ndarray, high: np.ndarray,
+               speed: np.ndarray, dt: float) -> None:
+    """Each head joint towards its target clipped to [low, high], at most speed * dt (rad)
+    over the frame; one compiled loop for all robots (np.clip costs ~8 µs a call)."""
+    for i in range(heads.shape[0]):
+        for k in range(3):
+            target = min(high[k], max(low[k], targets[i, k]))
+            step = speed[k] * dt
+            heads[i, k] += min(step, max(-step, target - heads[i, k]))
 
 
 def lag_share(lag: float, dt: float = TICK) -> float:
