@@ -87,11 +87,11 @@ def test_a_line_through_the_robot_matches_whichever_way_its_normal_points():
 
 @given(st.lists(st.tuples(st.floats(-3000, 3000), st.floats(-2000, 2000), st.floats(-4, 4)),
                 min_size=1, max_size=40),
-       st.sampled_from(VIEWS))
-def test_the_compiled_kernel_computes_the_numpy_reference(poses, view):
+       st.sampled_from(VIEWS), st.sampled_from((0.0, 0.2)))
+def test_the_compiled_kernel_computes_the_numpy_reference(poses, view, distance_floor):
     obs = perceive(view, NOISY, np.random.default_rng(3))
     p = np.array(poses)
-    model = np.array([250.0, 0.05])  # line gate, outlier floor
+    model = np.array([250.0, 0.05, distance_floor])  # line gate, outlier floors
     out = np.empty(len(p))
     likelihoods(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines, FIELD.lines, model, out)
     expected = likelihoods_reference(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines,
@@ -127,3 +127,23 @@ def test_a_post_whose_side_perception_swapped_still_fits_at_the_swap_odds():
     swapped = value(PostSide.LEFT, swapping)
     assert swapped == pytest.approx(0.1 / 0.9, rel=0.2)
     assert value(PostSide.RIGHT, swapping) > 5.0 * swapped
+
+
+def test_a_misread_distance_keeps_the_poses_its_bearing_fits_likely():
+    """A beacon read 40 % too far (cut by the image border) from the true pose: its bearing
+    still fits there, so the true pose keeps the distance floor (`distance_outlier`) and
+    stays far likelier than a pose the bearing does not fit; with no floor of its own the
+    distance error alone drops the true pose to the outlier floor."""
+    from spqr.representations.percepts import BeaconPercept, LandmarkPercept, LinePercept
+
+    pose, wrong = (0.0, 0.0, 0.0), (0.0, 0.0, 0.5)  # the same place, the bearing 0.5 rad off
+    name, (bx, by) = next(iter(FIELD.beacons.items()))
+    seen = LandmarkPercept(beacons=[BeaconPercept(name, None, None, 1.4 * math.hypot(bx, by),
+                                                  math.atan2(by, bx), 1.0)])
+    obs = observations(seen, LinePercept(), FIELD, MclParams())
+    right, off = likelihood_at(obs, np.array([pose, wrong]))
+    assert right == pytest.approx(MclParams().distance_outlier, rel=0.1)
+    assert right > 10.0 * off
+    f = MonteCarloFilter(MclParams(distance_outlier=0.0), np.random.default_rng(0))
+    no_floor = f.likelihood(obs, FIELD, ParticleSet.from_poses(np.array([pose])))[0]
+    assert no_floor == pytest.approx(MclParams().outlier, rel=0.05)

@@ -118,3 +118,25 @@ def test_one_landmark_re_seeds_a_donut_only_once_the_filter_is_lost(exact_oracle
     f = confident_elsewhere(MclParams())
     f.w_slow, f.w_fast = 0.9, 0.01  # lost: the ring is all it has
     assert f.lost and f.correct(one, FIELD).replaced > 0
+
+
+def test_one_frame_that_the_cloud_does_not_explain_leaves_the_estimate_where_it_was(
+        exact_oracle):
+    """A lost filter that sees one beacon its cloud does not explain re-seeds a ring around
+    it: at `reset_weight` one such frame (a misread) does not move the estimate off the
+    cloud, frame after frame of it (a kidnap) does; at 1 the first frame alone decides."""
+    one = perceive((1000.0, 800.0, 1.2), exact_oracle, np.random.default_rng(7))
+
+    def moved(params, frames):
+        f = confident_elsewhere(params)
+        out = []
+        for _ in range(frames):
+            f.w_slow, f.w_fast = 0.9, 0.01  # lost
+            f.correct(one, FIELD)
+            e = f.estimate()
+            out.append(math.hypot(e.x + 500.0, e.y - 800.0))  # from the old cloud
+        return out
+
+    held = moved(MclParams(), 10)
+    assert held[0] < 100.0 and max(held) > 1000.0
+    assert moved(MclParams(reset_weight=1.0), 1)[0] > 1000.0

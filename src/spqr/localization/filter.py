@@ -46,7 +46,7 @@ class MonteCarloFilter:
         self.rng = rng
         self.reference = reference
         self.particles = ParticleSet.from_poses(np.zeros((params.particles, 3)))
-        self._model = np.array([params.line_gate, params.outlier])
+        self._model = np.array([params.line_gate, params.outlier, params.distance_outlier])
         self._likelihood = np.empty(params.particles)
         self.w_slow = self.w_fast = 0.0
         self.last_estimate: PoseEstimate | None = None
@@ -109,7 +109,10 @@ class MonteCarloFilter:
         """Replace the lightest particles with samples from the percepts, or (no landmark to
         sample from, and lost) a smaller share with poses anywhere on the field.
         Unnormalised, a kept particle weighs prior weight x likelihood (= posterior x
-        `evidence`), a new one prior weight 1/N x its likelihood."""
+        `evidence`), a new one `reset_weight` / N x its likelihood: below 1, one frame's
+        percepts do not outweigh the whole history, a misread does not move the estimate,
+        and a real kidnap still wins within a few frames, as every frame favours the new
+        particles again."""
         p, params = self.particles, self.params
         fraction = self.reset_fraction(quality)
         if len(obs.anchors) == 0:  # poses from nowhere only once lost, not on one bad frame
@@ -132,7 +135,7 @@ class MonteCarloFilter:
         lightest = np.argsort(p.weight, kind="stable")[:n]
         p.replace(lightest, samples)
         p.weight *= evidence
-        p.weight[lightest] = fresh_likely / len(p)
+        p.weight[lightest] = params.reset_weight * fresh_likely / len(p)
         p.normalize()
         return n
 

@@ -6,6 +6,9 @@ Markers (beacons, goal posts, whole goals) compare bearing and, when given, log-
 observed (theta, rho) with each field line seen from the particle (eq. 3), the best matching
 line whose extent the observed segment lies on. Each observation's likelihood is floored at
 `outlier` (a misread must not kill the right particles) and all are multiplied (eq. 4).
+A marker's distance term has a floor of its own, `distance_outlier`: camera perception
+misreads a landmark's distance (a beacon cut by the image border, a goal post half hidden)
+far more often than its bearing, and a bearing that fits still says where the robot is.
 
 Percept arrays (built by `spqr.localization.percepts`):
   marks (K, 8): group, landmark x, y (team frame), distance (0: none), bearing, bearing
@@ -15,7 +18,7 @@ Percept arrays (built by `spqr.localization.percepts`):
   lines (S, 6): theta, rho of the observed line, its segment's midpoint x, y (robot frame),
       and the theta and rho sigmas of this line (a short or far segment is less certain).
   field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
-  model (2,): line gate (mm), outlier floor.
+  model (3,): line gate (mm), outlier floor, distance outlier floor.
 """
 
 from __future__ import annotations
@@ -25,7 +28,7 @@ import math
 import numpy as np
 from numba import njit
 
-M_GATE, M_OUTLIER = range(2)
+M_GATE, M_OUTLIER, M_DISTANCE_OUTLIER = range(3)
 
 
 TWO_PI = 2.0 * math.pi
@@ -38,17 +41,27 @@ def _wrap(a: float) -> float:
 
 
 @njit(cache=True)
-def _mark_cost(x: float, y: float, th: float, row: np.ndarray) -> float:
-    """Half the squared normalised error of one marker row from pose (x, y, th), plus the
-    alternative's prior cost."""
+def _mark_cost(x: float, y: float, th: float, row: np.ndarray, floor: float) -> float:
+    """-log of one marker row's likelihood from pose (x, y, th) before the outlier floor:
+    half the squared normalised bearing error, the alternative's prior cost and the
+    distance term's -log (floored at `floor`)."""
     dx, dy = row[1] - x, row[2] - y
     db = _wrap(row[4] - (math.atan2(dy, dx) - th)) / row[5]
     cost = 0.5 * db * db + row[7]
     if row[6] > 0.0 and row[3] > 0.0:
         expected = max(math.hypot(dx, dy), 1.0)
         dd = math.log(row[3] / expected) / row[6]
-        cost += 0.5 * dd * dd
+        cost += _floored(0.5 * dd * dd, floor)
     return cost
+
+
+@njit(cache=True, inline="always")
+def _floored(cost: float, floor: float) -> float:
+    """-log(floor + (1 - floor) exp(-cost)): a cost that a mixture with an outlier term
+    bounds (floor 0: the cost itself)."""
+    if floor <= 0.0:
+        return cost
+    return -math.log(floor + (1.0 - floor) * math.exp(-cost))
 
 
 @njit(cache=True)
@@ -82,7 +95,7 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
                 lines: np.ndarray, field: np.ndarray, model: np.ndarray,
                 out: np.ndarray) -> None:
     """out[i] = likelihood of all the percepts from particle i (product of floored terms)."""
-    floor = model[M_OUTLIER]
+    floor, distance_floor = model[M_OUTLIER], model[M_DISTANCE_OUTLIER]
     field_angle = np.arctan2(field[:, 1], field[:, 0])
     for i in range(px.shape[0]):
         x, y, th = px[i], py[i], pth[i]
@@ -92,7 +105,7 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
         while k < marks.shape[0]:
             group, best = marks[k, 0], math.inf
             while k < marks.shape[0] and marks[k, 0] == group:
-                best = min(best, _mark_cost(x, y, th, marks[k]))
+                best = min(best, _mark_cost(x, y, th, marks[k], distance_floor))
                 k += 1
             total *= floor + (1.0 - floor) * math.exp(-best)
         for m in range(lines.shape[0]):
@@ -104,7 +117,7 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
 def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarray,
                           lines: np.ndarray, field: np.ndarray, model: np.ndarray) -> np.ndarray:
     """The same model in plain numpy, vectorised over particles: the kernel's reference."""
-    floor = model[M_OUTLIER]
+    floor, distance_floor = model[M_OUTLIER], model[M_DISTANCE_OUTLIER]
     total = np.ones(len(px))
     for group in np.unique(marks[:, 0]) if len(marks) else ():
         best = np.full(len(px), np.inf)
@@ -113,7 +126,9 @@ def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks
             db = np.angle(np.exp(1j * (row[4] - (np.arctan2(dy, dx) - pth)))) / row[5]
             cost = 0.5 * db**2 + row[7]
             if row[6] > 0.0 and row[3] > 0.0:
-                cost = cost + 0.5 * (np.log(row[3] / np.maximum(np.hypot(dx, dy), 1.0)) / row[6])**2
+                dd = np.log(row[3] / np.maximum(np.hypot(dx, dy), 1.0)) / row[6]
+                cost = cost + (0.5 * dd**2 if distance_floor <= 0.0 else -np.log(
+                    distance_floor + (1.0 - distance_floor) * np.exp(-0.5 * dd**2)))
             best = np.minimum(best, cost)
         total *= floor + (1.0 - floor) * np.exp(-best)
     c, s = np.cos(pth), np.sin(pth)

@@ -56,6 +56,7 @@ class MclParams:
     line_theta_growth: float = FIT.get("line_theta_growth", 0.00007)  # ...theta (rad / mm)
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
     outlier: float = 0.02  # likelihood floor of one observation (misreads, occlusions)
+    distance_outlier: float = 0.3  # floor of a marker's distance term (misread distances)
     # sensor resetting (Lenser & Veloso 2000), driven by the per-observation likelihood
     reset_threshold: float = 0.12  # below this mean likelihood the cloud is re-seeded...
     reset_fraction: float = 0.3  # ...replacing this fraction of it with percept samples
@@ -63,6 +64,7 @@ class MclParams:
     alpha_fast: float = 0.3  # falling under reset_ratio x the slow one also re-seeds,
     reset_ratio: float = 0.5  # the share 1 - fast / (reset_ratio x slow); 0 turns it off
     max_reset_fraction: float = 0.5
+    reset_weight: float = 0.1  # prior weight of a re-seeded particle, x 1/N (1: one frame decides)
     random_fraction: float = 0.0  # lost, no landmark seen: this share of it, uniform
     donut_fraction: float = 0.0  # one landmark, not lost: this share of it (a ring, no fix)
     lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
@@ -90,9 +92,9 @@ class MclParams:
                      "line_theta_sigma", "line_rho_sigma"):
             if getattr(self, name) <= 0.0:
                 raise ConfigError(f"{where} {name}: must be > 0, got {getattr(self, name)}")
-        for name in ("outlier", "reset_threshold", "reset_fraction", "max_reset_fraction",
-                     "alpha_slow", "alpha_fast", "reset_ratio", "cluster_keep", "random_fraction",
-                     "donut_fraction",
+        for name in ("outlier", "distance_outlier", "reset_threshold", "reset_fraction",
+                     "max_reset_fraction", "alpha_slow", "alpha_fast", "reset_ratio",
+                     "reset_weight", "cluster_keep", "random_fraction", "donut_fraction",
                      "lost_quality"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
