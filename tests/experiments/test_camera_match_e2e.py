@@ -12,7 +12,10 @@ import pytest
 from spqr.replay import read_replay
 
 SEED = 1801  # a development seed
-HALF = 40  # s of play (the goal comes after ~22 s): ~37 s CPU for the 3 camera robots
+# s of play: the goal came after ~22 s of a 40 s half with the filter of 1c92f2f, after
+# ~49 s with the heavy-tailed filter of the next localization change (the match plays
+# differently); ~62 s CPU for the 3 camera robots
+HALF = 60
 # benchmarks/localization.py, camera source: the spqr team's mean MCL position error while
 # playing, 172 mm on held-out seed 150111 (benchmarks/results/localization.json, run on main
 # ae29173, docs/localization.md); the test allows twice it: rerun it and tighten this.
@@ -27,7 +30,7 @@ def played(tmp_path_factory) -> tuple[dict, object]:
         [sys.executable, "-m", "spqr.cli", "match", "--seed", str(SEED), "--duration", str(HALF),
          "--halves", "1", "--teams", "spqr", "baseline", "--players", "2", "1",
          "--perception", "camera", "--out", str(out), "--json"],
-        capture_output=True, text=True, timeout=600)
+        capture_output=True, text=True, timeout=1200)
     assert run.returncode == 0, run.stderr
     return json.loads(run.stdout), read_replay(out)
 
