@@ -355,11 +355,12 @@ class Match:
         frame_info = FrameInfo(self.frame, now)
         heard = self.gamecontroller.robot_state(game) if self.gamecontroller else game
         truths, inputs = [], []
+        motions = world.motion_infos()
         for i in range(len(self.agents)):
             x, y, theta = poses[i]
             truths.append(GroundTruthPose(-x, -y, normalize_angle(theta + math.pi))
                           if flips[world.slots[i].team] else GroundTruthPose(x, y, theta))
-            inputs.append((heard, frame_info, odometry[i], world.motion_info(i), truths[i],
+            inputs.append((heard, frame_info, odometry[i], motions[i], truths[i],
                            *self.sensed(i, images, percepts_of)))
         views = []
         requests = self.think_all(inputs)
@@ -475,10 +476,10 @@ class Match:
     def truth(self) -> dict[str, Any]:
         """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""
         w = self.world
-        bodies = np.round(w.robots[:, [S.X, S.Y, S.TH]], 3).tolist()
-        heads = np.round(w.heads, 3).tolist()
-        robots = [[*body, w.posture(i).value, head]
-                  for i, (body, head) in enumerate(zip(bodies, heads, strict=True))]
+        rows = np.round(np.column_stack((w.robots[:, [S.X, S.Y, S.TH]], w.heads)), 3).tolist()
+        robots = [[x, y, theta, posture.value, [tilt, pan, nod]]
+                  for (x, y, theta, tilt, pan, nod), posture in zip(rows, w.postures(),
+                                                                     strict=True)]
         return {"robots": robots, "ball": np.round(w.ball, 1).tolist()}
 
     def result(self, wall: float) -> MatchResult:

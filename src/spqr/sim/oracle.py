@@ -34,7 +34,7 @@ from spqr.sim import oracle_confusion as confusion
 from spqr.sim import oracle_kernel as kernel
 from spqr.sim.oracle_config import KINDS, OracleConfig
 from spqr.sim.oracle_persistence import PerceptMemory, slot_kinds
-from spqr.sim.visibility import chain_array, lens_array, swayed_chains
+from spqr.sim.visibility import chain_array, lens_array
 
 SIDES = {0: PostSide.LEFT, 1: PostSide.RIGHT, -1: PostSide.UNKNOWN}
 POST_PROBE = 100.0  # mm inside a post: goal colour there in the image tells which post it is
@@ -93,6 +93,7 @@ class Oracle:
         self._memory = PerceptMemory(cfg, len(self._lines)) if cfg.persistent else None
         self._tail_slots: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._confused = cfg.confused
+        self._outliers = cfg.outliers
         self._rates = self._confusion_rates(field)
         self._beacon_post = self._beacon_posts(field, goals)
 
@@ -153,13 +154,18 @@ class Oracle:
                           np.ndarray | None]:
         """Each observer's draws, in blocks: the kernel's uniforms u and normals g, then the
         burst transitions' uniforms v, the confusions' w and the tails' o when the config
-        uses them."""
+        uses them (v, w and o in one call: the generator's stream is the same as three)."""
         n_uniform, n_normal = kernel.draw_counts(len(self._lines), n_robots)
         u, g = rng.random((m, n_uniform)), rng.standard_normal((m, n_normal))
-        v = rng.random((m, n_uniform)) if self._memory is not None else None
-        w = (rng.random((m, confusion.draw_count(len(self._beacons), n_robots)))
-             if self._confused else None)
-        o = rng.random((m, n_normal)) if self.config.outliers else None
+        widths = (n_uniform if self._memory is not None else 0,
+                  confusion.draw_count(len(self._beacons), n_robots) if self._confused else 0,
+                  n_normal if self._outliers else 0)
+        rest = rng.random(m * sum(widths))
+        blocks, start = [], 0
+        for width in widths:
+            blocks.append(rest[start:start + m * width].reshape(m, width) if width else None)
+            start += m * width
+        v, w, o = blocks
         return u, g, v, w, o
 
     def _tails(self, g: np.ndarray, o: np.ndarray | None, n_robots: int) -> None:
@@ -177,8 +183,7 @@ class Oracle:
                               if (c.distance_ratio if d else c.bearing_sigma) > 0 else 0.0
                               for c, d in zip((cfg[k] for k in kinds), distance, strict=True)])
             self._tail_slots[n_robots] = (share, scale)
-        share, scale = self._tail_slots[n_robots]
-        np.copyto(g, g * scale, where=o < share)
+        kernel.tail_draws(g, o, *self._tail_slots[n_robots])
 
     def _confuse(self, table: np.ndarray, n: int, pose: tuple[float, float, float],
                  head: tuple[float, float, float], teams: np.ndarray, w: np.ndarray) -> int:
@@ -217,10 +222,10 @@ class Oracle:
                                                 kernel.ROW_WIDTH)), np.zeros(m, np.int64))
         table, seen = self._team_tables[key]
         heads = np.ascontiguousarray(np.asarray(heads, dtype=np.float64).reshape(m, 3))
-        chains = swayed_chains(self._chain, np.zeros((m, 3)) if sway is None else
-                               np.asarray(sway, dtype=np.float64).reshape(m, 3))
+        sway = (np.zeros((m, 3)) if sway is None
+                else np.ascontiguousarray(np.asarray(sway, dtype=np.float64).reshape(m, 3)))
         kernel.observe_team(rows_of, heads,
-                            *self._ball_centre(ball), robots, chains, self._chain, self._lens,
+                            *self._ball_centre(ball), robots, sway, self._chain, self._lens,
                             self._beacons, self._posts, self._goal_x, self._lines, self._box,
                             self._noise, self._misc, u, g, table, seen)
         if self._confused:

@@ -26,6 +26,7 @@ from spqr.sim.visibility import (
     longest_unshadowed,
     may_be_in_image,
     sighted,
+    swayed_chain,
     to_camera,
 )
 
@@ -361,20 +362,32 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
 
 @njit(cache=True)
 def observe_team(observers: np.ndarray, heads: np.ndarray, ball_x: float, ball_y: float,
-                 ball_z: float, robots: np.ndarray, chains: np.ndarray, stance: np.ndarray,
+                 ball_z: float, robots: np.ndarray, sway: np.ndarray, stance: np.ndarray,
                  lens: np.ndarray,
                  beacons: np.ndarray, posts: np.ndarray, goal_x: np.ndarray,
                  lines: np.ndarray, box: np.ndarray, noise: np.ndarray, misc: np.ndarray,
                  u: np.ndarray, g: np.ndarray, out: np.ndarray, seen: np.ndarray) -> None:
-    """`observe` for each robot row observers[m] with heads[m] (tilt, pan, nod), its true
-    head chain chains[m], draws u[m] and g[m], into out[m]; seen[m] receives its count of
-    perceived rows."""
+    """`observe` for each robot row observers[m] with heads[m] (tilt, pan, nod), its body
+    swaying by sway[m] (pitch, roll, height offsets from `stance`: its true head chain),
+    draws u[m] and g[m], into out[m]; seen[m] receives its count of perceived rows."""
+    chain = np.empty_like(stance)
     for m in range(observers.shape[0]):
         k = observers[m]
+        swayed_chain(stance, sway[m], chain)
         seen[m] = observe(robots[k, 0], robots[k, 1], robots[k, 2], heads[m, 0], heads[m, 1],
-                          heads[m, 2], ball_x, ball_y, ball_z, robots, k, chains[m], stance,
+                          heads[m, 2], ball_x, ball_y, ball_z, robots, k, chain, stance,
                           lens,
                           beacons, posts, goal_x, lines, box, noise, misc, u[m], g[m], out[m])
+
+
+@njit(cache=True)
+def tail_draws(g: np.ndarray, o: np.ndarray, share: np.ndarray, scale: np.ndarray) -> None:
+    """g[m, j] scaled by scale[j] where o[m, j] < share[j]: the normal draws that fall in
+    their kind's outlier share become tail draws (`PerceptNoise.outlier_*`)."""
+    for m in range(g.shape[0]):
+        for j in range(g.shape[1]):
+            if o[m, j] < share[j]:
+                g[m, j] *= scale[j]
 
 
 @njit(cache=True)

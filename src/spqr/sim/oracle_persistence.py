@@ -41,17 +41,26 @@ def slot_kinds(n_lines: int, n_robots: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 @njit(cache=True)
-def advance(u, g, v, observers, dts, bad, err, cols_u, cols_g, tau_g, f_u, rate_u) -> None:
+def advance(u, g, v, observers, time, period, times, bad, err, cols_u, cols_g, tau_g, f_u,
+            rate_u) -> None:
     """One frame of several observers: g[m] becomes observer m's AR(1) errors, u[m] is set
     to 1 where its burst process for that object is (now) bad; v[m]: fresh uniforms for the
-    transitions. observers[m]: its row of the state bad / err; dts[m]: s since its last frame
-    (inf: none, draw from the stationary distribution); cols_*: each draw's state column;
-    per draw, tau_g the AR(1) time constant, f_u the bad share and rate_u its exit + entry
-    rate (1 / (burst_length (1 - f)))."""
+    transitions. observers[m]: its id (row id + 1 of the state times / bad / err); time: s
+    of this frame (nan: one `period` after each observer's last, 0 for its first); an
+    observer with no past draws from the stationary distribution (dt = inf). cols_*: each
+    draw's state column; per draw, tau_g the AR(1) time constant, f_u the bad share and
+    rate_u its exit + entry rate (1 / (burst_length (1 - f)))."""
     memory_g, keep_u = np.empty(g.shape[1]), np.empty(u.shape[1])
     last_dt = np.nan
     for m in range(observers.shape[0]):
-        o, dt = observers[m], dts[m]
+        o = observers[m] + 1
+        last = times[o]
+        if math.isnan(last):
+            now, dt = (0.0 if math.isnan(time) else time), math.inf
+        else:
+            now = last + period if math.isnan(time) else time
+            dt = now - last
+        times[o] = now
         if not dt == last_dt:  # observers of one frame share dt: their exps once a frame
             _memories(dt, tau_g, f_u, rate_u, memory_g, keep_u)
             last_dt = dt
@@ -132,13 +141,9 @@ class PerceptMemory:
               ids: np.ndarray, time: float | None, period: float) -> None:
         """Transform each observer's draws u[m], g[m] in place (v[m]: fresh uniforms).
         observers: the ids of the observing rows; ids: the id of every robot row."""
-        key = tuple(np.asarray(ids).tolist())
+        key = tuple(ids.tolist()) if isinstance(ids, np.ndarray) else tuple(ids)
         cols_u, cols_g, tau_g, f_u, rate_u = self._layout(key)
-        rows = np.asarray(observers, np.int64) + 1  # id -1 -> row 0
-        self._grow(int(rows.max()) + 1, max(key) + 1 if key else 0)
-        last = self._time[rows]
-        now = np.where(np.isnan(last), 0.0, last + period) if time is None else np.full(
-            len(rows), float(time))
-        dts = np.where(np.isnan(last), np.inf, now - last)
-        self._time[rows] = now
-        advance(u, g, v, rows, dts, self._bad, self._err, cols_u, cols_g, tau_g, f_u, rate_u)
+        observers = np.asarray(observers, np.int64)
+        self._grow(int(observers.max()) + 2, max(key) + 1 if key else 0)  # id -1 -> row 0
+        advance(u, g, v, observers, np.nan if time is None else float(time), period,
+                self._time, self._bad, self._err, cols_u, cols_g, tau_g, f_u, rate_u)

@@ -44,6 +44,16 @@ def swayed_chains(chain: np.ndarray, sway: np.ndarray) -> np.ndarray:
     return out
 
 
+@njit(cache=True)
+def swayed_chain(chain: np.ndarray, sway: np.ndarray, out: np.ndarray) -> None:
+    """out <- the chain of one body swaying by sway = (pitch, roll, height) offsets, as one
+    row of `swayed_chains` (the same sums)."""
+    out[:] = chain
+    out[CH_BODY_PITCH] += sway[0]
+    out[CH_BODY_ROLL] += sway[1]
+    out[CH_BODY_Z] += sway[2]
+
+
 def lens_array(robot: ERS7, near_clip: float) -> np.ndarray:
     """Pinhole constants of the ERS-7 camera: focal lengths from image size and FOV."""
     tan_h, tan_v = math.tan(robot.fov_horizontal / 2), math.tan(robot.fov_vertical / 2)

@@ -39,6 +39,7 @@ POSTURES = {
     S.POSTURE_KICKING: Posture.KICKING, S.POSTURE_BLOCKING: Posture.BLOCKING,
     S.POSTURE_FALLEN: Posture.FALLEN, S.POSTURE_PENALIZED: Posture.PENALIZED,
 }
+BUSY = (Posture.KICKING, Posture.BLOCKING, Posture.FALLEN)  # a static motion still running
 
 
 @dataclass(slots=True)
@@ -122,9 +123,17 @@ class World:
     def posture(self, i: int) -> Posture:
         return POSTURES[int(self.robots[i, S.POSTURE])]
 
+    def postures(self) -> list[Posture]:
+        """Every robot's posture, in index order (one array read)."""
+        return [POSTURES[code] for code in self.robots[:, S.POSTURE].astype(np.int64).tolist()]
+
     def motion_info(self, i: int) -> MotionInfo:
         posture = self.posture(i)
-        return MotionInfo(posture, posture in (Posture.KICKING, Posture.BLOCKING, Posture.FALLEN))
+        return MotionInfo(posture, posture in BUSY)
+
+    def motion_infos(self) -> list[MotionInfo]:
+        """`motion_info` of every robot, in index order."""
+        return [MotionInfo(posture, posture in BUSY) for posture in self.postures()]
 
     @property
     def ball_position(self) -> tuple[float, float]:
@@ -276,9 +285,8 @@ class World:
         """One step of the standardised body speed error (an Ornstein-Uhlenbeck process of
         unit variance and correlation time `noise_correlation`)."""
         a = math.exp(-dt / self.params.motion.noise_correlation)
-        err = self.robots[:, S.ERR_X:S.ERR_W + 1]
-        err *= a
-        err += math.sqrt(1.0 - a * a) * self.rng.normal(0.0, 1.0, err.shape)
+        shocks = self.rng.normal(0.0, 1.0, (len(self.robots), S.ERR_W + 1 - S.ERR_X))
+        drift_errors(self.robots, S.ERR_X, a, math.sqrt(1.0 - a * a), shocks)
 
     def odometry(self, i: int) -> OdometryData:
         """Robot i's accumulated odometry: what its walk engine executed, through the walk's
@@ -318,6 +326,16 @@ def move_heads(heads: np.ndarray, targets: np.ndarray, low: np.ndarray, high: np
             target = min(high[k], max(low[k], targets[i, k]))
             step = speed[k] * dt
             heads[i, k] += min(step, max(-step, target - heads[i, k]))
+
+
+@njit(cache=True)
+def drift_errors(robots: np.ndarray, first: int, a: float, c: float, shocks: np.ndarray
+                 ) -> None:
+    """robots[:, first + k] <- a * itself + c * shocks[:, k]: one step of the body speed
+    errors of all robots in one compiled loop (numpy on the strided columns cost ~20 µs)."""
+    for i in range(shocks.shape[0]):
+        for k in range(shocks.shape[1]):
+            robots[i, first + k] = robots[i, first + k] * a + c * shocks[i, k]
 
 
 def lag_share(lag: float, dt: float = TICK) -> float:
