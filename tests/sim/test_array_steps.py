@@ -1,5 +1,5 @@
 """The compiled all-robot steps of the world and the oracle give exactly (bit for bit) what
-the numpy expressions they replaced give: seeded matches must not change with them."""
+the code they replaced gives: seeded matches must not change with them."""
 
 import numpy as np
 
@@ -7,7 +7,17 @@ from spqr.field import ROBOT
 from spqr.representations.game import TEAM_COLORS
 from spqr.sim import state as S
 from spqr.sim.oracle_kernel import tail_draws
-from spqr.sim.visibility import chain_array, swayed_chain, swayed_chains
+from spqr.sim.visibility import (
+    camera_in_world,
+    chain_array,
+    in_image,
+    in_view_cone,
+    lens_array,
+    occluded,
+    swayed_chain,
+    swayed_chains,
+    to_camera,
+)
 from spqr.sim.world import World, drift_errors
 
 
@@ -52,3 +62,26 @@ def test_postures_and_motion_infos_of_all_robots_are_each_robots():
     assert world.postures() == [world.posture(i) for i in range(len(world))]
     assert world.motion_infos() == [world.motion_info(i) for i in range(len(world))]
     assert world.motion_infos()[2].busy and not world.motion_infos()[0].busy
+
+
+def test_a_body_outside_the_view_cone_never_hides_a_point_in_the_image():
+    """The oracle skips such bodies in its occlusion tests; this is why that changes nothing."""
+    rng = np.random.default_rng(8)
+    lens, chain, box = lens_array(ROBOT, 10.0), chain_array(ROBOT), np.array([300.0, 150.0, 290.0])
+    hidden = outside = 0
+    for _ in range(20000):
+        world = camera_in_world(0.0, 0.0, 0.0, rng.uniform(-1.3, 0.3), rng.uniform(-1.6, 1.6),
+                                rng.uniform(-0.3, 0.6), chain)
+        p = rng.uniform([-400.0, -2000.0, 0.0], [3000.0, 2000.0, 400.0])
+        if not in_image(*to_camera(world, *p), lens):
+            continue
+        body = np.array([[*rng.uniform([-300.0, -800.0], [1500.0, 800.0]),
+                          rng.uniform(-np.pi, np.pi)]])
+        trig = np.array([[np.cos(body[0, 2]), np.sin(body[0, 2]), 1.0]])
+        blocks = occluded(world, *p, body, trig, -1, -1, box)
+        in_cone = in_view_cone(world, body[0, 0], body[0, 1], 0.5 * box[2],
+                               float(np.linalg.norm(box / 2)) + 1.0, lens)
+        hidden += blocks
+        outside += not in_cone
+        assert in_cone or not blocks
+    assert hidden > 100 and outside > 500  # both cases were tried

@@ -23,6 +23,7 @@ from spqr.sim.visibility import (
     clip_segment,
     ground_half_planes,
     in_image,
+    in_view_cone,
     longest_unshadowed,
     may_be_in_image,
     sighted,
@@ -303,6 +304,12 @@ def _robots(out, world, pose, robots, lens, trig, observer, box, noise, misc, u,
         out[k, 0], out[k, 1], out[k, 2], out[k, 3], out[k, 4] = 1.0, d, b, x, y
 
 
+@njit(cache=True)
+def _box_reach(box: np.ndarray) -> float:
+    """Radius of a sphere about a body box's centre that holds the box, with 1 mm to spare."""
+    return math.sqrt((0.5 * box[0]) ** 2 + (0.5 * box[1]) ** 2 + (0.5 * box[2]) ** 2) + 1.0
+
+
 def table_rows(n_beacons: int, n_posts: int, n_goals: int, n_lines: int,
                n_robots: int) -> tuple[int, ...]:
     """First row of each kind in the percept table: ball, beacons, posts, goals, lines,
@@ -336,9 +343,11 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
     world = camera_in_world(x, y, theta, tilt, pan, nod, chain)
     believed = camera_in_world(x, y, theta, tilt, pan, nod, stance)
     n = robots.shape[0]
-    trig = np.empty((n, 2))
+    trig = np.empty((n, 3))
     for k in range(n):
         trig[k, 0], trig[k, 1] = math.cos(robots[k, 2]), math.sin(robots[k, 2])
+        trig[k, 2] = 1.0 if in_view_cone(world, robots[k, 0], robots[k, 1], 0.5 * box[2],
+                                         _box_reach(box), lens) else 0.0
     out[:, :] = 0.0
     b0 = 1
     p0 = b0 + beacons.shape[0]

@@ -149,9 +149,26 @@ def may_be_in_image(world: np.ndarray, px: float, py: float, pz: float, radius: 
                     lens: np.ndarray) -> bool:
     """False only when the ball of `radius` around p lies wholly outside the frustum (a cheap
     test before sampling an object point by point; true answers may still be outside)."""
+    return _meets_cone(world, px, py, pz, radius, lens, lens[LN_NEAR])
+
+
+@njit(cache=True)
+def in_view_cone(world: np.ndarray, px: float, py: float, pz: float, radius: float,
+                 lens: np.ndarray) -> bool:
+    """False only when the ball of `radius` around p lies wholly outside the camera's view
+    cone (the frustum's four sides from the camera centre, no near plane): such a body cannot
+    cut a sight line from the camera to a point in the image."""
+    return _meets_cone(world, px, py, pz, radius, lens, 0.0)
+
+
+@njit(cache=True)
+def _meets_cone(world: np.ndarray, px: float, py: float, pz: float, radius: float,
+                lens: np.ndarray, near: float) -> bool:
+    """Whether the ball of `radius` around p may reach the frustum's four sides beyond the
+    plane qx = near (exact for each plane on its own, so a true answer may still miss)."""
     qx, qy, qz = to_camera(world, px, py, pz)
     th, tv = lens[LN_TAN_H], lens[LN_TAN_V]
-    if qx < lens[LN_NEAR] - radius:
+    if qx < near - radius:
         return False
     if th * qx - abs(qy) < -radius * math.sqrt(1.0 + th * th):
         return False
@@ -164,12 +181,14 @@ def occluded(world: np.ndarray, px: float, py: float, pz: float, robots: np.ndar
     """Whether the sight line camera -> p passes through another robot's body box.
 
     Boxes are box[0] x box[1] (length x width, mm) around each robot's pose, box[2] high;
-    robots skip_a and skip_b (the observer, the target itself) are ignored.
+    robots skip_a and skip_b (the observer, the target itself) are ignored, and so are those
+    with trig[k, 2] == 0 (cos, sin of the heading, and whether the body is in the camera's
+    view cone: `in_view_cone`; p must be in the image, so its sight line is in the cone).
     """
     cx, cy, cz = world[0, 3], world[1, 3], world[2, 3]
     hl, hw, height = box[0] / 2, box[1] / 2, box[2]
     for k in range(robots.shape[0]):
-        if k == skip_a or k == skip_b:
+        if k == skip_a or k == skip_b or trig[k, 2] == 0.0:
             continue
         co, si = trig[k, 0], trig[k, 1]
         ox, oy = cx - robots[k, 0], cy - robots[k, 1]
