@@ -337,7 +337,7 @@ class Match:
         dt = ticks_in_frame(self.frame) * TICK
         flips = {t.color: t.defends_positive_x for t in game.teams}
         on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
-        bodies = np.ascontiguousarray(world.robots[on_field][:, [S.X, S.Y, S.TH]])
+        bodies = world.robots[on_field, S.X:S.TH + 1]  # a new C-contiguous (m, 3) array
         teams = world.robots[on_field, S.TEAM].astype(np.int64)
         heads = world.heads[on_field]
         playing = {i: row for row, i in enumerate(on_field.tolist())}  # robot -> its row here
@@ -350,7 +350,7 @@ class Match:
         elif len(on_field):
             seen = self.perceive(bodies, heads, teams, on_field, now, sway)
             percepts_of = dict(zip(on_field.tolist(), seen, strict=True))
-        poses = world.robots[:, [S.X, S.Y, S.TH]].tolist()
+        poses = world.robots[:, S.X:S.TH + 1].tolist()
         odometry = world.odometry_all()
         frame_info = FrameInfo(self.frame, now)
         heard = self.gamecontroller.robot_state(game) if self.gamecontroller else game
@@ -476,11 +476,11 @@ class Match:
     def truth(self) -> dict[str, Any]:
         """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""
         w = self.world
-        rows = np.round(np.column_stack((w.robots[:, [S.X, S.Y, S.TH]], w.heads)), 3).tolist()
+        rows = np.concatenate((w.robots[:, S.X:S.TH + 1], w.heads), axis=1).round(3).tolist()
         robots = [[x, y, theta, posture.value, [tilt, pan, nod]]
                   for (x, y, theta, tilt, pan, nod), posture in zip(rows, w.postures(),
                                                                      strict=True)]
-        return {"robots": robots, "ball": np.round(w.ball, 1).tolist()}
+        return {"robots": robots, "ball": w.ball.round(1).tolist()}
 
     def result(self, wall: float) -> MatchResult:
         game = self.referee.state

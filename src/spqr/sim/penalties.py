@@ -22,7 +22,7 @@ class PenaltyBox:
         self.world, self.rules = world, rules
         n = len(world)
         self.penalty = [Penalty.NONE] * n
-        self.remaining = np.zeros(n, np.int64)
+        self.remaining = [0] * n  # ticks; a list: 8 ints cost less than numpy calls each frame
 
     def is_out(self, i: int) -> bool:
         return self.penalty[i] is not Penalty.NONE
@@ -39,11 +39,15 @@ class PenaltyBox:
 
     def count_down(self, ticks: int) -> list[int]:
         """Advance the penalty clocks; returns the robots whose time is up (still out)."""
-        if not self.remaining.any():
+        if not any(self.remaining):
             return []
-        out = self.remaining > 0
-        self.remaining = np.where(out, np.maximum(self.remaining - ticks, 0), 0)
-        return [int(i) for i in np.flatnonzero(out & (self.remaining == 0))]
+        done = []
+        for i, left in enumerate(self.remaining):
+            if left > 0:
+                self.remaining[i] = max(left - ticks, 0)
+                if self.remaining[i] == 0:
+                    done.append(i)
+        return done
 
     def readmit(self, i: int, attack_sign: int) -> tuple[float, float, float]:
         """Put robot i back at the side line of its own half; returns where it stands."""
