@@ -159,15 +159,20 @@ def test_any_flipped_byte_is_rejected(index, flip):
     assert r.accept(bytes(data), 10.0) is None
 
 
+def message_of(**fields):
+    """A TeamMessage of the drawn fields, the others at their defaults (hypothesis would
+    draw every field of a named tuple it builds directly, out-of-range ones too)."""
+    return TeamMessage(**fields)
+
+
 @given(st.builds(
-    TeamMessage, team=st.just(0), player=st.integers(2, 255), seq=st.integers(0, 2**32 - 1),
+    message_of, team=st.just(0), player=st.integers(2, 255), seq=st.integers(0, 2**32 - 1),
     time=st.just(10.0), x=st.integers(-3000, 3000).map(float), y=st.integers(-2000, 2000).map(float),
     utilities=st.tuples(*[st.integers(0, 10_000)] * 4), role=st.sampled_from(list(Role)),
     tokens=st.lists(st.builds(PlanToken, kind=st.sampled_from(list(TokenKind)), peer=st.integers(0, 4),
                               seq=st.integers(0, 65535)), max_size=10).map(tuple)))
 def test_what_is_encoded_is_decoded(m):
-    m = TeamMessage(**{f: getattr(m, f) for f in m.__dataclass_fields__} |
-                    {"tokens": tuple(PlanToken(t.kind, t.peer, t.seq,
-                                               "t1" if t.kind is TokenKind.FIRE else "")
-                                     for t in m.tokens)})
+    m = m._replace(tokens=tuple(PlanToken(t.kind, t.peer, t.seq,
+                                          "t1" if t.kind is TokenKind.FIRE else "")
+                                for t in m.tokens))
     assert parse(encode(m, KEY)[:-TAG_BYTES]) == m

@@ -10,7 +10,7 @@ every frame.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -21,9 +21,9 @@ from spqr.representations.coordination import Role
 KEEPER_NUMBER = 1
 
 
-@dataclass(frozen=True, slots=True)
-class Bid:
-    """One robot's offer: its quantized utilities in `ROLES` order and the role it plays now."""
+class Bid(NamedTuple):
+    """One robot's offer: its quantized utilities in `ROLES` order and the role it plays now
+    (a named tuple: every robot builds a dozen a frame)."""
 
     player: int
     utilities: tuple[int, ...]

@@ -25,6 +25,7 @@ import struct
 from dataclasses import dataclass
 from enum import IntEnum, IntFlag
 from functools import lru_cache
+from typing import NamedTuple
 
 from spqr.coordination.errors import CoordinationError
 from spqr.coordination.roles import ROLES
@@ -68,9 +69,10 @@ class PlanToken:
         return TOKEN.size + (1 + len(self.transition.encode()) if self.kind is TokenKind.FIRE else 0)
 
 
-@dataclass(frozen=True, slots=True)
-class TeamMessage:
-    """What one robot tells its team (team frame, mm, rad, s)."""
+class TeamMessage(NamedTuple):
+    """What one robot tells its team (team frame, mm, rad, s). A named tuple: immutable
+    like a frozen dataclass and built in a fifth of its time (each robot builds one a
+    frame, and every packet read is one)."""
 
     team: int
     player: int
@@ -108,12 +110,10 @@ def sign(key: bytes, body: bytes) -> bytes:
     return hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]
 
 
-def _i16(v: float) -> int:
-    return max(-32768, min(32767, round(v)))
-
-
-def _u16(v: float) -> int:
-    return max(0, min(65535, round(v)))
+def _clamped(values: tuple[float, ...], low: int, high: int) -> list[int]:
+    """Each value rounded and clamped to the wire's [low, high]: one pass for a whole field
+    group (a call per field cost ~1 µs here, 20 fields a packet, 30 packets a second)."""
+    return [low if v < low else high if v > high else v for v in map(round, values)]
 
 
 def encode(m: TeamMessage, key: bytes) -> bytes:
@@ -127,14 +127,17 @@ def encode(m: TeamMessage, key: bytes) -> bytes:
     if len(m.utilities) != len(ROLES) or len(previous) != len(ROLES) or len(m.tokens) > 255:
         raise CoordinationError(f"team message: {len(m.utilities)} utilities (expected "
                                 f"{len(ROLES)}), {len(m.tokens)} tokens")
+    x, y, theta, ball_x, ball_y, ball_vx, ball_vy = _clamped(
+        (m.x, m.y, m.theta * 1e4, m.ball_x, m.ball_y, m.ball_vx, m.ball_vy), -32768, 32767)
+    deviation, age, *bids = _clamped((m.deviation, m.ball_age * 100.0, *m.utilities, *previous),
+                                     0, 65535)
     body = BODY.pack(MAGIC, VERSION, int(m.flags), m.team, m.player, m.seq,
-                     round(m.time * 1000.0) % 2**32,
-                     _i16(m.x), _i16(m.y), _i16(m.theta * 1e4), _u16(m.deviation),
-                     _i16(m.ball_x), _i16(m.ball_y), _i16(m.ball_vx), _i16(m.ball_vy),
-                     _u16(m.ball_age * 100.0), *(_u16(u) for u in m.utilities),
-                     ROLE_CODE[m.role], *(_u16(u) for u in previous), ROLE_CODE[m.previous_role],
+                     round(m.time * 1000.0) % 2**32, x, y, theta, deviation,
+                     ball_x, ball_y, ball_vx, ball_vy, age, *bids[:4], ROLE_CODE[m.role],
+                     *bids[4:], ROLE_CODE[m.previous_role],
                      previous_ms if 0 < previous_ms < 65536 else 0, len(m.tokens))
-    body += b"".join(_token_bytes(t) for t in m.tokens)
+    if m.tokens:
+        body += b"".join(_token_bytes(t) for t in m.tokens)
     if len(body) + TAG_BYTES > MAX_BYTES:
         raise CoordinationError(f"team message: {len(body) + TAG_BYTES} bytes, limit {MAX_BYTES}")
     return body + sign(key, body)

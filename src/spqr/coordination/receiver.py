@@ -61,25 +61,34 @@ class TeamReceiver:
     restart_after: float = 2.0     # s of silence after which a sender's sequence may restart
     accepted: int = 0
     rejected: Counter[Rejection] = field(default_factory=Counter)
-    last_reason: str = ""
+    last_rejection: tuple[Rejection, str] | None = None  # the newest refusal and its detail
     senders: dict[int, SenderState] = field(default_factory=dict)
+
+    @property
+    def last_reason(self) -> str:
+        """The newest refusal in words; formatted when asked, not at each of the other
+        team's packets (half of what a robot hears on the shared medium)."""
+        if self.last_rejection is None:
+            return ""
+        reason, detail = self.last_rejection
+        return f"{reason.value}{': ' + detail if detail else ''}"
 
     def accept(self, data: bytes, now: float) -> TeamMessage | None:
         """The message if it passes every check, else None (reason counted, `last_reason` set)."""
-        reason, message, detail = self._check(bytes(data), now)
+        reason, message, detail = authentic(bytes(data), self.team, self.key)
+        if reason is None:
+            reason, message, detail = self._judge(message, now)
         if reason is not None:
             self.rejected[reason] += 1
-            self.last_reason = f"{reason.value}{': ' + detail if detail else ''}"
+            self.last_rejection = (reason, detail)
             return None
         self.accepted += 1
-        self.senders[message.player] = SenderState(message.seq, now)
+        sender = self.senders.get(message.player)
+        if sender is None:
+            self.senders[message.player] = SenderState(message.seq, now)
+        else:
+            sender.seq, sender.heard = message.seq, now
         return message
-
-    def _check(self, data: bytes, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
-        reason, message, detail = authentic(data, self.team, self.key)
-        if reason is not None:
-            return reason, None, detail
-        return self._judge(message, now)
 
     def _judge(self, m: TeamMessage, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
         if m.player == self.player:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from spqr.coordination.roles import ROLES
 from spqr.field import FIELD, normalize_angle
@@ -42,10 +43,10 @@ class UtilityParams:
     deviation_scale: float = 500.0    # mm of pose spread that halves the confidence
 
 
-@dataclass(frozen=True, slots=True)
-class Situation:
+class Situation(NamedTuple):
     """What a robot knows of itself and the ball, team frame (mm, rad, s), and its body state.
-    The coordinator replaces the ball by the team's freshest before computing utilities."""
+    The coordinator replaces the ball by the team's freshest before computing utilities
+    (a named tuple: built twice per robot and frame)."""
 
     x: float
     y: float
@@ -67,8 +68,8 @@ class Situation:
         return self.pose_valid and not self.penalized and not self.fallen
 
     def with_ball(self, x: float, y: float, age: float) -> Situation:
-        """The same robot with another ball (the team's), built directly: `dataclasses.replace`
-        looks every field up by name (~3 µs, once per robot and frame)."""
+        """The same robot with another ball (the team's), built directly (`_replace` looks
+        every field up by name)."""
         return Situation(self.x, self.y, self.theta, self.deviation, x, y, self.ball_vx,
                          self.ball_vy, age, self.pose_valid, self.penalized, self.fallen,
                          self.ball_deviation)

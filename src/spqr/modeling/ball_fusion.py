@@ -14,13 +14,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from spqr.representations.modeling import BALL_MEMORY
 
 
-@dataclass(frozen=True, slots=True)
-class BallEstimate:
-    """One robot's ball (team frame, mm), its 1-sigma spread (mm) and age (s)."""
+class BallEstimate(NamedTuple):
+    """One robot's ball (team frame, mm), its 1-sigma spread (mm) and age (s); a named
+    tuple, as every robot builds one per live teammate and frame."""
 
     x: float
     y: float
