@@ -58,7 +58,8 @@ def greedy(bids: Iterable[Bid], order: Sequence[Role], hysteresis: int = 0,
     for role in roles:
         if not free:
             break
-        best = max(free, key=lambda b: (b.utility(role) + (hysteresis if b.role is role else 0),
+        i = ROLES.index(role)
+        best = max(free, key=lambda b: (b.utilities[i] + (hysteresis if b.role is role else 0),
                                         -b.player))
         result[best.player] = role
         free.remove(best)

@@ -27,7 +27,7 @@ from collections.abc import Collection
 
 from spqr.coordination.assignment import Bid, by_number, greedy, vacant
 from spqr.coordination.config import CoordinationParams
-from spqr.coordination.message import Flags, TeamMessage, encode
+from spqr.coordination.message import BALL_SEEN, FALLEN, PENALIZED, Flags, TeamMessage, encode
 from spqr.coordination.plan_tokens import PlanTokens
 from spqr.coordination.ratelimit import RateLimit
 from spqr.coordination.receiver import TeamReceiver
@@ -77,7 +77,7 @@ class Coordinator:
             assignment[self.player] = vacant(assignment, self.player, self.order,
                                              self.params.keeper_fixed, self.params.dynamic_roles)
         self.previous, self.role = assignment, assignment[self.player]
-        on_field = [(m.player, m.x, m.y, bool(m.flags & Flags.FALLEN)) for m in live
+        on_field = [(m.player, m.x, m.y, m.fallen) for m in live
                     if m.player != self.player and not m.penalized and m.player not in penalized]
         return RoleAssignment(self.role, sorted(assignment.items()),
                               [u / UTILITY_SCALE for u in mine], sorted(assignment),
@@ -141,9 +141,8 @@ class Coordinator:
         changed = last is not None and any(last.utilities) != any(mine)
         if not (self.rate.allow(now) or changed):
             return None
-        flags = Flags((Flags.PENALIZED if seen.penalized else 0)
-                      | (Flags.FALLEN if seen.fallen else 0)
-                      | (Flags.BALL_SEEN if seen.ball_age == 0.0 else 0))
+        flags = Flags((PENALIZED if seen.penalized else 0) | (FALLEN if seen.fallen else 0)
+                      | (BALL_SEEN if seen.ball_age == 0.0 else 0))
         self.seq += 1
         tokens = self.plan.take() if self.plan is not None else ()
         stamp, previous = self.announced.bids[-1] if self.announced.bids else (now, Bid(self.player, ()))

@@ -49,6 +49,9 @@ class Flags(IntFlag):
     BALL_SEEN = 4
 
 
+PENALIZED, FALLEN, BALL_SEEN = (int(f) for f in Flags)
+
+
 class TokenKind(IntEnum):
     FIRE = 1
     ACK = 2
@@ -97,7 +100,11 @@ class TeamMessage(NamedTuple):
 
     @property
     def penalized(self) -> bool:
-        return bool(self.flags & Flags.PENALIZED)
+        return bool(int(self.flags) & PENALIZED)  # on ints: IntFlag's `&` builds a Flags
+
+    @property
+    def fallen(self) -> bool:
+        return bool(int(self.flags) & FALLEN)
 
 
 SEEN_PACKETS = 256

@@ -15,7 +15,7 @@ flight; `delay` should cover the usual network latency.
 
 from __future__ import annotations
 
-from collections import deque
+from bisect import bisect_right
 from collections.abc import Collection
 from dataclasses import dataclass, field
 
@@ -27,23 +27,30 @@ HISTORY = 2.0  # s of messages kept per teammate
 
 @dataclass(slots=True)
 class BidHistory:
-    """Bids stamped with the time they were announced, oldest first."""
+    """Bids stamped with the time they were announced, oldest first; the bids older than
+    `HISTORY` s but the newest of them are dropped. `stamps` mirrors the bids' times for a
+    binary search (a Python scan of the ~12 bids inside the consensus delay cost more than
+    the rest of a teammate's bookkeeping)."""
 
-    bids: deque[tuple[float, Bid]] = field(default_factory=deque)
+    bids: list[tuple[float, Bid]] = field(default_factory=list)
+    stamps: list[float] = field(default_factory=list)
 
     def add(self, time: float, bid: Bid) -> None:
-        self.bids.append((time, bid))
-        while len(self.bids) > 1 and self.bids[1][0] <= time - HISTORY:
-            self.bids.popleft()
+        if self.stamps and time < self.stamps[-1]:  # out of order: kept sorted by stamp
+            at = bisect_right(self.stamps, time)
+            self.stamps.insert(at, time)
+            self.bids.insert(at, (time, bid))
+        else:
+            self.stamps.append(time)
+            self.bids.append((time, bid))
+        old = bisect_right(self.stamps, time - HISTORY) - 1
+        if old > 0:
+            del self.stamps[:old], self.bids[:old]
 
     def at(self, time: float) -> Bid:
-        """The newest bid announced at or before `time`, else the oldest one known. Searched
-        from the newest end: stamps only grow (the receiver refuses replayed sequence numbers)
-        and `time` is a fraction of a second back, so few bids are looked at."""
-        for stamp, bid in reversed(self.bids):
-            if stamp <= time + 1e-6:
-                return bid
-        return self.bids[0][1]
+        """The newest bid announced at or before `time`, else the oldest one known."""
+        i = bisect_right(self.stamps, time + 1e-6)
+        return self.bids[i - 1 if i else 0][1]
 
 
 @dataclass(slots=True)
