@@ -11,8 +11,9 @@ The camera match runs on one thread and on two (render and each robot's sight sh
 `SPQR_RENDER_THREADS`): the same match, two wall-clock figures.
 Seed 21 and these durations were never used to tune anything; the halves are short (a run
 takes a few minutes here), and a match's first seconds (READY, SET, kick-off) are in every
-figure. `python -m benchmarks.team_speed [SCALE]` scales every match's length (0.25: a
-quick look).
+figure. `python -m benchmarks.team_speed [SCALE] [oracle|camera]` scales every match's length
+(0.25: a quick look) and plays only the rows of that percept source (with the baseline row,
+the same-run baseline of all: `oracle` skips the slow camera rows).
 """
 
 from __future__ import annotations
@@ -88,15 +89,24 @@ def cpu_seconds() -> float:
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
-def main(scale: float = 1.0) -> None:
+def chosen(perception: str | None) -> tuple[Scenario, ...]:
+    """The scenarios of one percept source (all for None), the baseline row always first."""
+    if perception not in (None, "oracle", "camera"):
+        raise SystemExit(f"team_speed: percept source {perception!r}: expected oracle or camera")
+    return tuple(s for s in SCENARIOS
+                 if perception is None or s.perception == perception or s is SCENARIOS[0])
+
+
+def main(scale: float = 1.0, perception: str | None = None) -> None:
     figures, budgets = [], {}
+    scenarios = chosen(perception)
     with tempfile.TemporaryDirectory() as tmp:
-        for scenario in {(s.teams, s.perception): s for s in SCENARIOS}.values():
+        for scenario in {(s.teams, s.perception): s for s in scenarios}.values():
             play(scenario, 2.0, Path(tmp))  # warm-up: numba compilation, caches
-        runs = {s.name: play(s, s.seconds * scale, Path(tmp)) for s in SCENARIOS}
+        runs = {s.name: play(s, s.seconds * scale, Path(tmp)) for s in scenarios}
     base = runs[SCENARIOS[0].name]
     base_name = f"{SCENARIOS[0].name} (one core)"
-    for scenario in SCENARIOS:
+    for scenario in scenarios:
         run = runs[scenario.name]
         budgets[scenario.name] = run.budget
         own = scenario is SCENARIOS[0]
@@ -107,14 +117,16 @@ def main(scale: float = 1.0) -> None:
                               "real time" if own else base_name,
                               1.0 if own else base.by_wall))
     base_total = base.budget["total_us_per_robot_frame"]
-    for scenario in SCENARIOS:
+    for scenario in scenarios:
         for stage, us in budgets[scenario.name]["us_per_robot_frame"].items():
             figures.append(Figure(f"{scenario.name}: {stage} per robot-frame", us, "us",
                                   f"{base_name}: all stages", base_total))
     report("team_speed", figures, seed=SEED,
            extra={"budgets_us_per_robot_frame": budgets, "scale": scale,
-                  "seconds": {s.name: s.seconds * scale for s in SCENARIOS}})
+                  "percepts": perception or "all",
+                  "seconds": {s.name: s.seconds * scale for s in scenarios}})
 
 
 if __name__ == "__main__":
-    main(float(sys.argv[1]) if len(sys.argv) > 1 else 1.0)
+    main(float(sys.argv[1]) if len(sys.argv) > 1 else 1.0,
+         sys.argv[2] if len(sys.argv) > 2 else None)
