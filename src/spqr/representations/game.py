@@ -99,10 +99,13 @@ class GameState(Representation):
         return next(t for t in self.teams if t.color == color)
 
     def penalized(self, color: TeamColor, number: int) -> bool:
-        """Whether that player serves a penalty (False when the state does not list it)."""
-        team = next((t for t in self.teams if t.color == color), None)
-        return bool(team and len(team.players) >= number
-                    and team.player(number).penalty is not Penalty.NONE)
+        """Whether that player serves a penalty (False when the state does not list it).
+        A loop, not next() over a generator: every module of every robot asks each frame."""
+        for team in self.teams:
+            if team.color == color:
+                return (len(team.players) >= number
+                        and team.player(number).penalty is not Penalty.NONE)
+        return False
 
 
 class RefereeEventKind(str, Enum):
