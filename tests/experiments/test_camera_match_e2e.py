@@ -16,10 +16,12 @@ SEED = 1801  # a development seed
 # ~49 s with the heavy-tailed filter of the next localization change (the match plays
 # differently); ~62 s CPU for the 3 camera robots
 HALF = 60
-# benchmarks/localization.py, camera source: the spqr team's mean MCL position error while
-# playing, 172 mm on held-out seed 150111 (benchmarks/results/localization.json, run on main
-# ae29173, docs/localization.md); the test allows twice it: rerun it and tighten this.
-CAMERA_BENCHMARK_MM = 172.0
+# benchmarks/localization.py's accuracy run, camera source: the spqr team's mean MCL
+# position error while playing, 105 mm on held-out seed 150111 (one 30 s half, with the
+# turn noise and start lag of docs/localization.md, 2026-12-17 evening; 172 mm in
+# benchmarks/results/localization.json, run on main ae29173); the test allows twice it
+# (seed 1801, 60 s: 56 / 54 mm): rerun it and tighten this.
+CAMERA_BENCHMARK_MM = 105.0
 SPQR, BASELINE = ("red 1", "red 2"), ("blue 1",)
 
 

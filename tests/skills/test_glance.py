@@ -1,22 +1,24 @@
-"""Active localization: the head turns to landmarks while the pose is invalid or uncertain,
-never while a near ball is in play."""
+"""Active localization: the head turns to landmarks while the pose is invalid or uncertain
+or no landmark was seen for a while, never while a near ball is in play."""
 
 import math
 
-from spqr.field import FIELD
+from spqr.field import FIELD, Color
 from spqr.representations.modeling import BallModel, RobotPose
 from spqr.representations.motion import MotionRequest, MotionType
+from spqr.representations.percepts import BeaconPercept, GoalPercept, LandmarkPercept
 from spqr.skills import SkillParams
-from spqr.skills.head import glance, landmark_pan
+from spqr.skills.head import LandmarkClock, glance, landmark_pan
 
 P = SkillParams()
 BALL_PAN = 0.3  # what the plan asked for: look at the ball
 LOST = BallModel()  # never seen
 
 
-def head(pose: RobotPose, time: float, ball: BallModel = LOST) -> tuple[float, float, float]:
+def head(pose: RobotPose, time: float, ball: BallModel = LOST,
+         blind: float = 0.0) -> tuple[float, float, float]:
     request = MotionRequest(MotionType.WALK, head_tilt=-0.5, head_pan=BALL_PAN, head_nod=0.0)
-    out = glance(request, pose, ball, time, P)
+    out = glance(request, pose, ball, time, P, blind)
     return out.head_tilt, out.head_pan, out.head_nod
 
 
@@ -48,3 +50,22 @@ def test_a_near_ball_keeps_the_head_on_it_whatever_the_pose():
     far = BallModel(2000.0, 0.0, age=0.0)
     assert head(RobotPose(0.0, 0.0, 0.0, 300.0, True), 0.1, far)[1] != BALL_PAN
     assert math.isfinite(head(RobotPose(0.0, 0.0, math.pi, 300.0, True), 0.1)[1])
+
+
+def test_no_landmark_for_a_while_sweeps_even_a_certain_pose():
+    pose = RobotPose(0.0, 0.0, 0.0, 50.0, True)  # tight, and maybe metres off
+    times = [k / 30 for k in range(int(30 * P.glance_period) * 4)]
+    swept = [t for t in times if head(pose, t, blind=P.glance_blind + 0.1)[1] != BALL_PAN]
+    assert abs(len(swept) / len(times) - P.lost_share) < 0.05
+    assert all(head(pose, t, blind=P.glance_blind - 0.1)[1] == BALL_PAN for t in times)
+
+
+def test_the_landmark_clock_counts_from_the_last_landmark_in_view():
+    clock = LandmarkClock()
+    beacon = LandmarkPercept([BeaconPercept("pink-yellow", Color.PINK, Color.YELLOW, 2000.0, 0.1)])
+    assert clock.update(LandmarkPercept(), 1.0) == 0.0  # the first frame starts the clock
+    assert clock.update(LandmarkPercept(), 3.5) == 2.5
+    assert clock.update(beacon, 4.0) == 0.0
+    goal = LandmarkPercept(goals=[GoalPercept(Color.YELLOW, 3000.0, 0.0, 0.1, -0.1, True)])
+    assert clock.update(goal, 5.0) == 0.0
+    assert clock.update(LandmarkPercept(), 9.0) == 4.0

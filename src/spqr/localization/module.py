@@ -15,7 +15,7 @@ from spqr.core import Blackboard, Module, register
 from spqr.localization import priors
 from spqr.localization.field_map import FieldMap, field_map
 from spqr.localization.filter import MonteCarloFilter
-from spqr.localization.motion import odometry_delta
+from spqr.localization.motion import StartLag, odometry_delta
 from spqr.localization.params import MclParams
 from spqr.localization.percepts import observations
 from spqr.representations.game import GamePhase, GameState
@@ -43,6 +43,8 @@ class MonteCarloLocalization(Module):
         self.phase: GamePhase | None = None
         self.penalized = False
         self.pose = RobotPose(valid=False)
+        self.lag = StartLag(self.config.start_lag_forward, self.config.start_lag_turn)
+        self.last_time: float | None = None
         k = min(self.config.cloud_size, self.config.particles)
         self._cloud_pick = np.linspace(0, self.config.particles - 1, k).astype(np.int64)
 
@@ -53,7 +55,7 @@ class MonteCarloLocalization(Module):
             self.filter = MonteCarloFilter(self.config, rng)
         flipped, penalized = _side_and_penalty(game, me)
         field = field_map(flipped)
-        delta = self._odometry(bb[OdometryData])
+        delta = self._odometry(bb[OdometryData], bb[FrameInfo].time)
         self._follow_game(game.phase, flipped, penalized, field)
         if penalized:
             self.pose = RobotPose(self.pose.x, self.pose.y, self.pose.theta, self.pose.deviation,
@@ -72,9 +74,14 @@ class MonteCarloLocalization(Module):
         bb[ParticleCloud] = self._cloud(estimate.weight, correction.quality, correction.replaced,
                                         estimate.covariance)
 
-    def _odometry(self, odometry: OdometryData) -> tuple[float, float, float]:
+    def _odometry(self, odometry: OdometryData, time: float) -> tuple[float, float, float]:
+        """What the body moved since the last frame: the odometry's displacement, behind it
+        while a walk starts from standing (`StartLag`)."""
         last, self.last_odometry = self.last_odometry, odometry
-        return (0.0, 0.0, 0.0) if last is None else odometry_delta(last, odometry)
+        before, self.last_time = self.last_time, time
+        if last is None:
+            return 0.0, 0.0, 0.0
+        return self.lag.body(odometry_delta(last, odometry), time - before)
 
     def _follow_game(self, phase: GamePhase, flipped: bool, penalized: bool,
                      field: FieldMap) -> None:

@@ -21,6 +21,34 @@ def odometry_delta(before: OdometryData, after: OdometryData) -> tuple[float, fl
     return c * dx + s * dy, -s * dx + c * dy, dth
 
 
+class StartLag:
+    """The body's walk behind the odometry's: odometry counts the walk engine's velocity, and
+    from standing the body follows it with a first-order lag per axis (MuJoCo: the first
+    steps lose ground; configs/motion_calibration.toml, normal gait: 0.12 s forward, 0.52 s
+    turning) until every axis has 90 % of it; walking, it follows at once. `body` turns an
+    odometry displacement into the one the body is believed to have made."""
+
+    def __init__(self, forward: float, turn: float) -> None:
+        self.lags = (forward, 0.0, turn)
+        self.velocity = [0.0, 0.0, 0.0]  # believed body velocity, mm/s, mm/s, rad/s
+        self.starting = True
+
+    def body(self, delta: tuple[float, float, float], dt: float) -> tuple[float, float, float]:
+        if dt <= 0.0 or not any(self.lags):
+            return delta
+        v, target = self.velocity, [d / dt for d in delta]
+        if abs(v[0]) + abs(v[1]) <= 1.0 and abs(v[2]) <= 0.01:
+            self.starting = True
+        if not self.starting:
+            self.velocity = target
+            return delta
+        for k, lag in enumerate(self.lags):
+            v[k] += (target[k] - v[k]) * (1.0 if lag <= 0.0 else -math.expm1(-dt / lag))
+        if any(target) and all(abs(t) < 1e-6 or u * t >= 0.9 * t * t for u, t in zip(v, target, strict=True)):
+            self.starting = False
+        return v[0] * dt, v[1] * dt, v[2] * dt
+
+
 def predict(particles: ParticleSet, delta: tuple[float, float, float], params: MclParams,
             rng: np.random.Generator) -> None:
     """Move every particle by the robot-frame displacement `delta` plus independent noise:

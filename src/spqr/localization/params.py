@@ -35,7 +35,13 @@ class MclParams:
     seed: int = 0  # mixed with the match seed, team and number: each robot its own stream
     # motion model: odometry displacement as the proposal, noise proportional to it
     odometry_trans_ratio: float = 0.08  # translation sigma per mm moved
-    odometry_rot_ratio: float = 0.10  # rotation sigma per rad turned
+    # rotation sigma per rad turned: wide, as a turn started from standing is over-reported
+    # (the body lags the walk engine, 0.52 s in MuJoCo; field players turn 0.73-0.86 of what
+    # their odometry says, docs/localization.md)
+    odometry_rot_ratio: float = 0.5
+    # from standing the body lags the odometry's walk engine (s; 0: no lag; motion.StartLag)
+    start_lag_forward: float = 0.12
+    start_lag_turn: float = 0.52
     odometry_drift: float = 0.0005  # extra rotation sigma per mm moved (rad/mm)
     # constant sigma per frame (mm, rad): keeps the cloud from collapsing onto one pose and
     # follows what odometry never sees (pushes, a blocked walk: up to ~6 mm a frame)

@@ -11,6 +11,7 @@ import numpy as np
 from spqr.field import FIELD, Pose2D, camera_transform
 from spqr.representations.modeling import BallModel, RobotPose
 from spqr.representations.motion import MotionRequest
+from spqr.representations.percepts import LandmarkPercept
 from spqr.skills.params import SkillParams
 
 NECK_X = 67.5  # pan axis, mm forward of the body centre (FIELD.md neck tilt joint)
@@ -66,16 +67,18 @@ HORIZON = (0.0, 0.1)  # (tilt, nod) rad: the view of beacons and goals beyond a 
 
 
 def glance(request: MotionRequest, pose: RobotPose, ball: BallModel, time: float,
-           params: SkillParams) -> MotionRequest:
+           params: SkillParams, blind: float = 0.0) -> MotionRequest:
     """Active localization, as the seed's scan while the pose is invalid: the head turns to
-    landmarks when the pose is invalid (a sweep of the horizon, `lost_share` of the time) or
-    uncertain (a `glance_time` look at one landmark every `glance_period`, a different one
-    each time), unless a known ball is near enough to be in play."""
+    landmarks when the pose is invalid or no landmark has been seen for `glance_blind` s
+    (`blind`: a tight cloud fitted to lines alone may be metres off, as a kidnapped robot
+    facing the side line is: a sweep of the horizon, `lost_share` of the time, until one is
+    seen) or uncertain (a `glance_time` look at one landmark every `glance_period`, a
+    different one each time), unless a known ball is near enough to be in play."""
     if ball.known and math.hypot(ball.x - pose.x, ball.y - pose.y) < params.glance_ball_distance:
         return request
     period = params.glance_period
     phase, cycle = time % period, int(time // period)
-    if not pose.valid:
+    if not pose.valid or blind > params.glance_blind:
         if phase < params.lost_share * period:
             request.head_tilt, request.head_nod = HORIZON
             request.head_pan = 1.4 * math.sin(2.5 * time)
@@ -89,6 +92,18 @@ def glance(request: MotionRequest, pose: RobotPose, ball: BallModel, time: float
         request.head_tilt, request.head_nod = HORIZON
         request.head_pan = bearings[cycle % len(bearings)]
     return request
+
+
+class LandmarkClock:
+    """Seconds since a beacon, post or goal was last in view: the `blind` of `glance`."""
+
+    def __init__(self) -> None:
+        self.seen: float | None = None
+
+    def update(self, landmarks: LandmarkPercept, time: float) -> float:
+        if self.seen is None or landmarks.beacons or landmarks.posts or landmarks.goals:
+            self.seen = time
+        return time - self.seen
 
 
 def landmark_pan(lx: float, ly: float) -> float:

@@ -42,8 +42,9 @@ class SkillParams:
     # steps sideways faster than the normal gait and its odometry drifts less), or "normal"
     # (the ablation).
     keeper_gait: str = "goalkeeper"
-    # Active localization (`skills.head.glance`): while the pose is invalid the head sweeps
-    # the horizon for landmarks `lost_share` of the time; while its deviation exceeds
+    # Active localization (`skills.head.glance`): while the pose is invalid, or no landmark
+    # was seen for glance_blind s, the head sweeps the horizon for landmarks `lost_share` of
+    # the time; while its deviation exceeds
     # glance_deviation it glances at a landmark for glance_time s every glance_period s;
     # never while a known ball is nearer than glance_ball_distance (the robot is playing it).
     glance_deviation: float = 120.0
@@ -51,6 +52,7 @@ class SkillParams:
     glance_time: float = 0.5
     lost_share: float = 0.6
     glance_ball_distance: float = 600.0
+    glance_blind: float = 3.0
 
     def __post_init__(self) -> None:
         """The calibration is read (and a bad one reported) when the team loads, not at the

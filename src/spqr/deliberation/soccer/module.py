@@ -36,9 +36,9 @@ from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
 from spqr.representations.game import GamePhase, GameState
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
-from spqr.representations.percepts import RobotPercept
+from spqr.representations.percepts import LandmarkPercept, RobotPercept
 from spqr.skills import SkillParams
-from spqr.skills.head import glance, with_head
+from spqr.skills.head import LandmarkClock, glance, with_head
 from spqr.skills.set_play import set_play
 
 PLAY_LIMIT = 20.0   # s: a play not over by then is left
@@ -61,7 +61,7 @@ class PlanBehavior(Module):
     (`spqr.skills.SkillParams`: kick windows, distances)."""
 
     requires = (GameState, PlayerIdentity, RobotPose, BallModel, FrameInfo, MotionInfo,
-                RoleAssignment, TeamBall, PlanLogDirectory, RobotPercept)
+                RoleAssignment, TeamBall, PlanLogDirectory, RobotPercept, LandmarkPercept)
     provides = (MotionRequest, ActivePlan, PlanSync)
 
     Params = PlanBehaviorParams
@@ -82,6 +82,7 @@ class PlanBehavior(Module):
         self.listener: PlanTokens | None = None     # the supporter's, waiting for a pass
         self.names: dict[str, int] = {}
         self.plays = 0                               # two-robot plays joined so far
+        self.landmarks = LandmarkClock()             # how long no landmark was seen: glance
 
     def update(self, bb: Blackboard) -> None:
         game, me, pose, frame = bb[GameState], bb[PlayerIdentity], bb[RobotPose], bb[FrameInfo]
@@ -98,18 +99,19 @@ class PlanBehavior(Module):
                       if (n := roles.holder(r)) is not None}
         w.supporter = self.names.get("supporter") if len(self.names) == 2 else None
         penalized = game.penalized(me.team, me.number)
+        blind = self.landmarks.update(bb[LandmarkPercept], frame.time)
         if game.phase is not GamePhase.PLAYING or penalized:
             self.stop()
             self.leave_play()
             bb[MotionRequest] = (MotionRequest(MotionType.STAND) if penalized else glance(with_head(
                 set_play(BASELINE_NUMBER[role], game.phase, game.kickoff_team == me.team, w.pose),
-                w.pose, w.ball, frame.time), pose, w.ball, frame.time, self.params))
+                w.pose, w.ball, frame.time), pose, w.ball, frame.time, self.params, blind))
         else:
             w.see_robots(bb[RobotPercept].robots)
             self.listen()
             if self.play is None or not self.tick_play():
                 self.tick(bb.get(PlanLogDirectory))
-            request = glance(w.command(), pose, w.ball, frame.time, self.params)
+            request = glance(w.command(), pose, w.ball, frame.time, self.params, blind)
             bb[MotionRequest] = (guard(request, w, bb[RobotPercept].robots)
                                  if self.params.rule_guards else request)
         bb[ActivePlan] = self.active()
