@@ -82,7 +82,7 @@ def test_the_keeper_chasing_a_ball_past_its_goal_line_stops_inside_the_field():
 def test_a_ball_on_the_goal_line_in_the_opponent_mouth_stays_within_reach():
     """Before the mouth only `MOUTH_GUARD` holds the striker back (leaving the field needs all
     four paws beyond the line), so it can push a ball resting on the line in; beside the
-    mouth the line guard stops it as before."""
+    mouth with the ball away from the line the line guard stops it as before."""
 
     def push(w):
         return MotionRequest(MotionType.WALK, 200.0, 0.0, 0.0)
@@ -90,18 +90,65 @@ def test_a_ball_on_the_goal_line_in_the_opponent_mouth_stays_within_reach():
     start = Pose2D(FIELD.half_length - 400.0, 300.0, 0.0)
     in_mouth = play(start, BallModel(FIELD.half_length - 50.0, 330.0, 0.0, 0.0, 0.0),
                     Role.STRIKER, push, 4.0)
-    beside = play(start, BallModel(FIELD.half_length - 50.0, 600.0, 0.0, 0.0, 0.0),
+    beside = play(start, BallModel(FIELD.half_length - 400.0, 600.0, 0.0, 0.0, 0.0),
                   Role.STRIKER, push, 4.0)
     reach = max(p.x for p, _ in in_mouth)
     assert FIELD.half_length - MOUTH_GUARD - 10.0 < reach <= FIELD.half_length - MOUTH_GUARD + 10.0
     assert max(p.x for p, _ in beside) <= FIELD.half_length - LINE_GUARD + 10.0
 
 
-def test_a_ball_believed_beyond_a_line_is_played_where_the_referee_would_put_it():
+def test_a_ball_by_the_opponent_goal_line_beside_the_mouth_stays_within_reach():
+    """A ball 50 mm inside the opponent goal line, 200 mm beside the post: the striker may
+    walk to `MOUTH_GUARD` of the line to play it (the wide guard held it 200 mm off, short of
+    any kick, for most of a 3 minute run); at its own goal line the wide guard holds."""
+
+    def push(w):
+        return MotionRequest(MotionType.WALK, 200.0, 0.0, 0.0)
+
+    y = FIELD.goal_width / 2 + 200.0
+    attack = play(Pose2D(FIELD.half_length - 400.0, y - 30.0, 0.0),
+                  BallModel(FIELD.half_length - 50.0, y, 0.0, 0.0, 0.0), Role.STRIKER, push, 4.0)
+    reach = max(p.x for p, _ in attack)
+    assert FIELD.half_length - MOUTH_GUARD - 10.0 < reach <= FIELD.half_length - MOUTH_GUARD + 10.0
+    own = play(Pose2D(-FIELD.half_length + 400.0, y - 30.0, math.pi),
+               BallModel(-FIELD.half_length + 50.0, y, 0.0, 0.0, 0.0), Role.STRIKER, push, 4.0)
+    assert min(p.x for p, _ in own) >= -FIELD.half_length + LINE_GUARD - 10.0
+
+
+def believed(ball: BallModel) -> BallModel:
     w = SoccerWorld()
-    w.new_frame(Pose2D(0.0, 0.0, 0.0), BallModel(3738.0, -703.0, 0.0, 0.0, 2.6), MotionInfo(),
-                0.0, Role.STRIKER)
-    assert (w.ball.x, w.ball.y) == (FIELD.half_length, -703.0)
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), ball, MotionInfo(), 0.0, Role.STRIKER)
+    return w.ball
+
+
+def test_a_ball_believed_beyond_a_line_is_played_at_the_edge_of_play():
+    """Just beyond a line the ball is taken where it is still in play (the whole ball beyond
+    the line is out); one resting on the goal line keeps its place, so a kick aimed at it
+    meets it."""
+    edge = FIELD.line_width / 2 + FIELD.ball_radius
+    out = believed(BallModel(FIELD.half_length + 150.0, -703.0, 0.0, 0.0, 2.6))
+    assert (out.x, out.y) == (FIELD.half_length + edge, -703.0) and out.known
+    side = believed(BallModel(1000.0, -FIELD.half_width - 120.0, 0.0, 0.0, 0.0))
+    assert (side.x, side.y) == (1000.0, -FIELD.half_width - edge)
+    on_line = believed(BallModel(FIELD.half_length + 40.0, -42.0, 0.0, 0.0, 0.0))
+    assert (on_line.x, on_line.y) == (FIELD.half_length + 40.0, -42.0)
+
+
+def test_a_ball_seen_beyond_the_carpet_is_not_known_until_seen_again():
+    """No ball in play is seen beyond the carpet: a false ball (the striker chased one into
+    leaving the field). It stays unknown while the filter carries it on, until the ball is
+    seen again; a ball last seen inside and predicted rolling out is played at the edge."""
+    w = SoccerWorld()
+    frames = [BallModel(3738.0, -703.0, 0.0, 0.0, 0.0), BallModel(3738.0, -703.0, 0.0, 0.0, 0.5),
+              BallModel(1200.0, 300.0, 0.0, 0.0, 0.0)]
+    known = []
+    for k, ball in enumerate(frames):
+        w.new_frame(Pose2D(0.0, 0.0, 0.0), ball, MotionInfo(), k * DT, Role.STRIKER)
+        known.append(w.ball.known)
+    assert known == [False, False, True]
+    rolled_out = BallModel(-700.0, -FIELD.carpet_width / 2 - 700.0, 0.0, -900.0, 1.2)
+    w.new_frame(Pose2D(0.0, 0.0, 0.0), rolled_out, MotionInfo(), 1.0, Role.STRIKER)
+    assert w.ball.known and w.ball.y == -FIELD.half_width - FIELD.line_width / 2 - FIELD.ball_radius
 
 
 def test_a_defender_inside_its_own_penalty_area_walks_out_and_the_striker_may_stay():

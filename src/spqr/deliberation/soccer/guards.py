@@ -10,9 +10,9 @@ guards act on what the robot believes, each frame, after the action:
   chest for `HOLD_LIMIT` s without a kick: step back until it is clear (the referee ends a
   hold once the ball has been out of the region for 0.25 s);
 - **leaving the field**: no velocity outwards within `LINE_GUARD` mm of a line, `MOUTH_GUARD`
-  mm before the opponent goal's mouth (leaving needs all four paws beyond the line; with the
-  wider guard a ball resting on the goal line was out of reach and the striker dithered
-  before it for minutes);
+  mm before the opponent goal's mouth or while the ball lies by the opponent goal line
+  (leaving needs all four paws beyond the line; with the wider guard a ball resting on the
+  goal line was out of reach and the striker dithered before it for minutes);
 - **illegal defender**: a field player that may not defend (not the striker, nor the striker
   while two teammates are in the area already) walks out of its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
@@ -106,9 +106,21 @@ def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:
     """The walk (robot frame) without its component out of the field near a line."""
     c, s = math.cos(w.pose.theta), math.sin(w.pose.theta)
     fx, fy = vx * c - vy * s, vx * s + vy * c
-    mouth = w.pose.x > 0.0 and w.ball.known and abs(w.ball.y) < FIELD.goal_width / 2
-    if abs(w.pose.x) > FIELD.half_length - (MOUTH_GUARD if mouth else LINE_GUARD) and fx * w.pose.x > 0.0:
+    if abs(w.pose.x) > FIELD.half_length - _goal_line_guard(w) and fx * w.pose.x > 0.0:
         fx = 0.0
     if abs(w.pose.y) > FIELD.half_width - LINE_GUARD and fy * w.pose.y > 0.0:
         fy = 0.0
     return fx * c + fy * s, -fx * s + fy * c
+
+
+def _goal_line_guard(w: SoccerWorld) -> float:
+    """How far inside a goal line walking outwards stops: `MOUTH_GUARD` at the opponent's
+    line while the ball is believed before the mouth, or within `LINE_GUARD` of that line
+    anywhere between the side lines (to play a ball there the robot must stand closer than LINE_GUARD: a
+    ball 30-100 mm inside the line beside the mouth held the oracle challenger before it for
+    106 and 158 s of its 3 minutes, development seeds 8 and 15), else `LINE_GUARD`."""
+    if w.pose.x <= 0.0 or not w.ball.known:
+        return LINE_GUARD
+    before_mouth = abs(w.ball.y) < FIELD.goal_width / 2
+    on_the_line = w.ball.x > FIELD.half_length - LINE_GUARD and abs(w.ball.y) < FIELD.half_width
+    return MOUTH_GUARD if before_mouth or on_the_line else LINE_GUARD

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from spqr.field import FIELD, Pose2D
 from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.game import TeamColor
-from spqr.representations.modeling import BallModel
+from spqr.representations.modeling import BALL_MEMORY, BallModel
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
 from spqr.representations.percepts import SeenRobot
 from spqr.skills import SkillParams
@@ -40,11 +40,18 @@ def in_own_area(x: float, y: float) -> bool:
             and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
+IN_PLAY = FIELD.line_width / 2 + FIELD.ball_radius  # mm beyond a line's middle: still in play
+
+
 def on_field(ball: BallModel) -> BallModel:
-    """The ball inside the field lines: one believed beyond them (a prediction carried on
-    past a line, a stale estimate) is where the referee would put it back, near the line."""
-    x = max(-FIELD.half_length, min(FIELD.half_length, ball.x))
-    y = max(-FIELD.half_width, min(FIELD.half_width, ball.y))
+    """The ball where it can still be in play: one believed farther out (a prediction
+    carried on past a line, an estimate's error) is taken at the edge. The edge is the
+    referee's, the whole ball beyond the line (`IN_PLAY`), not the line: a ball resting on
+    the goal line, believed on the line's middle, drew short kicks that missed it by 40 mm,
+    15-20 times over 40 s on development seeds 6 and 9 of the lighting challenge."""
+    edge_x, edge_y = FIELD.half_length + IN_PLAY, FIELD.half_width + IN_PLAY
+    x = max(-edge_x, min(edge_x, ball.x))
+    y = max(-edge_y, min(edge_y, ball.y))
     return ball if (x, y) == (ball.x, ball.y) else dataclasses.replace(ball, x=x, y=y)
 
 
@@ -71,16 +78,30 @@ class SoccerWorld:
     teammate_at_ball_seen: float = -1e9   # when a teammate was last seen playing the ball
     teammates: list[tuple[int, float, float, bool]] = field(default_factory=list)  # messages'
     keeper: int | None = None             # the teammate playing goalkeeper
+    seen_off_carpet: bool = False         # the ball was last seen beyond the carpet
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
-        self.pose, self.ball, self.motion, self.time, self.role = pose, on_field(ball), motion, time, role
+        self.pose, self.motion, self.time, self.role = pose, motion, time, role
+        self.ball = self.in_play(ball)
         self.team_ball = team_ball
         self.legs, self.head = None, None
         if self.ball.known and in_hold_zone(*self.ball_local()):
             self.at_ball_since = time if self.at_ball_since is None else self.at_ball_since
         else:
             self.at_ball_since = None
+
+    def in_play(self, ball: BallModel) -> BallModel:
+        """The believed ball as the plans play it (`on_field`). A ball last *seen* beyond the
+        carpet is no ball in play, but a false one (the vision's ghosts appear anywhere in
+        view: the lighting challenge's striker chased ones 1-1.5 m off the field, into
+        leaving it, on development seeds 2 and 12): not known until the ball is seen again.
+        A ball predicted rolling out, last seen inside, is still played at the edge."""
+        if ball.age == 0.0:  # seen this frame
+            self.seen_off_carpet = not FIELD.carpet.contains(ball.x, ball.y)
+        if self.seen_off_carpet:
+            return dataclasses.replace(ball, age=max(ball.age, BALL_MEMORY))
+        return on_field(ball)
 
     def see_robots(self, robots: list[SeenRobot]) -> None:
         """Note a teammate seen nearer the ball than this robot and close to it (robot frame)."""
