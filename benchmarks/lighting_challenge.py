@@ -62,14 +62,16 @@ def done_runs() -> dict[tuple, dict]:
 def figures(rows: list[dict], schedules: list[str]) -> tuple[list[Figure], dict]:
     figs, table = [], {}
     for schedule in schedules:
-        goals = {s: [r["goals"] for r in rows if r["schedule"] == schedule and r["segmenter"] == s]
-                 for s in SEGMENTERS}
-        seeds = min(len(g) for g in goals.values())
+        by_seed = {s: {r["seed"]: r["goals"] for r in rows
+                       if r["schedule"] == schedule and r["segmenter"] == s} for s in SEGMENTERS}
+        paired = sorted(set.intersection(*(set(g) for g in by_seed.values())))
+        seeds = len(paired)
         if seeds == 0:
             continue
-        mean = {s: statistics.fmean(g[:seeds]) for s, g in goals.items()}
-        table[schedule] = {"seeds": seeds, "mean_goals": mean,
-                           "goals": {s: g[:seeds] for s, g in goals.items()}}
+        goals = {s: [g[seed] for seed in paired] for s, g in by_seed.items()}
+        mean = {s: statistics.fmean(g) for s, g in goals.items()}
+        table[schedule] = {"seeds": seeds, "seed_list": paired, "mean_goals": mean,
+                           "goals": goals}
         figs.append(Figure(f"{schedule}: dynamic goals / 3 min", mean["dynamic"], "goals",
                            "oracle (upper bound)", mean["oracle"],
                            {"seeds": seeds, "table": mean["color_table"]}, ">= 0.8"))
