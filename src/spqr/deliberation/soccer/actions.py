@@ -68,9 +68,10 @@ class LegsAction(SoccerAction, ABC):
 
 
 class TurnSearch(LegsAction):
-    """Lost ball, reported by a teammate: the striker walks towards it, stopping short of it
-    and facing it; the others turn to face it where they stand. Nobody knows where it is:
-    the baseline's search (look, turn a circle, go where it was last seen)."""
+    """Lost ball, reported (by a teammate, or on the centre spot after a goal): the striker
+    walks towards it, stopping short of it and facing it; the others turn to face it where
+    they stand. Nobody knows where it is: the baseline's search (look, turn a circle, go
+    where it was last seen)."""
 
     SHORT_OF_BALL = 500.0  # mm: close enough for the camera to find it
     # mm: the own ball lost this close ahead may be at the chin; turning would carry it there
@@ -83,7 +84,7 @@ class TurnSearch(LegsAction):
 
     def walk(self) -> MotionRequest:
         w = self.world
-        reported = w.teammates_ball()
+        reported = w.reported_ball()
         # a ball at the feet (last seen there, or reported there) is under the camera: step
         # back until it is in view, or the robot holds it
         step_back = (back_off(w.pose, w.ball, w.gait, self.OWN_BALL_REACH)
@@ -291,14 +292,14 @@ class ScanHead(HeadAction):
 
 
 class TrackBall(ScanHead):
-    """Look at the ball while it is known, else where a teammate reports it; scan when
+    """Look at the ball while it is known, else where it is reported (`reported_ball`); scan when
     nobody knows where it is."""
 
     def angles(self) -> tuple[float, float, float]:
         w = self.world
         if w.ball.known:
             return look_at(*w.ball_local())
-        reported = w.teammates_ball()
+        reported = w.reported_ball()
         if reported is not None:
             return look_at(*w.pose.to_local(reported.x, reported.y))
         return super().angles()

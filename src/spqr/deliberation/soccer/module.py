@@ -83,6 +83,7 @@ class PlanBehavior(Module):
         self.names: dict[str, int] = {}
         self.plays = 0                               # two-robot plays joined so far
         self.landmarks = LandmarkClock()             # how long no landmark was seen: glance
+        self.goals: int | None = None                # goals of both teams, last frame
 
     def update(self, bb: Blackboard) -> None:
         game, me, pose, frame = bb[GameState], bb[PlayerIdentity], bb[RobotPose], bb[FrameInfo]
@@ -92,6 +93,10 @@ class PlanBehavior(Module):
             role = NUMBER_ROLE.get(me.number, Role.SUPPORTER)
         w = self.world
         w.number, w.team = me.number, me.team
+        goals = sum(t.score for t in game.teams)
+        if self.goals is not None and goals > self.goals:
+            w.ball_placed(frame.time)
+        self.goals = goals
         w.new_frame(Pose2D(pose.x, pose.y, pose.theta), bb[BallModel], bb[MotionInfo],
                     frame.time, role, bb.get(TeamBall))
         w.teammates, w.keeper = roles.teammates, roles.holder(Role.GOALKEEPER)

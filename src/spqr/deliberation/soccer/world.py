@@ -25,6 +25,7 @@ TEAMMATE_AT_BALL = 700.0   # mm: a teammate seen this close to the ball, and nea
 TEAMMATE_MEMORY = 1.5      # s a teammate seen at the ball counts (percepts come and go)
 AREA_MARGIN = 60.0         # mm around the own penalty area that counts as inside
 MAX_IN_AREA = 2            # robots of a team in its own penalty area (the keeper counts)
+PLACED_MEMORY = 15.0       # s the centre spot, where a goal puts the ball, counts as reported
 
 
 def in_hold_zone(lx: float, ly: float) -> bool:
@@ -79,6 +80,7 @@ class SoccerWorld:
     teammates: list[tuple[int, float, float, bool]] = field(default_factory=list)  # messages'
     keeper: int | None = None             # the teammate playing goalkeeper
     seen_off_carpet: bool = False         # the ball was last seen beyond the carpet
+    placed_at: float | None = None        # when a goal put the ball on the centre spot
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
@@ -97,6 +99,10 @@ class SoccerWorld:
         view: the lighting challenge's striker chased ones 1-1.5 m off the field, into
         leaving it, on development seeds 2 and 12): not known until the ball is seen again.
         A ball predicted rolling out, last seen inside, is still played at the edge."""
+        if self.placed_at is not None:
+            if self.time - ball.age < self.placed_at:  # last seen before the referee moved it
+                return dataclasses.replace(ball, age=max(ball.age, BALL_MEMORY))
+            self.placed_at = None
         if ball.age == 0.0:  # seen this frame
             self.seen_off_carpet = not FIELD.carpet.contains(ball.x, ball.y)
         if self.seen_off_carpet:
@@ -123,6 +129,22 @@ class SoccerWorld:
     def holding_for(self) -> float:
         """How long the ball has been believed in front of the chest (s), 0 when it is not."""
         return 0.0 if self.at_ball_since is None else self.time - self.at_ball_since
+
+    def ball_placed(self, time: float) -> None:
+        """A goal: the referee puts the ball on the centre spot (a kick-off; in the lighting
+        challenge play goes on from there). The ball believed where it went in is stale
+        until the ball is seen again, and the spot is where to look: the oracle challenger
+        lost 5-41 s (median 15) after each goal looking for it where it was, or turning,
+        development seeds 1-16."""
+        self.placed_at = time
+
+    def reported_ball(self) -> TeamBall | None:
+        """Where someone else says the ball is, while this robot has none: the centre spot
+        for `PLACED_MEMORY` s after a goal, else a teammate's fresher ball."""
+        if (self.placed_at is not None and not self.ball.known
+                and self.time - self.placed_at < PLACED_MEMORY):
+            return TeamBall(0.0, 0.0, self.time - self.placed_at)
+        return self.teammates_ball()
 
     def teammates_ball(self) -> TeamBall | None:
         """A ball a teammate saw more recently than this robot, while this robot has none."""
