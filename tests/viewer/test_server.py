@@ -75,6 +75,26 @@ def test_a_port_in_use_is_named_with_what_to_do():
             ViewerServer(port=port)
 
 
+def test_a_browser_gone_mid_request_prints_nothing_other_errors_still_do(capsys):
+    """A reset connection's traceback used to reach the terminal (and, from a server thread
+    of an earlier test, another test's captured output)."""
+    server = ViewerServer()
+    try:
+        with socket.create_connection(server.server_address) as client:
+            request, address = server.get_request()
+            for error in (ConnectionResetError(104, "reset by peer"), ValueError("a defect")):
+                try:
+                    raise error
+                except Exception:
+                    server.handle_error(request, address)
+            request.close()
+    finally:
+        server.server_close()
+    printed = capsys.readouterr().err
+    assert "ValueError: a defect" in printed
+    assert "ConnectionResetError" not in printed
+
+
 def one_line_error(args: list[str]) -> str:
     result = CliRunner().invoke(app, args)
     assert result.exit_code == 2, result.output

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import errno
 import json
+import sys
 import threading
 from http import HTTPStatus
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
@@ -56,6 +57,14 @@ class ViewerServer(ThreadingHTTPServer):
                 raise ViewerError(f"port {port} is in use on {HOST}: choose another with --port "
                                   "(0 picks a free one)") from None
             raise ViewerError(f"cannot listen on {HOST}:{port}: {err.strerror}") from None
+
+    def handle_error(self, request: Any, client_address: Any) -> None:
+        """A browser that closes its connection (a tab shut, a reload mid-request) is not an
+        error: the base class would print a traceback into the user's terminal. Anything
+        else is still reported."""
+        if isinstance(sys.exc_info()[1], ConnectionError):
+            return
+        super().handle_error(request, client_address)
 
     @property
     def url(self) -> str:
