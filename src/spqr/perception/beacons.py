@@ -13,6 +13,7 @@ the bands, so the goal detector must not take them for a goal.
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass
 
 import numpy as np
@@ -21,7 +22,7 @@ from spqr.field import FIELD, Field
 from spqr.field.model import Color
 from spqr.perception.projection import Projection, polar
 from spqr.representations.camera import COLOR_CODE
-from spqr.representations.perception import Blobs
+from spqr.representations.perception import REGION_DTYPE, Blobs
 from spqr.representations.percepts import BeaconPercept
 
 BAND_COLORS = (Color.YELLOW, Color.SKYBLUE)
@@ -59,20 +60,38 @@ def _image_up(projection: Projection, u: float, v: float) -> tuple[float, float]
     return (du / norm, dv / norm) if norm > 1e-9 else (0.0, -1.0)
 
 
-def _stacked(top: np.void, bottom: np.void, up: tuple[float, float], params: BeaconParams
+def _stacked(top: tuple, bottom: tuple, up: tuple[float, float], params: BeaconParams
              ) -> bool:
     """Whether region `top` sits right above region `bottom` (along the image's `up`) as
-    the two bands of a beacon do: about one band height apart, side by side, alike wide."""
-    w_top, w_bottom = int(top["u_max"] - top["u_min"]) + 1, int(bottom["u_max"] - bottom["u_min"]) + 1
-    if max(w_top, w_bottom) > params.max_width_ratio * min(w_top, w_bottom):
+    the two bands of a beacon do: about one band height apart, side by side, alike wide.
+    Regions as `_bands` tuples."""
+    if not _alike_wide(top, bottom, params):
         return False
-    h_top, h_bottom = int(top["v_max"] - top["v_min"]) + 1, int(bottom["v_max"] - bottom["v_min"]) + 1
-    du, dv = float(top["cu"]) - float(bottom["cu"]), float(top["cv"]) - float(bottom["cv"])
+    h_top, h_bottom = top[3] - top[2] + 1, bottom[3] - bottom[2] + 1
+    du, dv = top[4] - bottom[4], top[5] - bottom[5]
     along = du * up[0] + dv * up[1]
     across = abs(du * up[1] - dv * up[0])
     reach = 0.5 * (h_top + h_bottom) * (1.0 + params.gap_ratio) + params.gap
+    w_top, w_bottom = top[1] - top[0] + 1, bottom[1] - bottom[0] + 1
     return (0.5 * min(h_top, h_bottom) <= along <= reach
             and across <= (1.0 - params.overlap) * max(w_top, w_bottom) + 1.0)
+
+
+def _alike_wide(a: tuple, b: tuple, params: BeaconParams) -> bool:
+    """Whether two bands are alike wide (what `_stacked` asks first, whatever `up` is)."""
+    w_a, w_b = a[1] - a[0] + 1, b[1] - b[0] + 1
+    return max(w_a, w_b) <= params.max_width_ratio * min(w_a, w_b)
+
+
+def _bands(regions: np.ndarray, keys: list[int]) -> dict[int, tuple]:
+    """(u_min, u_max, v_min, v_max, cu, cv, area) of each region, Python numbers: the pair
+    search reads each band's fields many times, and one `tolist` costs less than a few
+    field reads of a structured row (~0.2 us each)."""
+    return dict(zip(keys, map(_BAND_FIELDS, regions[keys].tolist()), strict=True))
+
+
+_BAND_FIELDS = operator.itemgetter(*(REGION_DTYPE.names.index(n) for n in (
+    "u_min", "u_max", "v_min", "v_max", "cu", "cv", "area")))
 
 
 def _pairs(blobs: Blobs, projection: Projection, params: BeaconParams) -> list[tuple[int, int]]:
@@ -82,16 +101,22 @@ def _pairs(blobs: Blobs, projection: Projection, params: BeaconParams) -> list[t
     big = regions["area"] >= params.min_area
     pinks = [int(k) for k in blobs.of_color(Color.PINK) if big[k]]
     bands = [int(k) for c in BAND_COLORS for k in blobs.of_color(c) if big[k]]
+    if not pinks or not bands:
+        return []
+    seen = _bands(regions, pinks + bands)
     used: set[int] = set()
     pairs = []
     for p in pinks:
-        up = _image_up(projection, float(regions[p]["cu"]), float(regions[p]["cv"]))
+        pink = seen[p]
+        if not any(b not in used and _alike_wide(seen[b], pink, params) for b in bands):
+            continue  # no band to stack with whatever the image's up (not worth a ray)
+        up = _image_up(projection, pink[4], pink[5])
         options = [(b, p) for b in bands
-                   if b not in used and _stacked(regions[b], regions[p], up, params)]
+                   if b not in used and _stacked(seen[b], pink, up, params)]
         options += [(p, b) for b in bands
-                    if b not in used and _stacked(regions[p], regions[b], up, params)]
+                    if b not in used and _stacked(pink, seen[b], up, params)]
         if options:
-            top, bottom = max(options, key=lambda tb: int(regions[tb[0]]["area"] + regions[tb[1]]["area"]))
+            top, bottom = max(options, key=lambda tb: seen[tb[0]][6] + seen[tb[1]][6])
             used.add(top if top != p else bottom)
             pairs.append((top, bottom))
     return pairs

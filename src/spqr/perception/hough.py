@@ -58,6 +58,23 @@ def _vote(points, chosen, cos_t, sin_t, offset, acc, sign):
 
 
 @numba.njit(cache=True, nogil=True)
+def _vote_all(points, cos_t, sin_t, offset, acc, min_points):
+    """Every point's votes; the flat indices of the cells that reach `min_points`, in
+    ascending order (as a scan of the whole accumulator would list them, at the cost of
+    the votes alone: the accumulator has ~95000 cells, a frame ~20000 votes)."""
+    width = acc.shape[1]
+    strong = []
+    for i in range(points.shape[0]):
+        u, v = points[i, 0], points[i, 1]
+        for t in range(cos_t.shape[0]):
+            r = int(math.floor(u * cos_t[t] + v * sin_t[t] + offset))
+            acc[t, r] += 1
+            if acc[t, r] == min_points:
+                strong.append(t * width + r)
+    return np.sort(np.array(strong, dtype=np.int64))
+
+
+@numba.njit(cache=True, nogil=True)
 def _near(points, free, nx, ny, r, tolerance):
     """Free points within `tolerance` of the line nx u + ny v = r."""
     out = np.zeros(points.shape[0], dtype=np.bool_)
@@ -116,10 +133,9 @@ def _extract(points, cos_t, sin_t, offset, tolerance, max_gap, min_points, max_l
     acc = np.zeros((cos_t.shape[0], int(2.0 * offset) + 2), dtype=np.int32)
     free = np.ones(n, dtype=np.bool_)
     line_of = np.full(n, -1, dtype=np.int64)
-    _vote(points, free, cos_t, sin_t, offset, acc, 1)
     # votes only ever go down: the cells that can still win are those strong enough now
+    cells = _vote_all(points, cos_t, sin_t, offset, acc, min_points)
     flat = acc.reshape(-1)  # a view: the votes taken out below show in it
-    cells = np.flatnonzero(flat >= min_points)
     found = 0
     for _ in range(4 * max_lines):  # each pass takes a line or clears a cell
         if found == max_lines or cells.shape[0] == 0:

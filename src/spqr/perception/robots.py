@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from spqr.field import ROBOT
@@ -48,14 +49,27 @@ class RobotSighting:
 def foot_row(classes: np.ndarray, u0: int, u1: int, v0: int) -> int | None:
     """The lowest row (pixel edge) where the robot (anything but carpet: its body is white)
     going down from row v0 ends in columns u0..u1-1, or None at the bottom of the image."""
-    below = classes[v0:, u0:u1]
-    field = below == GREEN
-    if not len(below):
+    h = classes.shape[0]
+    if v0 >= h:
         return None
-    # per column, the first field pixel (the column's length when there is none)
-    first = np.where(field.any(axis=0), field.argmax(axis=0), below.shape[0])
-    lowest = int(first.max())
-    return None if lowest >= below.shape[0] else v0 + lowest
+    lowest = _carpet_start(classes, u0, min(u1, classes.shape[1]), v0)
+    return None if lowest >= h - v0 else v0 + lowest
+
+
+@numba.njit(cache=True, nogil=True)
+def _carpet_start(classes, u0, u1, v0):
+    """The most rows below v0 that any column u0..u1-1 goes before its first carpet pixel
+    (the rows to the image's bottom for a column without one)."""
+    h = classes.shape[0]
+    lowest = 0
+    for u in range(u0, u1):
+        first = h - v0
+        for v in range(v0, h):
+            if classes[v, u] == GREEN:
+                first = v - v0
+                break
+        lowest = max(lowest, first)
+    return lowest
 
 
 def detect_robots(classes: np.ndarray, blobs: Blobs, projection: Projection,

@@ -1,0 +1,58 @@
+"""The detectors' compiled shortcuts give what the plain readings of their rules give."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from spqr.perception.hough import HoughParams, _vote, _vote_all
+from spqr.perception.robots import GREEN, foot_row
+
+
+def _accumulator(points: np.ndarray, params: HoughParams) -> tuple[np.ndarray, tuple]:
+    theta = (np.arange(params.angles) + 0.5) * math.pi / params.angles
+    offset = math.hypot(208, 160) + 1.0
+    acc = np.zeros((params.angles, int(2.0 * offset) + 2), dtype=np.int32)
+    return acc, (np.cos(theta), np.sin(theta), offset)
+
+
+def test_hough_strong_cells_are_those_a_scan_of_the_accumulator_finds() -> None:
+    rng = np.random.default_rng(1801)
+    params = HoughParams()
+    for _ in range(20):
+        n = int(rng.integers(0, 400))
+        # a few lines through the image plus scattered points, at pixel centres
+        along = rng.uniform(0, 1, n)
+        start, end = rng.uniform([0, 0], [208, 160], (2, 4, 2))
+        line = rng.integers(0, 4, n)
+        points = np.floor(start[line] + along[:, None] * (end[line] - start[line])) + 0.5
+        points[: n // 3] = np.floor(rng.uniform([0, 0], [208, 160], (n // 3, 2))) + 0.5
+        acc, (cos_t, sin_t, offset) = _accumulator(points, params)
+        cells = _vote_all(points, cos_t, sin_t, offset, acc, params.min_points)
+        plain, _ = _accumulator(points, params)
+        _vote(points, np.ones(n, dtype=np.bool_), cos_t, sin_t, offset, plain, 1)
+        assert np.array_equal(acc, plain)
+        assert np.array_equal(cells, np.flatnonzero(plain.reshape(-1) >= params.min_points))
+
+
+def _plain_foot_row(classes: np.ndarray, u0: int, u1: int, v0: int) -> int | None:
+    """The numpy reading: per column the first carpet row below v0, the lowest of them."""
+    below = classes[v0:, u0:u1]
+    if not len(below):
+        return None
+    field = below == GREEN
+    first = np.where(field.any(axis=0), field.argmax(axis=0), below.shape[0])
+    lowest = int(first.max())
+    return None if lowest >= below.shape[0] else v0 + lowest
+
+
+def test_foot_row_is_where_the_last_column_reaches_the_carpet() -> None:
+    rng = np.random.default_rng(1802)
+    for _ in range(300):
+        classes = rng.choice(np.array([GREEN, 1, 6, 8], dtype=np.uint8), (160, 208),
+                             p=[0.05, 0.45, 0.25, 0.25])
+        u0 = int(rng.integers(0, 207))
+        u1 = int(rng.integers(u0 + 1, 209))
+        v0 = int(rng.integers(0, 161))
+        assert foot_row(classes, u0, u1, v0) == _plain_foot_row(classes, u0, u1, v0)
