@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from spqr.perception.goals import _post_columns
 from spqr.perception.hough import HoughParams, _vote, _vote_all
 from spqr.perception.robots import GREEN, foot_row
 
@@ -56,3 +57,30 @@ def test_foot_row_is_where_the_last_column_reaches_the_carpet() -> None:
         u1 = int(rng.integers(u0 + 1, 209))
         v0 = int(rng.integers(0, 161))
         assert foot_row(classes, u0, u1, v0) == _plain_foot_row(classes, u0, u1, v0)
+
+
+def _plain_post_edges(top: np.ndarray, bottom: np.ndarray, slack: float) -> tuple[int, ...]:
+    """The numpy reading: in each half of the goal's columns the outermost one about as
+    tall as the tallest of that half."""
+    present = bottom >= 0
+    cols = np.flatnonzero(present)
+    first, last = int(cols[0]), int(cols[-1]) + 1
+    extent = np.where(present, bottom - top + 1, 0)
+    middle = (first + last) // 2
+    edges = []
+    for lo, hi, pick in ((first, max(middle, first + 1), 0), (min(middle, last - 1), last, -1)):
+        half = extent[lo:hi]
+        edges.append(lo + int(np.flatnonzero(half >= half.max() * (1.0 - slack) - 1)[pick]))
+    return first, last, edges[0], edges[1] + 1
+
+
+def test_post_columns_are_the_outermost_tall_columns_of_each_half() -> None:
+    rng = np.random.default_rng(1803)
+    for _ in range(300):
+        width = int(rng.integers(1, 209))
+        top = rng.integers(0, 160, width).astype(np.int64)
+        bottom = np.minimum(top + rng.integers(0, 60, width), 159)
+        gaps = rng.uniform(0, 1, width) < rng.uniform(0, 0.6)
+        gaps[int(rng.integers(0, width))] = False  # some goal colour in view
+        top[gaps], bottom[gaps] = 160, -1
+        assert _post_columns(top, bottom, 0.04) == _plain_post_edges(top, bottom, 0.04)

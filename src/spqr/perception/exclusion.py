@@ -99,11 +99,9 @@ def rising_white(blobs: Blobs, projection: Projection, min_rise: int = 2,
         return []
     # the horizon's row at every column edge (it is straight in the image)
     edges = horizon_v(np.arange(intr.width + 1, dtype=float), projection.camera, intr)
-    r, runs = blobs.regions[white], blobs.runs
-    feet = _feet(r["u_min"].astype(np.int64), r["u_max"].astype(np.int64),
-                 r["v_min"].astype(np.int64), r["first_run"].astype(np.int64),
-                 r["run_count"].astype(np.int64), runs["v"].astype(np.int64),
-                 runs["u_start"].astype(np.int64), runs["u_end"].astype(np.int64),
+    r, runs = blobs.regions[white], blobs.runs  # the kernel reads their fields in place
+    feet = _feet(r["u_min"], r["u_max"], r["v_min"], r["first_run"], r["run_count"],
+                 runs["v"], runs["u_start"], runs["u_end"],
                  np.ascontiguousarray(edges, dtype=np.float64), float(intr.height),
                  float(min_rise))
     boxes = []

@@ -99,19 +99,43 @@ def _column_extents(firsts, counts, run_v, run_start, run_end, width, height):
     return top, bottom
 
 
-def _post_edges(top: np.ndarray, bottom: np.ndarray, params: GoalParams) -> tuple[int, int]:
-    """First and one-past-last column (px) of the goal's posts in the image."""
-    present = bottom >= 0
-    cols = np.flatnonzero(present)
-    first, last = int(cols[0]), int(cols[-1]) + 1
-    extent = np.where(present, bottom - top + 1, 0)
+@numba.njit(cache=True, nogil=True)
+def _post_columns(top, bottom, slack):
+    """(first, last + 1) column with goal colour, and (left post, right post + 1): in each
+    half of those columns the outermost one at least (1 - slack) as tall as its half's
+    tallest, less a pixel."""
+    first, last = -1, -1
+    for u in range(bottom.shape[0]):
+        if bottom[u] >= 0:
+            if first < 0:
+                first = u
+            last = u + 1
     middle = (first + last) // 2
-    edges = []
-    for lo, hi, pick in ((first, max(middle, first + 1), 0), (min(middle, last - 1), last, -1)):
-        half = extent[lo:hi]
-        tall = np.flatnonzero(half >= half.max() * (1.0 - params.post_slack) - 1)
-        edges.append(lo + int(tall[pick]))
-    return edges[0], edges[1] + 1
+    lo, hi = first, max(middle, first + 1)
+    threshold = _tallest(top, bottom, lo, hi) * (1.0 - slack) - 1
+    left = lo
+    while _extent(top, bottom, left) < threshold:
+        left += 1
+    lo, hi = min(middle, last - 1), last
+    threshold = _tallest(top, bottom, lo, hi) * (1.0 - slack) - 1
+    right = hi - 1
+    while _extent(top, bottom, right) < threshold:
+        right -= 1
+    return first, last, left, right + 1
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _extent(top, bottom, u):
+    """Rows of goal colour in column u (0 without any)."""
+    return bottom[u] - top[u] + 1 if bottom[u] >= 0 else 0
+
+
+@numba.njit(cache=True, nogil=True)
+def _tallest(top, bottom, lo, hi):
+    tallest = 0
+    for u in range(lo, hi):
+        tallest = max(tallest, _extent(top, bottom, u))
+    return tallest
 
 
 def _post_range(projection: Projection, classes: np.ndarray, columns: tuple[np.ndarray, np.ndarray],
@@ -172,11 +196,10 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
     if found is None:
         return None
     top, bottom, area, chosen = found
-    u_min, u_max = _post_edges(top, bottom, params)
+    first, last, u_min, u_max = _post_columns(top, bottom, params.post_slack)
     goal = field.goals[color]
     k = params.post_columns
-    cols = np.flatnonzero(bottom >= 0)
-    left, right = int(cols[0]) > 0, int(cols[-1]) < blobs.width - 1  # not cut by the border
+    left, right = first > 0, last < blobs.width  # not cut by the border
     # the columns just inside each edge, within the image (a sliver at the border is narrower)
     reach_l, v_l, agree_l, ends_l = _post_range(projection, classes, (top, bottom), u_min,
                                                 min(u_min + k, blobs.width), goal.height, params)
@@ -188,7 +211,7 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
     # pixels of a post's radius and of the probe at the nearer post (2 m when unknown)
     scale = projection.intrinsics.fu / min([r.distance for r in near] or [params.unknown_distance])
     # the goal colour well inside a post says which post it is
-    inner = (int(cols[-1]) + 1 - u_min, u_max - int(cols[0]))
+    inner = (last - u_min, u_max - first)
     posts, edges = [], []
     for seen, side, edge, v, reach, inward, beside in (
             (left, PostSide.LEFT, u_min, v_l, reach_l, 1.0, inner[0]),
@@ -200,7 +223,7 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
         if seen:
             posts.append(post)
     distances = [p.distance for p in posts if p.distance > 0.0]
-    distance = float(np.mean(distances)) if distances else 0.0
+    distance = sum(distances) / len(distances) if distances else 0.0
     left_bearing, right_bearing = edges
     confidence = min(1.0, area / 400.0) * (0.5 + 0.25 * edges_seen)
     return GoalSighting(GoalPercept(color, distance, 0.5 * (left_bearing + right_bearing),

@@ -91,7 +91,7 @@ class Blobs(Representation):
     def of_color(self, color: Color | int) -> np.ndarray:
         """Indices into `regions` of one colour class, largest first."""
         code = COLOR_CODE[color] if isinstance(color, Color) else int(color)
-        return np.flatnonzero(self.regions["color"] == code)
+        return (self.regions["color"] == code).nonzero()[0]  # flatnonzero's ravel: ~4 us
 
     def runs_of(self, region: int) -> np.ndarray:
         """The runs of one region (a view into `runs`)."""
