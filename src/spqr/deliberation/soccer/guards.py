@@ -16,7 +16,9 @@ guards act on what the robot believes, each frame, after the action:
 - **illegal defender**: a field player that may not defend (not the striker, nor the striker
   while two teammates are in the area already) walks out of its own penalty area at once;
 - **goalkeeper pushing** (touching the keeper in its own area for 0.5 s): in the opponent's
-  penalty area, no walking into an opponent seen close ahead;
+  penalty area, no walking into an opponent seen close ahead, and no robot walks towards
+  the opponent keeper within `CLEARANCE` where it is believed (`keeper_watch`: seen on the
+  way in, it is beside the robot and out of view when they touch);
 - **teammates**: no robot but the striker walks towards a teammate closer than `CLEARANCE`,
   seen or where its messages put it, and the striker not towards the keeper or a fallen
   teammate (pushed from the side for 0.8 s a robot falls, teammates caused most falls, and
@@ -59,6 +61,7 @@ def guard(request: MotionRequest, w: SoccerWorld, robots: list[SeenRobot]) -> Mo
         request.vx = min(request.vx, 0.0)
     if request.motion is MotionType.WALK:
         request.vx, request.vy = _clear_of_teammates(w, robots, request.vx, request.vy)
+        request.vx, request.vy = _clear_of_keeper(w, request.vx, request.vy)
         request.vx, request.vy = _inside_lines(w, request.vx, request.vy)
     return request
 
@@ -93,7 +96,21 @@ def _clear_of_teammates(w: SoccerWorld, robots: list[SeenRobot], vx: float, vy: 
     else:
         mates = [(r.x, r.y) for r in robots if r.team is w.team]
         mates += [w.pose.to_local(x, y) for _, x, y, _ in w.teammates]
-    for lx, ly in mates:
+    return _not_towards(vx, vy, mates)
+
+
+def _clear_of_keeper(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:
+    """The walk (robot frame) without its component towards the believed opponent keeper."""
+    keeper = w.opponent_keeper.believed(w.time)
+    if keeper is None:
+        return vx, vy
+    return _not_towards(vx, vy, [w.pose.to_local(*keeper)])
+
+
+def _not_towards(vx: float, vy: float, robots: list[tuple[float, float]]) -> tuple[float, float]:
+    """The walk (robot frame) without its component towards each robot within `CLEARANCE`
+    (robot frame): it slides past instead."""
+    for lx, ly in robots:
         d = math.hypot(lx, ly)
         if 1.0 < d < CLEARANCE:
             towards = (vx * lx + vy * ly) / d

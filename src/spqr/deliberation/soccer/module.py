@@ -117,6 +117,8 @@ class PlanBehavior(Module):
             if self.play is None or not self.tick_play():
                 self.tick(bb.get(PlanLogDirectory))
             request = glance(w.command(), pose, w.ball, frame.time, self.params, blind)
+            if role is Role.STRIKER:
+                request = w.opponent_keeper.glance(request, w.pose, w.ball, w.time)
             bb[MotionRequest] = (guard(request, w, bb[RobotPercept].robots)
                                  if self.params.rule_guards else request)
         bb[ActivePlan] = self.active()

@@ -11,6 +11,7 @@ import dataclasses
 import math
 from dataclasses import dataclass, field
 
+from spqr.deliberation.soccer.keeper_watch import KeeperWatch
 from spqr.field import FIELD, Pose2D
 from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.game import TeamColor
@@ -81,6 +82,7 @@ class SoccerWorld:
     keeper: int | None = None             # the teammate playing goalkeeper
     seen_off_carpet: bool = False         # the ball was last seen beyond the carpet
     placed_at: float | None = None        # when a goal put the ball on the centre spot
+    opponent_keeper: KeeperWatch = field(default_factory=KeeperWatch)
 
     def new_frame(self, pose: Pose2D, ball: BallModel, motion: MotionInfo, time: float,
                   role: Role, team_ball: TeamBall | None = None) -> None:
@@ -110,7 +112,9 @@ class SoccerWorld:
         return on_field(ball)
 
     def see_robots(self, robots: list[SeenRobot]) -> None:
-        """Note a teammate seen nearer the ball than this robot and close to it (robot frame)."""
+        """Note the opponent keeper seen, and a teammate seen nearer the ball than this robot
+        and close to it (robot frame)."""
+        self.opponent_keeper.see(robots, self.pose, self.team, self.time, self.ball)
         if not self.ball.known:
             return
         lx, ly = self.ball_local()
