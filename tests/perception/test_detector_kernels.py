@@ -6,9 +6,11 @@ import math
 
 import numpy as np
 
+from spqr.perception.ball import BallParams, _ball_regions
 from spqr.perception.goals import _post_columns
 from spqr.perception.hough import HoughParams, _vote, _vote_all
 from spqr.perception.robots import GREEN, foot_row
+from spqr.representations.perception import REGION_DTYPE, Blobs
 
 
 def _accumulator(points: np.ndarray, params: HoughParams) -> tuple[np.ndarray, tuple]:
@@ -84,3 +86,32 @@ def test_post_columns_are_the_outermost_tall_columns_of_each_half() -> None:
         gaps[int(rng.integers(0, width))] = False  # some goal colour in view
         top[gaps], bottom[gaps] = 160, -1
         assert _post_columns(top, bottom, 0.04) == _plain_post_edges(top, bottom, 0.04)
+
+
+def test_ball_group_is_the_orange_blobs_within_reach_of_the_main_one() -> None:
+    rng = np.random.default_rng(1804)
+    params = BallParams()
+    for _ in range(200):
+        n = int(rng.integers(1, 12))
+        regions = np.zeros(n, REGION_DTYPE)
+        regions["u_min"] = rng.integers(0, 200, n)
+        regions["v_min"] = rng.integers(0, 150, n)
+        regions["u_max"] = np.minimum(regions["u_min"] + rng.integers(0, 30, n), 207)
+        regions["v_max"] = np.minimum(regions["v_min"] + rng.integers(0, 30, n), 159)
+        blobs = Blobs(regions=regions)
+        orange = np.flatnonzero(rng.uniform(0, 1, n) < 0.8)
+        if not len(orange):
+            continue
+        main = int(orange[int(rng.integers(0, len(orange)))])
+        first = regions[main]
+        size = max(int(first["u_max"] - first["u_min"]), int(first["v_max"] - first["v_min"])) + 1
+        reach = params.join * 2 * size + 2
+        r = regions[orange]
+        near = ((r["u_min"] <= first["u_max"] + reach) & (r["u_max"] >= first["u_min"] - reach)
+                & (r["v_min"] <= first["v_max"] + reach) & (r["v_max"] >= first["v_min"] - reach))
+        sel = regions[orange[near]]
+        crop = (max(0, int(sel["u_min"].min()) - size), max(0, int(sel["v_min"].min()) - size),
+                min(208, int(sel["u_max"].max()) + size + 1),
+                min(160, int(sel["v_max"].max()) + size + 1))
+        group, found = _ball_regions(blobs, orange, main, params)
+        assert np.array_equal(group, orange[near]) and found == crop

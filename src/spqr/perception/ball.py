@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from spqr.field import FIELD
@@ -63,19 +64,29 @@ def _ball_regions(blobs: Blobs, orange: np.ndarray, main: int, params: BallParam
     regions), and the crop (u0, v0, u1, v1) of their bounding box widened by its size
     (clipped to the image)."""
     regions = blobs.regions
-    first = regions[main]
-    size = max(int(first["u_max"] - first["u_min"]), int(first["v_max"] - first["v_min"])) + 1
-    reach = params.join * 2 * size + 2
-    near = ((regions["u_min"][orange] <= first["u_max"] + reach)
-            & (regions["u_max"][orange] >= first["u_min"] - reach)
-            & (regions["v_min"][orange] <= first["v_max"] + reach)
-            & (regions["v_max"][orange] >= first["v_min"] - reach))
-    group = orange[near]
-    sel = regions[group]
-    u0, v0 = max(0, int(sel["u_min"].min()) - size), max(0, int(sel["v_min"].min()) - size)
-    u1 = min(blobs.width, int(sel["u_max"].max()) + size + 1)
-    v1 = min(blobs.height, int(sel["v_max"].max()) + size + 1)
-    return group, (u0, v0, u1, v1)
+    near, u0, v0, u1, v1 = _near_blobs(regions["u_min"], regions["u_max"], regions["v_min"],
+                                       regions["v_max"], orange, main, params.join,
+                                       blobs.width, blobs.height)
+    return orange[near], (u0, v0, u1, v1)
+
+
+@numba.njit(cache=True, nogil=True)
+def _near_blobs(u_min, u_max, v_min, v_max, orange, main, join, width, height):
+    """(near, u0, v0, u1, v1): which of the `orange` regions lie within `join` ball
+    diameters (+ 2 px) of region `main`'s box, and their common box widened by main's size."""
+    size = max(u_max[main] - u_min[main], v_max[main] - v_min[main]) + 1
+    reach = join * 2 * size + 2
+    near = np.zeros(orange.shape[0], dtype=np.bool_)
+    lo_u, lo_v, hi_u, hi_v = width, height, -1, -1
+    for k in range(orange.shape[0]):
+        r = orange[k]
+        if (u_min[r] <= u_max[main] + reach and u_max[r] >= u_min[main] - reach
+                and v_min[r] <= v_max[main] + reach and v_max[r] >= v_min[main] - reach):
+            near[k] = True
+            lo_u, lo_v = min(lo_u, u_min[r]), min(lo_v, v_min[r])
+            hi_u, hi_v = max(hi_u, u_max[r]), max(hi_v, v_max[r])
+    return (near, max(0, lo_u - size), max(0, lo_v - size), min(width, hi_u + size + 1),
+            min(height, hi_v + size + 1))
 
 
 def fit_ball(classes: np.ndarray, blobs: Blobs, group: np.ndarray,

@@ -39,11 +39,19 @@ class CameraMatrixProvider(Module):
     requires = (JointAngles,)
     provides = (CameraMatrix,)
 
+    def __init__(self, params: object | None = None) -> None:
+        super().__init__(params)
+        # the last angles and their matrix: a head at rest sends the same angles frame
+        # after frame (up to two fifths of a match robot's frames), the chain costs ~45 us
+        self._last: tuple[JointAngles, CameraMatrix] | None = None
+
     def update(self, bb: Blackboard) -> None:
         joints = bb[JointAngles]
-        bb[CameraMatrix] = CameraMatrix(camera_transform(
-            joints.head_tilt, joints.head_pan, joints.head_nod, ROBOT, joints.body_height,
-            joints.body_pitch))
+        if self._last is None or self._last[0] != joints:
+            self._last = joints, CameraMatrix(camera_transform(
+                joints.head_tilt, joints.head_pan, joints.head_nod, ROBOT, joints.body_height,
+                joints.body_pitch))
+        bb[CameraMatrix] = self._last[1]
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,9 +77,13 @@ class ObjectPerception(Module):
             defaults, min_confidence=config.min_confidence,
             lines=dataclasses.replace(defaults.lines, max_range=config.line_range))
         self.intrinsics = CameraIntrinsics.of(ROBOT)
+        self._projection: Projection | None = None  # of the last camera matrix seen
 
     def update(self, bb: Blackboard) -> None:
-        projection = Projection(bb[CameraMatrix].camera, self.intrinsics)
+        camera = bb[CameraMatrix].camera
+        if self._projection is None or self._projection.camera is not camera:
+            self._projection = Projection(camera, self.intrinsics)
+        projection = self._projection
         percepts, _ = perceive(bb[SegmentedImage].classes, bb[Blobs], projection, self.objects)
         bb[BallPercept] = percepts.ball
         bb[LandmarkPercept] = percepts.landmarks
