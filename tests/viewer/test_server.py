@@ -80,7 +80,7 @@ def test_a_browser_gone_mid_request_prints_nothing_other_errors_still_do(capsys)
     of an earlier test, another test's captured output)."""
     server = ViewerServer()
     try:
-        with socket.create_connection(server.server_address) as client:
+        with socket.create_connection(server.server_address):
             request, address = server.get_request()
             for error in (ConnectionResetError(104, "reset by peer"), ValueError("a defect")):
                 try:
