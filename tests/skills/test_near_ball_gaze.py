@@ -15,7 +15,7 @@ from spqr.perception.modules import DEFAULT_TABLE
 from spqr.perception.projection import Projection
 from spqr.representations.percepts import BallPercept
 from spqr.sim.camera import CameraRenderer
-from spqr.skills.head import LENS_CLEARANCE, look_at
+from spqr.skills.head import LENS_CLEARANCE, SCAN_VIEWS, look_at, scan
 
 BALL = 2  # the ball's colour class
 
@@ -83,3 +83,25 @@ def test_a_far_ball_is_near_the_image_centre(distance, bearing):
     assert abs(q[1] / q[0]) < 0.1 * math.tan(math.radians(28.45))
     assert abs(q[2] / q[0]) < 0.2 * math.tan(math.radians(22.6))
 
+
+def _scan_seeing(lx: float, ly: float) -> tuple[int, BallPercept]:
+    """What the search scan's feet view sees of a ball at (lx, ly) when its pan sweeps past
+    the ball's bearing."""
+    bearing = math.atan2(ly, lx - 67.5)
+    feet = len(SCAN_VIEWS) - 1  # the last view: at the feet, one sweep of pi s
+    time = feet * math.pi + (math.pi - math.asin(bearing / 1.4)) / 2.0  # pan = 1.4 sin(2 t)
+    head = scan(time)
+    assert head[0] == SCAN_VIEWS[feet][0] and abs(head[1] - bearing) < 1e-9
+    image, truth = _renderer().render(np.zeros((1, 3)), np.zeros(1, int), np.array([head]),
+                                      (lx, ly), 0, 0.0)
+    classes = ColorTable.load(DEFAULT_TABLE).classify(image.yuv)
+    percept = detect_ball(classes, find_blobs(classes), Projection.from_joints(*head)).percept
+    return int(np.count_nonzero(truth.labels == BALL)), percept
+
+
+@pytest.mark.parametrize("distance, bearing", [(170.0, 0.0), (220.0, 0.0), (170.0, 40.0),
+                                               (280.0, -30.0)])
+def test_the_search_scan_looks_at_the_feet_with_the_lens_clear_of_a_ball_there(distance, bearing):
+    lx, ly = _ball_at(distance, bearing)
+    pixels, ball = _scan_seeing(lx, ly)
+    assert pixels > 1000 and ball.seen and math.hypot(ball.x - lx, ball.y - ly) < 30.0

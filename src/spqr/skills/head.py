@@ -110,17 +110,27 @@ def _clearest_centring(view: np.ndarray, lens: np.ndarray, lo: int, hi: int, bx:
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:
-    """Look at the ball when it is known; else sweep side to side, far, near, then at the
-    feet (a ball under the chin, common in a crowd, is below the near view)."""
+    """Look at the ball when it is known; else `scan`."""
     if ball.known:
         request.head_tilt, request.head_pan, request.head_nod = look_at(*pose.to_local(ball.x, ball.y))
     else:
-        request.head_pan = 1.4 * math.sin(2.0 * time)
-        request.head_tilt, request.head_nod = SCAN_VIEWS[int(time / math.pi) % len(SCAN_VIEWS)]
+        request.head_tilt, request.head_pan, request.head_nod = scan(time)
     return request
 
 
-SCAN_VIEWS = ((0.0, 0.15), (-0.5, 0.0), (-1.1, 0.0))  # (tilt, nod) rad: far, near, feet
+# (tilt, nod) rad: far (0.4 m on), near (0.2-0.5 m), feet (0.15-0.3 m ahead, the nod down:
+# a ball under the chin, common in a crowd and after losing it at the feet; the former
+# feet view, tilt -1.1 and nod 0, saw no ball ahead at all, its lens inside one at 150-200 mm)
+FAR, NEAR, FEET = (0.0, 0.15), (-0.5, 0.0), (-0.55, -0.26)
+SCAN_VIEWS = (FAR, NEAR, FEET)
+
+
+def scan(time: float, views: tuple[tuple[float, float], ...] = SCAN_VIEWS
+         ) -> tuple[float, float, float]:
+    """(tilt, pan, nod) of the search for a lost ball: side to side, one sweep (pi s) at
+    each of `views` in turn."""
+    tilt, nod = views[int(time / math.pi) % len(views)]
+    return tilt, 1.4 * math.sin(2.0 * time), nod
 
 
 # Beacons and goal centres: the set of their positions is the same in either team frame
