@@ -87,11 +87,12 @@ def test_a_line_through_the_robot_matches_whichever_way_its_normal_points():
 
 @given(st.lists(st.tuples(st.floats(-3000, 3000), st.floats(-2000, 2000), st.floats(-4, 4)),
                 min_size=1, max_size=40),
-       st.sampled_from(VIEWS), st.sampled_from((0.0, 0.2)))
-def test_the_compiled_kernel_computes_the_numpy_reference(poses, view, distance_floor):
+       st.sampled_from(VIEWS), st.sampled_from((0.0, 0.2)), st.sampled_from((0.0, 300.0)))
+def test_the_compiled_kernel_computes_the_numpy_reference(poses, view, distance_floor,
+                                                          range_floor):
     obs = perceive(view, NOISY, np.random.default_rng(3))
     p = np.array(poses)
-    model = np.array([250.0, 0.05, distance_floor])  # line gate, outlier floors
+    model = np.array([250.0, 0.05, distance_floor, range_floor])  # gate, floors, range floor
     out = np.empty(len(p))
     likelihoods(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines, FIELD.lines, model, out)
     expected = likelihoods_reference(p[:, 0], p[:, 1], p[:, 2], obs.marks, obs.lines,
@@ -147,3 +148,25 @@ def test_a_misread_distance_keeps_the_poses_its_bearing_fits_likely():
     f = MonteCarloFilter(MclParams(distance_outlier=0.0), np.random.default_rng(0))
     no_floor = f.likelihood(obs, FIELD, ParticleSet.from_poses(np.array([pose])))[0]
     assert no_floor == pytest.approx(MclParams().outlier, rel=0.05)
+
+
+def test_a_line_seen_nearer_than_it_is_favours_poses_that_expect_it_farther():
+    """The halfway line 1.5 m ahead: a particle 200 mm behind (expecting it at 1.7 m) is
+    likelier than one 200 mm ahead (1.3 m) with the relative rho residual, as a pitched
+    camera's error grows with the range; the absolute residual weighs both alike; the true
+    pose stays the likeliest."""
+    from dataclasses import replace
+
+    line = np.array([(0.0, 1500.0, 1500.0, 0.0, 0.12, 120.0)])
+    obs = Observations(NO_MARKS, line, np.zeros((0, 6)))
+    poses = np.array([(-1500.0, 0.0, 0.0), (-1700.0, 0.0, 0.0), (-1300.0, 0.0, 0.0)])
+
+    def values(floor: float) -> np.ndarray:
+        f = MonteCarloFilter(replace(MclParams(), line_range_floor=floor), np.random.default_rng(0))
+        return f.likelihood(obs, FIELD, ParticleSet.from_poses(poses)).copy()
+
+    true, behind, ahead = values(300.0)
+    assert true > behind > 1.2 * ahead
+    true, behind, ahead = values(0.0)
+    assert true > behind and behind == pytest.approx(ahead)
+

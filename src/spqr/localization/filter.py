@@ -46,7 +46,8 @@ class MonteCarloFilter:
         self.rng = rng
         self.reference = reference
         self.particles = ParticleSet.from_poses(np.zeros((params.particles, 3)))
-        self._model = np.array([params.line_gate, params.outlier, params.distance_outlier])
+        self._model = np.array([params.line_gate, params.outlier, params.distance_outlier,
+                                params.line_range_floor])
         self._likelihood = np.empty(params.particles)
         self.w_slow = self.w_fast = 0.0
         self.last_estimate: PoseEstimate | None = None

@@ -18,7 +18,16 @@ Percept arrays (built by `spqr.localization.percepts`):
   lines (S, 6): theta, rho of the observed line, its segment's midpoint x, y (robot frame),
       and the theta and rho sigmas of this line (a short or far segment is less certain).
   field lines (F, 7): nx, ny, c, ax, ay, bx, by as in `FieldMap.lines`.
-  model (3,): line gate (mm), outlier floor, distance outlier floor.
+  model (4,): line gate (mm), outlier floor, distance outlier floor, line range floor (mm).
+
+A line's rho error is relative: the walk's sway pitches the camera the robot projects
+through, and a pitch error moves a ground line by ~rho^2 x pitch / camera height (1 / rho is
+off by a constant; the roll sway does the same across the view), so the residual is scaled
+by (rho_obs + floor) / (rho_exp + floor): a particle that expects the line farther than seen
+is penalised less than one that expects it nearer by as much (range floor 0: the absolute
+residual). The absolute residual makes the
+likelihood peak at the mode of the skewed rho errors, nearer than the line: a bias towards
+the lines the robot faces.
 """
 
 from __future__ import annotations
@@ -28,7 +37,7 @@ import math
 import numpy as np
 from numba import njit
 
-M_GATE, M_OUTLIER, M_DISTANCE_OUTLIER = range(3)
+M_GATE, M_OUTLIER, M_DISTANCE_OUTLIER, M_RANGE_FLOOR = range(4)
 
 
 TWO_PI = 2.0 * math.pi
@@ -68,7 +77,7 @@ def _floored(cost: float, floor: float) -> float:
 def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarray,
                field: np.ndarray, field_angle: np.ndarray, model: np.ndarray) -> float:
     """Smallest half squared error of one observed line over the field lines it may be."""
-    best = math.inf
+    best, floor = math.inf, model[M_RANGE_FLOOR]
     mx = x + c * obs[2] - s * obs[3]  # observed midpoint in the team frame
     my = y + s * obs[2] + c * obs[3]
     for j in range(field.shape[0]):
@@ -84,6 +93,8 @@ def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarra
         for sign in (1.0, -1.0):  # (theta, rho) and (theta + pi, -rho) are one line
             dt = _wrap(obs[0] - theta - (0.0 if sign > 0.0 else math.pi)) / obs[4]
             dr = (obs[1] - sign * rho) / obs[5]
+            if floor > 0.0:
+                dr *= (obs[1] + floor) / (max(sign * rho, 0.0) + floor)
             cost = 0.5 * (dt * dt + dr * dr)
             if cost < best:
                 best = cost
@@ -118,6 +129,7 @@ def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks
                           lines: np.ndarray, field: np.ndarray, model: np.ndarray) -> np.ndarray:
     """The same model in plain numpy, vectorised over particles: the kernel's reference."""
     floor, distance_floor = model[M_OUTLIER], model[M_DISTANCE_OUTLIER]
+    range_floor = model[M_RANGE_FLOOR]
     total = np.ones(len(px))
     for group in np.unique(marks[:, 0]) if len(marks) else ():
         best = np.full(len(px), np.inf)
@@ -144,7 +156,10 @@ def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks
             rho = cst - (nx * px + ny * py)
             for sign, turn in ((1.0, 0.0), (-1.0, np.pi)):
                 dt = np.angle(np.exp(1j * (obs[0] - theta - turn))) / obs[4]
-                cost = 0.5 * (dt**2 + ((obs[1] - sign * rho) / obs[5])**2)
+                dr = (obs[1] - sign * rho) / obs[5]
+                if range_floor > 0.0:
+                    dr = dr * (obs[1] + range_floor) / (np.maximum(sign * rho, 0.0) + range_floor)
+                cost = 0.5 * (dt**2 + dr**2)
                 best = np.where(gated, np.minimum(best, cost), best)
         total *= floor + (1.0 - floor) * np.exp(-best)
     return total

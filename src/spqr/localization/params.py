@@ -60,6 +60,9 @@ class MclParams:
     # the sigmas grow with the segment's distance: rho by this x distance (mm / mm)...
     line_endpoint_ratio: float = FIT.get("line_endpoint_ratio", 0.05)
     line_theta_growth: float = FIT.get("line_theta_growth", 0.00007)  # ...theta (rad / mm)
+    # rho errors grow with rho (a pitched camera scales the ground): the residual is relative
+    # to the range above this (mm; 0: absolute; spqr.localization.observation)
+    line_range_floor: float = 0.0
     line_gate: float = 250.0  # an observed line's midpoint must lie on a field line's extent +-
     outlier: float = 0.02  # likelihood floor of one observation (misreads, occlusions)
     distance_outlier: float = 0.3  # floor of a marker's distance term (misread distances)
