@@ -1,136 +1,62 @@
-"""Head angles that centre a ball without the lens inside it, from the ERS-7 head chain
-(tabulated once); the scan, and the glances at landmarks."""
+"""Head angles that centre a ground point, from the ERS-7 head chain (tabulated once)."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from bisect import bisect_left
 from functools import cache
 
 import numpy as np
-from numba import njit
 
-from spqr.field import FIELD, ROBOT, Pose2D, camera_transform
+from spqr.field import FIELD, Pose2D, camera_transform
 from spqr.representations.modeling import BallModel, RobotPose
 from spqr.representations.motion import MotionRequest
 from spqr.representations.percepts import LandmarkPercept
 from spqr.skills.params import SkillParams
 
 NECK_X = 67.5  # pan axis, mm forward of the body centre (FIELD.md neck tilt joint)
-LENS_CLEARANCE = 30.0  # mm kept between the lens and a near ball's surface
-NEAR_BALL = 450.0  # mm: nearer balls are looked at by a search of the table, farther ones
-# by the distance the optical axis reaches (their lens clearance is ample)
-FAR_NOD = 0.4  # rad: the highest nod a ball on the ground needs
-GAZE_STEP = 0.03  # rad between the tabulated elevations
-PAN_STEP = 0.05  # rad between the tabulated pans
-PAN_WINDOW = 0.35  # rad either side of the neck's bearing of a near ball searched for its pan
-TAN_H, TAN_V = math.tan(ROBOT.fov_horizontal / 2), math.tan(ROBOT.fov_vertical / 2)
-
-
-@dataclass(frozen=True, slots=True)
-class GazeTable:
-    """Head poses on one path of elevations, and for near balls each at every tabulated pan
-    with where it puts the camera (robot frame, standing stance)."""
-
-    path: np.ndarray  # (E, 2) tilt, nod: the elevations, increasing
-    reach: np.ndarray  # (R,) mm ahead where path row r's optical axis at pan 0 meets ball
-    # height (the first R rows look down)
-    pans: np.ndarray  # (P,) the tabulated pans, increasing
-    view: np.ndarray  # (P, N, 3, 3) camera axes transposed (rows x, y, z), the N lowest rows
-    lens: np.ndarray  # (P, N, 3) the lens, mm
 
 
 @cache
-def gaze_table() -> GazeTable:
-    """The elevation path: the nod all the way down while the neck tilts from its lowest to
-    level (a nose-down nod keeps the lens farthest from a near ball), then the nod rises
-    for far balls (tabulated once, from the shared head chain)."""
-    tilt, nod = ROBOT.joint_limits["head_tilt"], ROBOT.joint_limits["head_nod"]
-    path = np.array([(t, nod.low) for t in np.arange(tilt.low, tilt.high, GAZE_STEP)]
-                    + [(tilt.high, n) for n in np.arange(nod.low, FAR_NOD + 1e-9, GAZE_STEP)])
-    level = np.array([camera_transform(t, 0.0, n, ROBOT) for t, n in path])
-    lens, axis = level[:, :3, 3], level[:, :3, 0]
-    down = axis[:, 2] < -1e-3
-    reach = lens[down, 0] + (lens[down, 2] - FIELD.ball_radius) / -axis[down, 2] * axis[down, 0]
-    rows = path[:int(np.searchsorted(reach, NEAR_BALL)) + 2]
-    pan = ROBOT.joint_limits["head_pan"]
-    pans = np.arange(pan.low, pan.high + 1e-9, PAN_STEP)
-    chains = np.array([[camera_transform(t, p, n, ROBOT) for t, n in rows] for p in pans])
-    view = np.ascontiguousarray(np.swapaxes(chains[..., :3, :3], -1, -2))
-    return GazeTable(path, reach, pans, view, np.ascontiguousarray(chains[..., :3, 3]))
+def look_table() -> tuple[tuple[float, ...], tuple[tuple[float, float], ...]]:
+    """Ball-centre distances (mm, increasing) whose point the optical axis hits, and the
+    (tilt, nod) pairs that do it: the head goes down for near balls, the nod up for far ones."""
+    pairs = ([(t, 0.0) for t in np.linspace(-1.3, 0.0, 27)]
+             + [(0.0, n) for n in np.linspace(0.02, 0.4, 20)])
+    distances, angles = [], []
+    for tilt, nod in pairs:
+        t = camera_transform(tilt, 0.0, nod)
+        height, axis = t[2, 3], t[:3, 0]
+        if axis[2] >= -1e-3:
+            continue
+        distances.append(t[0, 3] + (height - FIELD.ball_radius) / -axis[2] * axis[0])
+        angles.append((tilt, nod))
+    order = np.argsort(distances)
+    ordered = np.asarray(angles)[order].tolist()
+    return tuple(np.asarray(distances)[order].tolist()), tuple(map(tuple, ordered))
 
 
 def look_at(lx: float, ly: float) -> tuple[float, float, float]:
-    """(tilt, pan, nod) that bring a ball at (lx, ly) (robot frame, mm) nearest the image
-    centre with the lens at least LENS_CLEARANCE off it: a ball nearer than ~150 mm ahead is
-    then below the image's edge rather than around the lens (no pixel of it either way)."""
-    table = gaze_table()
-    pan = math.atan2(ly, lx - NECK_X)
-    distance = math.hypot(lx, ly)
-    if distance < NEAR_BALL:
-        return _near_gaze(table, lx, ly, pan)
-    tilt, nod = table.path[min(int(np.searchsorted(table.reach, distance)), len(table.reach) - 1)]
-    return float(tilt), max(table.pans[0], min(table.pans[-1], pan)), float(nod)
-
-
-def _near_gaze(table: GazeTable, lx: float, ly: float, pan: float) -> tuple[float, float, float]:
-    """The tabulated pose, pan within PAN_WINDOW of `pan`, nearest the image centre among
-    those with the lens clear of the ball (the clearest one when none is)."""
-    lo, hi = np.searchsorted(table.pans, (pan - PAN_WINDOW, pan + PAN_WINDOW))
-    lo = min(int(lo), len(table.pans) - 1)
-    p, e = _clearest_centring(table.view, table.lens, lo, max(int(hi), lo + 1), float(lx), float(ly),
-                              FIELD.ball_radius, FIELD.ball_radius + LENS_CLEARANCE)
-    tilt, nod = table.path[e]
-    return float(tilt), float(table.pans[p]), float(nod)
-
-
-@njit(cache=True)
-def _clearest_centring(view: np.ndarray, lens: np.ndarray, lo: int, hi: int, bx: float,
-                       by: float, bz: float, clear: float) -> tuple[int, int]:
-    """(pan column, row) in columns lo..hi-1 whose camera has the ball point nearest the
-    image centre (in half-FOV fractions) with the lens at least `clear` from it; the
-    farthest lens when none is that far."""
-    best, best_p, best_e = math.inf, lo, 0
-    far, far_p, far_e = -1.0, lo, 0
-    for p in range(lo, hi):
-        for e in range(view.shape[1]):
-            dx, dy, dz = bx - lens[p, e, 0], by - lens[p, e, 1], bz - lens[p, e, 2]
-            gap = math.sqrt(dx * dx + dy * dy + dz * dz)
-            if gap > far:
-                far, far_p, far_e = gap, p, e
-            v = view[p, e]
-            depth = v[0, 0] * dx + v[0, 1] * dy + v[0, 2] * dz
-            if gap < clear or depth <= 1.0:
-                continue
-            side = abs(v[1, 0] * dx + v[1, 1] * dy + v[1, 2] * dz) / (depth * TAN_H)
-            up = abs(v[2, 0] * dx + v[2, 1] * dy + v[2, 2] * dz) / (depth * TAN_V)
-            if side * side + up * up < best:
-                best, best_p, best_e = side * side + up * up, p, e
-    return (best_p, best_e) if best < math.inf else (far_p, far_e)
+    """(tilt, pan, nod) that centre a ball at (lx, ly) in the robot frame."""
+    distances, angles = look_table()
+    k = min(bisect_left(distances, math.hypot(lx, ly)), len(distances) - 1)
+    tilt, nod = angles[k]
+    pan = max(-1.5, min(1.5, math.atan2(ly, lx - NECK_X)))
+    return float(tilt), pan, float(nod)
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:
-    """Look at the ball when it is known; else `scan`."""
+    """Look at the ball when it is known; else sweep side to side, far, near, then at the
+    feet (a ball under the chin, common in a crowd, is below the near view)."""
     if ball.known:
         request.head_tilt, request.head_pan, request.head_nod = look_at(*pose.to_local(ball.x, ball.y))
     else:
-        request.head_tilt, request.head_pan, request.head_nod = scan(time)
+        request.head_pan = 1.4 * math.sin(2.0 * time)
+        request.head_tilt, request.head_nod = SCAN_VIEWS[int(time / math.pi) % len(SCAN_VIEWS)]
     return request
 
 
-# (tilt, nod) rad: far (0.4 m on), near (0.2-0.5 m), feet (0.15-0.3 m ahead, the nod down:
-# a ball under the chin, common in a crowd and after losing it at the feet; the former
-# feet view, tilt -1.1 and nod 0, saw no ball ahead at all, its lens inside one at 150-200 mm)
-FAR, NEAR, FEET = (0.0, 0.15), (-0.5, 0.0), (-0.55, -0.26)
-SCAN_VIEWS = (FAR, NEAR, FEET)
-
-
-def scan(time: float, views: tuple[tuple[float, float], ...] = SCAN_VIEWS
-         ) -> tuple[float, float, float]:
-    """(tilt, pan, nod) of the search for a lost ball: side to side, one sweep (pi s) at
-    each of `views` in turn."""
-    tilt, nod = views[int(time / math.pi) % len(views)]
-    return tilt, 1.4 * math.sin(2.0 * time), nod
+SCAN_VIEWS = ((0.0, 0.15), (-0.5, 0.0), (-1.1, 0.0))  # (tilt, nod) rad: far, near, feet
 
 
 # Beacons and goal centres: the set of their positions is the same in either team frame

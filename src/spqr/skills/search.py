@@ -22,26 +22,16 @@ def back_off(pose: Pose2D, ball: BallModel, gait: str = "normal",
     return None
 
 
-TURN = 0.8  # rad/s on the spot
-CIRCLE = 2.0 * math.pi / TURN  # s: one full turn
-LOOK_CYCLE = CIRCLE + 2.0  # s: a full turn on the spot, then 2 s stepping back to look anew
-
-
-def search(pose: Pose2D, ball: BallModel, time: float, params: SkillParams = DEFAULT_SKILLS
-           ) -> MotionRequest:
+def search(pose: Pose2D, ball: BallModel, params: SkillParams = DEFAULT_SKILLS) -> MotionRequest:
     """Lost ball: stand and look around (it is often close), turn a full circle, then walk
-    to where it was last seen, or to the centre once that memory is old. Never turning on
-    one spot for more than a circle (`time`, s, clocks it: a ball never seen has no age to
-    go by): then it steps back, so the head's near view covers the spot anew (a ball lost
-    160-190 mm away on the centre spot kept camera challengers turning there for ~150 s,
-    development seeds 40-41)."""
+    to where it was last seen, or to the centre once that memory is old."""
     if ball.age < 5.5:
         return MotionRequest(MotionType.STAND)
-    lx, ly = pose.to_local(ball.x, ball.y)
+    if ball.age < 13.0:
+        lx, ly = pose.to_local(ball.x, ball.y)
+        clockwise = math.atan2(ly, lx) < -0.5  # keep one direction unless it was clearly right
+        return MotionRequest(MotionType.WALK, 0.0, 0.0, -0.8 if clockwise else 0.8)
     x, y = legal_target(ball.x, ball.y, params, may_defend=True) if ball.age < 25.0 else (0.0, 0.0)
-    if ball.age >= 13.0 and math.hypot(x - pose.x, y - pose.y) >= 300.0:
-        return walk_to(pose, x, y)
-    if time % LOOK_CYCLE >= CIRCLE:
-        return MotionRequest(MotionType.WALK, -150.0, 0.0, 0.0)
-    clockwise = math.atan2(ly, lx) < -0.5  # keep one direction unless it was clearly right
-    return MotionRequest(MotionType.WALK, 0.0, 0.0, -TURN if clockwise else TURN)
+    if math.hypot(x - pose.x, y - pose.y) < 300.0:
+        return MotionRequest(MotionType.WALK, 0.0, 0.0, 0.8)
+    return walk_to(pose, x, y)

@@ -20,7 +20,7 @@ from spqr.deliberation.soccer.world import SoccerWorld
 from spqr.representations.coordination import Role
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import BlockType, MotionRequest, MotionType
-from spqr.skills.head import FAR, NEAR, look_at, scan
+from spqr.skills.head import look_at
 from spqr.skills.kick import approach_point, final_approach
 from spqr.skills.positions import OWN_GOAL, guard_position, home_position, legal_target
 from spqr.skills.search import back_off, search
@@ -101,7 +101,7 @@ class TurnSearch(LegsAction):
             facing = math.atan2(reported.y - w.pose.y, reported.x - w.pose.x)
             x, y = legal_target(x, y, w.params, may_defend=w.may_defend)
             return walk_to(w.pose, x, y, heading=facing, gait=w.gait)
-        return search(w.pose, w.ball, w.time, w.params)
+        return search(w.pose, w.ball, w.params)
 
 
 class ApproachBall(LegsAction):
@@ -283,12 +283,12 @@ class HeadAction(SoccerAction, ABC):
 
 
 class ScanHead(HeadAction):
-    """Sweep side to side, alternating far and near (`spqr.skills.head.scan`; its feet view
-    too cost a match's search its far looks: spqr_pass v baseline, seed 3, 90 s, 1-6
-    touches of the ball against 15)."""
+    """Sweep side to side, alternating far and near."""
 
     def angles(self) -> tuple[float, float, float]:
-        return scan(self.world.time, (FAR, NEAR))
+        t = self.world.time
+        tilt, nod = (0.0, 0.15) if math.sin(t) > 0 else (-0.5, 0.0)
+        return tilt, 1.4 * math.sin(2.0 * t), nod
 
 
 class TrackBall(ScanHead):
