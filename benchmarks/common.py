@@ -66,6 +66,18 @@ def measure(fn: Callable[[], object], repeats: int = 7, warmup: int = 1, number:
     return Timing.of(samples)
 
 
+
+def least_cpu(fn: Callable[[], object], repeats: int = 21) -> float:
+    """Least CPU seconds of this process per call (after one warm-up call): on a shared
+    machine the wall clock follows the load, the least CPU time the code."""
+    fn()
+    best = float("inf")
+    for _ in range(repeats):
+        start = time.process_time()
+        fn()
+        best = min(best, time.process_time() - start)
+    return best
+
 def machine() -> dict[str, object]:
     cpu = platform.processor()
     try:

@@ -17,13 +17,12 @@ shared, oversubscribed machine the CPU time is the steadier figure.
 from __future__ import annotations
 
 import os
-import time
 from collections.abc import Callable
 
 import cv2
 import numpy as np
 
-from benchmarks.common import Figure, measure, report
+from benchmarks.common import Figure, least_cpu, measure, report
 from spqr.field import ROBOT
 from spqr.field.camera import CameraIntrinsics
 from spqr.field.robot import camera_transform
@@ -64,16 +63,6 @@ def opencv_baseline(images: list[np.ndarray], cells: np.ndarray) -> None:
         for code in CLASSES:
             cv2.connectedComponentsWithStats((classes == code).view(np.uint8), connectivity=4)
 
-
-def cpu_time(fn: Callable[[], object], repeats: int = 21) -> float:
-    """Least CPU seconds of this process per call (after one warm-up call)."""
-    fn()
-    best = float("inf")
-    for _ in range(repeats):
-        start = time.process_time()
-        fn()
-        best = min(best, time.process_time() - start)
-    return best
 
 
 def main() -> None:
@@ -131,10 +120,10 @@ def main() -> None:
         return {"min": t.min * ms, "median": t.median * ms, "max": t.max * ms}
 
     base_name = "numpy table + cv2.connectedComponentsWithStats per class"
-    cpu_base = cpu_time(lambda: opencv_baseline(images, table.cells)) * ms
-    cpu = {name: cpu_time(fn) * ms for name, fn in
+    cpu_base = least_cpu(lambda: opencv_baseline(images, table.cells)) * ms
+    cpu = {name: least_cpu(fn) * ms for name, fn in
            (("table", ours_table), ("dynamic", ours_dynamic), ("frame", whole_frame))}
-    per_detector = {name: cpu_time(stage(fn)) * ms for name, fn in detectors.items()}
+    per_detector = {name: least_cpu(stage(fn)) * ms for name, fn in detectors.items()}
     figures = [
         Figure("CPU: colour table + blobs", cpu["table"], "ms/frame", base_name, cpu_base,
                {}, "<= 0.2x"),

@@ -18,7 +18,6 @@ from __future__ import annotations
 import hashlib
 import os
 import sys
-import time
 from collections import deque
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -30,7 +29,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from benchmarks.common import Figure, report  # noqa: E402
+from benchmarks.common import Figure, least_cpu, report  # noqa: E402
 from spqr.experiments.match import Match, MatchConfig  # noqa: E402
 from spqr.field import ROBOT  # noqa: E402
 from spqr.field.camera import CameraIntrinsics  # noqa: E402
@@ -103,16 +102,6 @@ def record(seconds: float, folder: Path) -> Recording:
     match.run()
     return recording
 
-
-def least_cpu(fn: Callable[[], object], passes: int = PASSES) -> float:
-    """Least CPU seconds of one call (after a warm-up call)."""
-    fn()
-    best = float("inf")
-    for _ in range(passes):
-        start = time.process_time()
-        fn()
-        best = min(best, time.process_time() - start)
-    return best
 
 
 def render_all(renderer: CameraRenderer, frames: list[Frame], digest: Any = None) -> None:
@@ -196,10 +185,10 @@ def main(seconds: float = 2.0) -> None:
     renderer = CameraRenderer(match_lighting(recording.match.config.lighting, seed=SEED))
     oracle = Oracle()
     per_image = 1e3 / images
-    oracle_ms = least_cpu(lambda: oracle_all(oracle, frames)) * per_image
-    render_ms = least_cpu(lambda: render_all(renderer, frames), passes=3) * per_image
+    oracle_ms = least_cpu(lambda: oracle_all(oracle, frames), PASSES) * per_image
+    render_ms = least_cpu(lambda: render_all(renderer, frames), repeats=3) * per_image
     agents = stacks(sights)  # built once: a stack costs ~20 ms to build
-    sight_ms = least_cpu(lambda: see_all(agents, sights)) * 1e3 / robot_frames
+    sight_ms = least_cpu(lambda: see_all(agents, sights), PASSES) * 1e3 / robot_frames
     baseline = "oracle percepts of the same frames"
     figures = [
         Figure("render + sight, CPU per robot-frame", render_ms + sight_ms, "ms", baseline,
@@ -207,7 +196,7 @@ def main(seconds: float = 2.0) -> None:
         Figure("render (render_team), CPU per image", render_ms, "ms", baseline, oracle_ms),
         Figure("sight (Agent.see), CPU per robot-frame", sight_ms, "ms", baseline, oracle_ms),
     ]
-    figures += [Figure(f"sight stage: {name}", least_cpu(fn) * 1e3 / robot_frames, "ms",
+    figures += [Figure(f"sight stage: {name}", least_cpu(fn, PASSES) * 1e3 / robot_frames, "ms",
                        baseline, oracle_ms) for name, fn in stages(sights).items()]
     image_digest, percept_digest = hashlib.sha256(), hashlib.sha256()
     render_all(renderer, frames, image_digest)
