@@ -1,7 +1,10 @@
 """Assignment: the seed's ordered greedy, tie-breaking, hysteresis, the Hungarian optimum."""
 
+from hypothesis import given
+from hypothesis import strategies as st
+
 from spqr.coordination import Bid, Role, greedy, optimal, total_utility
-from spqr.coordination.roles import DEFAULT_ORDER, parse_order
+from spqr.coordination.roles import DEFAULT_ORDER, ROLES, parse_order
 
 G, S, D, U = Role.GOALKEEPER, Role.STRIKER, Role.DEFENDER, Role.SUPPORTER
 
@@ -94,3 +97,29 @@ def test_the_vacant_role_is_the_most_important_one_nobody_holds():
                   dynamic_roles=False) is Role.STRIKER          # fixed roles: its number's
     full = {1: Role.GOALKEEPER, 2: Role.STRIKER, 3: Role.DEFENDER, 4: Role.SUPPORTER}
     assert vacant(full | {5: Role.NONE}, 5, DEFAULT_ORDER) is Role.NONE
+
+
+BIDS = st.lists(st.tuples(st.lists(st.integers(0, 4), min_size=4, max_size=4),
+                          st.sampled_from([Role.NONE, G, S, D, U])),
+                min_size=0, max_size=5)
+
+
+@given(BIDS, st.integers(0, 3), st.booleans())
+def test_greedy_gives_each_role_to_the_highest_bid_with_hysteresis_then_the_lower_number(
+        rows, hysteresis, keeper_fixed):
+    bids = [Bid(player, tuple(u), role) for player, (u, role) in enumerate(rows, 1)]
+    got = greedy(bids, DEFAULT_ORDER, hysteresis, keeper_fixed)
+    free = [b for b in bids if any(b.utilities)]
+    expected = {}
+    roles = list(DEFAULT_ORDER)
+    if keeper_fixed:
+        expected = {b.player: G for b in free if b.player == 1}
+        free = [b for b in free if b.player != 1]
+        roles.remove(G)
+    for role in roles[:len(free)]:
+        i = ROLES.index(role)
+        best = max(free, key=lambda b: (b.utilities[i] + (hysteresis if b.role is role else 0),
+                                        -b.player))
+        expected[best.player] = role
+        free.remove(best)
+    assert got == {b.player: expected.get(b.player, Role.NONE) for b in bids}

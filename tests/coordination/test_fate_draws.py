@@ -3,6 +3,7 @@ the in-process channel (one compiled call per broadcast) and a robot's UDP endpo
 link at a time, hashed in Python) must lose and delay the very same copies."""
 
 import numpy as np
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -36,3 +37,20 @@ def test_a_broadcast_has_the_fates_of_its_links_asked_one_by_one():
         arrived += sum(len(dues) for _, dues in together)
     links = 91 * len(receivers)
     assert links < sent < 1.5 * links and 0.5 * sent < arrived < 0.85 * sent  # dup 30 %, loss
+
+
+@pytest.mark.parametrize("bursts", [0.0, 0.2])
+def test_a_frame_of_broadcasts_has_the_fates_of_its_links_asked_one_by_one(bursts):
+    """Several senders in one call, times going back as well as forward (a spell kept from
+    one call must not answer for a time outside it)."""
+    radio = ChannelParams(loss=0.1, delay=0.01, jitter=0.03, reorder=0.1, duplicate=0.2,
+                          burst_fraction=bursts, burst_length=0.3).radio(seed=9)
+    robots = [(team, n) for team in ("red", "blue") for n in range(1, 5)]
+    frame = tuple((s, tuple(r for r in robots if r != s)) for s in robots[:5])
+    times = np.random.default_rng(3).uniform(0.0, 20.0, 200).round(3).tolist()
+    for now in sorted(times[:150]) + times[150:]:
+        alone = Radio(radio.loss, radio.delay, radio.jitter, radio.reorder, radio.reorder_delay,
+                      radio.duplicate, radio.seed)
+        assert radio.frame_fates(frame, now) == [
+            (alone.copies(s, r, now), alone.arrivals(s, r, now))
+            for s, receivers in frame for r in receivers]

@@ -17,7 +17,7 @@ from spqr.coordination import (
     TeamReceiver,
     TokenKind,
 )
-from spqr.coordination.message import MAX_BYTES, MIN_BYTES, TAG_BYTES, encode, parse
+from spqr.coordination.message import MAX_BYTES, MIN_BYTES, TAG_BYTES, encode, parse, sign
 
 KEY = b"spqr-2005"
 
@@ -176,3 +176,8 @@ def test_what_is_encoded_is_decoded(m):
                                           "t1" if t.kind is TokenKind.FIRE else "")
                                 for t in m.tokens))
     assert parse(encode(m, KEY)[:-TAG_BYTES]) == m
+
+
+@given(st.binary(min_size=0, max_size=100), st.binary(min_size=0, max_size=128))
+def test_the_tag_is_the_truncated_hmac_sha256_of_the_body(key, body):
+    assert sign(key, body) == hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]

@@ -19,6 +19,7 @@ from spqr.coordination.roles import NUMBER_ROLE, ROLES
 from spqr.representations.coordination import Role
 
 KEEPER_NUMBER = 1
+ROLE_INDEX = {role: i for i, role in enumerate(ROLES)}
 
 
 class Bid(NamedTuple):
@@ -41,7 +42,7 @@ def keeper_split(bids: Iterable[Bid], order: Sequence[Role], keeper_fixed: bool
                  ) -> tuple[dict[int, Role], list[Bid], list[Role]]:
     """With a fixed goalkeeper, player 1 keeps the goal (when able) and nobody else may: the
     rest is assigned among the others. Returns (fixed part, remaining bids, remaining roles)."""
-    able = sorted((b for b in bids if b.able), key=lambda b: b.player)
+    able = sorted([b for b in bids if any(b.utilities)], key=_player)
     if not keeper_fixed:
         return {}, able, list(order)
     fixed = {b.player: Role.GOALKEEPER for b in able if b.player == KEEPER_NUMBER}
@@ -58,14 +59,21 @@ def greedy(bids: Iterable[Bid], order: Sequence[Role], hysteresis: int = 0,
     for role in roles:
         if not free:
             break
-        i = ROLES.index(role)
-        best = max(free, key=lambda b: (b.utilities[i] + (hysteresis if b.role is role else 0),
-                                        -b.player))
+        i = ROLE_INDEX[role]
+        best, most = free[0], None
+        for b in free:  # by player number: the first of equal bids is the lower number
+            bid = b.utilities[i] + hysteresis if b.role is role else b.utilities[i]
+            if most is None or bid > most:
+                best, most = b, bid
         result[best.player] = role
         free.remove(best)
     for b in bids:
         result.setdefault(b.player, Role.NONE)
     return result
+
+
+def _player(bid: Bid) -> int:
+    return bid.player
 
 
 def by_number(bids: Iterable[Bid]) -> dict[int, Role]:

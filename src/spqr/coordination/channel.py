@@ -13,11 +13,11 @@ Delivery is by simulated time: a packet sent at `t` with latency `d` is received
 from __future__ import annotations
 
 import heapq
-from collections.abc import Hashable
+from collections.abc import Hashable, Iterable
 from dataclasses import dataclass, field
 
 from spqr.coordination.loss import BurstyLoss, TeamBudget, team_of
-from spqr.coordination.radio import Radio, is_due
+from spqr.coordination.radio import Radio, due_by
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,30 +77,43 @@ class Channel:
     def send(self, sender: Hashable, data: bytes, now: float) -> None:
         """Broadcast `data` to every other endpoint; a `down` sender or receiver hears nothing,
         a team over its budget sends nothing."""
-        self.join(sender)
-        if not self._budget.allow(team_of(sender), now):
+        self.send_all(((sender, data),), now)
+
+    def send_all(self, outgoing: Iterable[tuple[Hashable, bytes | None]], now: float) -> None:
+        """Each sender joins and broadcasts its packet (None: nothing) in turn, all at `now`,
+        as `send` one after the other would; every link's fate is drawn in one pass
+        (`Radio.frame_fates`)."""
+        broadcasts = []
+        for sender, data in outgoing:
+            self.join(sender)
+            if data is None or not self._budget.allow(team_of(sender), now):
+                continue
+            self.sent += 1
+            self.bytes_sent += len(data)
+            others = tuple(r for r in self._endpoints if r != sender)
+            reached = () if sender in self.down else tuple(r for r in others if r not in self.down)
+            self.lost += len(others) - len(reached)
+            if reached:
+                broadcasts.append((sender, reached, data))
+        if not broadcasts:
             return
-        self.sent += 1
-        self.bytes_sent += len(data)
-        others = tuple(r for r in self._endpoints if r != sender)
-        reached = () if sender in self.down else tuple(r for r in others if r not in self.down)
-        self.lost += len(others) - len(reached)
-        if not reached:
-            return
-        for receiver, (copies, arrivals) in zip(reached, self._radio.fates(sender, reached, now),
-                                                strict=True):
-            self.lost += copies - len(arrivals)
-            queue = self._endpoints[receiver]
-            for due in arrivals:
-                self._order += 1
-                heapq.heappush(queue, (due, self._order, data))
+        fates = iter(self._radio.frame_fates(tuple((s, r) for s, r, _ in broadcasts), now))
+        for _, reached, data in broadcasts:
+            for receiver in reached:
+                copies, arrivals = next(fates)
+                self.lost += copies - len(arrivals)
+                queue = self._endpoints[receiver]
+                for due in arrivals:
+                    self._order += 1
+                    heapq.heappush(queue, (due, self._order, data))
 
     def receive(self, receiver: Hashable, now: float) -> list[bytes]:
         """Packets due for `receiver` by `now`, in arrival order."""
         self.join(receiver)
         queue = self._endpoints[receiver]
         out = []
-        while queue and is_due(queue[0][0], now):
+        limit = due_by(now)
+        while queue and queue[0][0] <= limit:
             out.append(heapq.heappop(queue)[2])
         if receiver in self.down:
             self.lost += len(out)

@@ -70,7 +70,7 @@ class Coordinator:
         own = Bid(self.player, mine, self.role)
         if situation.able and self.announced.bids:
             own = self.announced.at(now - self.params.consensus_delay)
-        bids = self.with_incumbents([own] + self.teammates.bids(now, penalized))
+        bids = self.with_incumbents([own] + self.teammates.bids(now, penalized, live))
         assignment = (greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
                       if self.params.dynamic_roles else by_number(bids))
         if situation.able and not own.able:  # back in play before the consensus time
@@ -98,11 +98,12 @@ class Coordinator:
         claims: dict[Role, int] = {}
         for role in announced.values():
             claims[role] = claims.get(role, 0) + 1
+        previous, none = self.previous, Role.NONE
         out = []
-        for b in bids:
-            held = self.previous.get(b.player, Role.NONE)
-            keep = held is not Role.NONE and announced.get(b.player) is held and claims[held] == 1
-            out.append(Bid(b.player, b.utilities, held if keep else Role.NONE))
+        for player, offer, _ in bids:
+            held = previous.get(player, none)
+            keep = held is not none and announced[player] is held and claims[held] == 1
+            out.append(Bid(player, offer, held if keep else none))
         return out
 
     def smooth(self, values: tuple[float, ...], now: float) -> tuple[float, ...]:

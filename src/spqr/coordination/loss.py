@@ -41,13 +41,19 @@ class BurstSchedule:
         self.ends: list[float] = []
 
     def bad_at(self, t: float) -> bool:
+        return self.spell(t)[0]
+
+    def spell(self, t: float) -> tuple[bool, float, float]:
+        """The state at `t` and the spell [start, end) of it that holds `t` (the state is
+        the same for every time in it)."""
         ends = self.ends
         while not ends or ends[-1] <= t:
             i = len(ends)
             bad = self.first_bad ^ (i % 2 == 1)
             u = halves(word(self.base, i + 1))[0]
             ends.append((ends[-1] if ends else 0.0) - self.means[bad] * math.log1p(-u))
-        return self.first_bad ^ (bisect_right(ends, t) % 2 == 1)
+        k = bisect_right(ends, t)
+        return self.first_bad ^ (k % 2 == 1), ends[k - 1] if k else -math.inf, ends[k]
 
 
 @dataclass(slots=True)
@@ -65,11 +71,15 @@ class BurstyLoss:
         """The link's state at `now` (s)."""
         if self.burst_fraction <= 0.0:
             return False
+        return self.schedule(link).bad_at(now)
+
+    def schedule(self, link: Hashable) -> BurstSchedule:
+        """The link's spells (`burst_fraction` > 0), drawn as they are asked for."""
         schedule = self._links.get(link)
         if schedule is None:
             schedule = self._links[link] = BurstSchedule(
                 word(self.seed, key_word(link), STATE), self.burst_fraction, self.burst_length)
-        return schedule.bad_at(now)
+        return schedule
 
     def lost_with(self, link: Hashable, now: float, u: float) -> bool:
         """Whether a packet with the uniform draw `u` is lost on `link` at `now`."""

@@ -20,12 +20,11 @@ kind u8 | peer u8 (receiver number, 0 = everyone) | seq u16 | [length u8 | trans
 from __future__ import annotations
 
 import hashlib
-import hmac
 import struct
 from dataclasses import dataclass
 from enum import IntEnum, IntFlag
 from functools import lru_cache
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from spqr.coordination.errors import CoordinationError
 from spqr.coordination.roles import ROLES
@@ -117,7 +116,23 @@ teammate and by the replay in the same frame, and both are pure functions of the
 
 @lru_cache(maxsize=SEEN_PACKETS)
 def sign(key: bytes, body: bytes) -> bytes:
-    return hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]
+    """HMAC-SHA256 of `body` (RFC 2104) truncated to `TAG_BYTES`, from the key's padded
+    states hashed once (`hmac.new` hashes both pads again at every call: ~7 against ~3.5 µs)."""
+    inner, outer = _pads(key)
+    inner, outer = inner.copy(), outer.copy()
+    inner.update(body)
+    outer.update(inner.digest())
+    return outer.digest()[:TAG_BYTES]
+
+
+@lru_cache(maxsize=16)
+def _pads(key: bytes) -> tuple[Any, Any]:
+    """SHA-256 states after the inner and the outer pad of `key` (a key longer than the
+    block is hashed first, as RFC 2104 says)."""
+    block = hashlib.sha256().block_size
+    padded = (hashlib.sha256(key).digest() if len(key) > block else key).ljust(block, b"\0")
+    return (hashlib.sha256(bytes(b ^ 0x36 for b in padded)),
+            hashlib.sha256(bytes(b ^ 0x5C for b in padded)))
 
 
 def _clamped(values: tuple[float, ...], low: int, high: int) -> list[int]:

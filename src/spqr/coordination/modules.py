@@ -23,7 +23,7 @@ from spqr.representations.coordination import (
     TeamBall,
     TeamMessages,
 )
-from spqr.representations.game import GameState
+from spqr.representations.game import GameState, Penalty
 from spqr.representations.modeling import BallModel, FrameInfo, PlayerIdentity, RobotPose
 from spqr.representations.motion import MotionInfo, Posture
 
@@ -31,10 +31,11 @@ from spqr.representations.motion import MotionInfo, Posture
 def referee_penalized(game: GameState, me: PlayerIdentity) -> frozenset[int]:
     """The teammates the referee's published state lists as penalized: every robot hears the
     GameController in the same frame, the radio only one latency later."""
-    team = next((t for t in game.teams if t.color == me.team), None)
-    players = len(team.players) if team is not None else 0
-    return frozenset(n for n in range(1, players + 1)
-                     if n != me.number and game.penalized(me.team, n))
+    for team in game.teams:  # the first team of that colour, as `GameState.penalized` reads
+        if team.color == me.team:
+            return frozenset(n for n, info in enumerate(team.players, 1)
+                             if n != me.number and info.penalty is not Penalty.NONE)
+    return frozenset()
 
 
 @register("role_assignment")

@@ -28,11 +28,7 @@ class TeamNetwork:
 
     def deliver(self, now: float, outgoing: Mapping[Hashable, bytes | None],
                 sent_at: float | None = None) -> dict[Hashable, list[bytes]]:
-        at = now if sent_at is None else sent_at
-        for robot, data in outgoing.items():
-            self.channel.join(robot)
-            if data is not None:
-                self.channel.send(robot, data, at)
+        self.channel.send_all(outgoing.items(), now if sent_at is None else sent_at)
         return {robot: self.channel.receive(robot, now) for robot in outgoing}
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from spqr.coordination.draws import fate_draws, fate_row, key_word, word
-from spqr.coordination.loss import BurstyLoss
+from spqr.coordination.loss import BurstSchedule, BurstyLoss
 
 FATE = 3  # the purpose of a draw (loss.STATE is 1)
 
@@ -21,7 +21,12 @@ FATE = 3  # the purpose of a draw (loss.STATE is 1)
 def is_due(due: float, now: float) -> bool:
     """Whether a copy due at `due` has arrived by `now`. The radio keeps time to the ms (a
     team message's stamp), so both sides compare on that clock."""
-    return due <= round(now * 1000.0) / 1000.0 + 1e-9
+    return due <= due_by(now)
+
+
+def due_by(now: float) -> float:
+    """The latest due time (s) of the copies arrived by `now` (`is_due`)."""
+    return round(now * 1000.0) / 1000.0 + 1e-9
 
 
 @dataclass(slots=True)
@@ -38,7 +43,7 @@ class Radio:
     seed: int = 0
     _links: dict[tuple[Hashable, Hashable], int] = field(default_factory=dict, compare=False,
                                                           repr=False)
-    _broadcasts: dict[tuple[Hashable, tuple[Hashable, ...]], np.ndarray] = field(
+    _frames: dict[tuple[tuple[Hashable, tuple[Hashable, ...]], ...], FrameLinks] = field(
         default_factory=dict, compare=False, repr=False)
 
     def link_word(self, link: tuple[Hashable, Hashable]) -> int:
@@ -48,22 +53,39 @@ class Radio:
             h = self._links[link] = word(self.seed, key_word(link), FATE)
         return h
 
-    def link_words(self, sender: Hashable, receivers: tuple[Hashable, ...]) -> np.ndarray:
-        """The `link_word`s of a broadcast's links, kept per (sender, receivers)."""
-        words = self._broadcasts.get((sender, receivers))
-        if words is None:
-            words = self._broadcasts[(sender, receivers)] = np.array(
-                [self.link_word((sender, r)) for r in receivers], dtype=np.uint64)
-        return words
-
     def fates(self, sender: Hashable, receivers: tuple[Hashable, ...], now: float
               ) -> list[tuple[int, list[float]]]:
         """For each receiver: how many copies of a packet sent at `now` (to the ms) go out
-        (1, or 2: duplicated), and the due times (s) of those not lost, in copy order. One
-        compiled call draws every link's uniforms (`fate_draws`)."""
+        (1, or 2: duplicated), and the due times (s) of those not lost, in copy order."""
+        return self.frame_fates(((sender, receivers),), now)
+
+    def frame_fates(self, broadcasts: tuple[tuple[Hashable, tuple[Hashable, ...]], ...],
+                    now: float) -> list[tuple[int, list[float]]]:
+        """`fates` of every (sender, receivers) broadcast sent at `now`, link after link in
+        that order: one compiled call draws every link's uniforms (`fate_draws`), and the
+        copies' losses and due times are array operations (the same float operations as
+        `_fate`, element by element); a link's burst state is asked of its schedule only
+        when `now` leaves the spell it was last in."""
+        links = self._frames.get(broadcasts)
+        if links is None:
+            links = self._frames[broadcasts] = FrameLinks(
+                [(sender, r) for sender, receivers in broadcasts for r in receivers], self)
         ms = round(now * 1000.0)
-        draws = fate_draws(self.link_words(sender, receivers), ms).tolist()
-        return [self._fate((sender, r), now, ms, d) for r, d in zip(receivers, draws, strict=True)]
+        draws = fate_draws(links.words, ms)
+        threshold = np.where(links.bad_at(now, self.loss), self.loss.burst_loss, self.loss.loss)
+        start = ms / 1000.0 + self.delay
+        copies = (1 + (draws[:, 0] < self.duplicate) if self.duplicate > 0.0
+                  else np.ones(len(draws), dtype=np.int64))
+        dues, arrives = [], []
+        for copy in range(2):
+            u_loss, u_jitter, u_reorder = draws[:, 1 + 3 * copy:4 + 3 * copy].T
+            due = start + self.jitter * u_jitter
+            if self.reorder > 0.0:
+                due = np.where(u_reorder < self.reorder, due + self.reorder_delay, due)
+            dues.append(due.tolist())
+            arrives.append(((u_loss >= threshold) & (copies > copy)).tolist())
+        return [(n, [d for d, arrived in ((d0, a0), (d1, a1)) if arrived])
+                for n, d0, d1, a0, a1 in zip(copies.tolist(), *dues, *arrives, strict=True)]
 
     def _fate(self, link: tuple[Hashable, Hashable], now: float, ms: int, draws: list[float]
               ) -> tuple[int, list[float]]:
@@ -93,3 +115,26 @@ class Radio:
         never waits for a kernel to compile."""
         link, ms = (sender, receiver), round(now * 1000.0)
         return self._fate(link, now, ms, fate_row(self.link_word(link), ms))
+
+
+class FrameLinks:
+    """The links of one set of broadcasts: their `link_word`s, and each link's burst
+    spell (the state, and the times it holds between) as last asked of its schedule."""
+
+    __slots__ = ("words", "schedules", "bad", "start", "end")
+
+    def __init__(self, links: list[tuple[Hashable, Hashable]], radio: Radio) -> None:
+        self.words = np.array([radio.link_word(link) for link in links], dtype=np.uint64)
+        bursts = radio.loss.burst_fraction > 0.0
+        self.schedules: list[BurstSchedule | None] = [
+            radio.loss.schedule(link) if bursts else None for link in links]
+        self.bad = np.zeros(len(links), dtype=bool)
+        self.start = np.full(len(links), -np.inf if not bursts else np.inf)
+        self.end = np.full(len(links), np.inf if not bursts else -np.inf)
+
+    def bad_at(self, now: float, loss: BurstyLoss) -> np.ndarray:
+        """Each link's state at `now` (`BurstyLoss.bad`), its schedule asked only for the
+        links whose spell does not hold `now`."""
+        for i in np.flatnonzero((now < self.start) | (now >= self.end)).tolist():
+            self.bad[i], self.start[i], self.end[i] = self.schedules[i].spell(now)
+        return self.bad

@@ -82,12 +82,14 @@ class Teammates:
             self.dropped += 1
         return [self.latest[p] for p in sorted(self.latest)]
 
-    def bids(self, now: float, penalized: Collection[int] = ()) -> list[Bid]:
+    def bids(self, now: float, penalized: Collection[int] = (),
+             live: list[TeamMessage] | None = None) -> list[Bid]:
         """The live teammates' bids as of `now - delay`; a penalty counts at once, whether
         announced by the teammate or published by the referee (`penalized`, player numbers),
-        which every robot hears in the same frame, without the radio's latency or losses."""
+        which every robot hears in the same frame, without the radio's latency or losses.
+        `live`: `live(now)` when the caller has it already (nothing heard since)."""
         out = []
-        for m in self.live(now):
+        for m in self.live(now) if live is None else live:
             if m.player in penalized:
                 out.append(Bid(m.player, (0,) * len(m.utilities), m.role))
                 continue

@@ -134,6 +134,7 @@ def goalkeeper(s: Situation, p: UtilityParams) -> float:
 
 UTILITY = {Role.GOALKEEPER: goalkeeper, Role.STRIKER: striker, Role.DEFENDER: defender,
            Role.SUPPORTER: supporter}
+assert tuple(UTILITY) == ROLES  # `utilities` calls them in this wire order
 
 
 def utilities(s: Situation, p: UtilityParams) -> tuple[float, ...]:
@@ -141,11 +142,13 @@ def utilities(s: Situation, p: UtilityParams) -> tuple[float, ...]:
     if not s.able:
         return (0.0,) * len(ROLES)
     conf = confidence(s, p)
-    return tuple(UTILITY[r](s, p) * conf for r in ROLES)
+    return (goalkeeper(s, p) * conf, striker(s, p) * conf, defender(s, p) * conf,
+            supporter(s, p) * conf)
 
 
 def quantize(values: tuple[float, ...], able: bool) -> tuple[int, ...]:
     """Wire integers; an able robot bids at least 1 for every role, an unable one 0."""
     if not able:
         return (0,) * len(values)
-    return tuple(max(1, min(UTILITY_SCALE, round(v * UTILITY_SCALE))) for v in values)
+    return tuple([1 if q < 1 else UTILITY_SCALE if q > UTILITY_SCALE else q
+                  for q in [round(v * UTILITY_SCALE) for v in values]])

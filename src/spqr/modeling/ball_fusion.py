@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from operator import itemgetter
 from typing import NamedTuple
 
 from spqr.representations.modeling import BALL_MEMORY
@@ -28,6 +29,9 @@ class BallEstimate(NamedTuple):
     sigma: float
     age: float
     player: int
+
+
+_SIGMA = itemgetter(2)  # BallEstimate.sigma, read in C when sorting
 
 
 @dataclass(frozen=True, slots=True)
@@ -51,7 +55,7 @@ def estimate_sigma(observer_x: float, observer_y: float, pose_deviation: float, 
 def fuse(estimates: list[BallEstimate], p: FusionParams = FusionParams()) -> BallEstimate | None:
     """The fused team ball of the estimates younger than `BALL_MEMORY`, or None if none is;
     its `player` is the anchor's (the most certain estimate), its age the youngest fused."""
-    live = sorted((e for e in estimates if e.age < BALL_MEMORY), key=lambda e: e.sigma)
+    live = sorted([e for e in estimates if e.age < BALL_MEMORY], key=_SIGMA)
     if not live:
         return None
     anchor = live[0]
