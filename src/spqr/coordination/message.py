@@ -36,6 +36,7 @@ MAX_BYTES = 128
 TAG_BYTES = 8
 BODY = struct.Struct("<2sBBBBII hhhH hhhhH 4HB 4HBH B")
 MIN_BYTES = BODY.size + TAG_BYTES
+TEAM_BYTE = 4  # the team's offset in the body (after magic, version, flags)
 TOKEN = struct.Struct("<BBH")
 ROLE_CODE = {Role.NONE: 0} | {r: i + 1 for i, r in enumerate(ROLES)}
 CODE_ROLE = {c: r for r, c in ROLE_CODE.items()}
@@ -187,22 +188,22 @@ def parse(body: bytes) -> TeamMessage:
 
 @lru_cache(maxsize=SEEN_PACKETS)
 def _parse(body: bytes) -> TeamMessage:
-    (magic, version, flags, team, player, seq, ms, x, y, th, dev, bx, by, bvx, bvy, age,
-     *rest) = BODY.unpack_from(body)
+    fields = BODY.unpack_from(body)
+    (magic, version, flags, team, player, seq, ms, x, y, th, dev, bx, by, bvx, bvy, age) = fields[:16]
     utils, role, previous, previous_role, previous_ms, count = (
-        rest[:4], rest[4], rest[5:9], rest[9], rest[10], rest[11])
+        fields[16:20], fields[20], fields[21:25], fields[25], fields[26], fields[27])
     if role not in CODE_ROLE or previous_role not in CODE_ROLE:
         raise ValueError(f"role code {role} / previous role code {previous_role}")
-    if any(u > 10_000 for u in utils + previous):
+    if max(utils) > 10_000 or max(previous) > 10_000:
         raise ValueError(f"utility above 1: {utils}, previous {previous}")
     if player == 0:
         raise ValueError("player number 0")
-    tokens, end = _parse_tokens(body, BODY.size, count)
+    tokens, end = _parse_tokens(body, BODY.size, count) if count else ((), BODY.size)
     if end != len(body):
         raise ValueError(f"{len(body) - end} trailing bytes after {count} tokens")
     return TeamMessage(team, player, seq, ms / 1000.0, x, y, th / 1e4, dev, bx, by, bvx, bvy,
-                       age / 100.0, tuple(utils), CODE_ROLE[role], FLAG_SETS[flags & 7], tokens,
-                       tuple(previous) if previous_ms else (), CODE_ROLE[previous_role],
+                       age / 100.0, utils, CODE_ROLE[role], FLAG_SETS[flags & 7], tokens,
+                       previous if previous_ms else (), CODE_ROLE[previous_role],
                        previous_ms / 1000.0)
 
 

@@ -24,6 +24,7 @@ from spqr.coordination.message import (
     MIN_BYTES,
     SEEN_PACKETS,
     TAG_BYTES,
+    TEAM_BYTE,
     VERSION,
     TeamMessage,
     parse,
@@ -116,8 +117,8 @@ def authentic(data: bytes, team: int, key: bytes
         return Rejection.BAD_MAGIC, None, repr(data[:2])
     if data[2] != VERSION:
         return Rejection.BAD_VERSION, None, f"version {data[2]}"
-    if data[4] != team:
-        return Rejection.FOREIGN_TEAM, None, f"team {data[4]}"
+    if data[TEAM_BYTE] != team:
+        return Rejection.FOREIGN_TEAM, None, f"team {data[TEAM_BYTE]}"
     body, tag = data[:-TAG_BYTES], data[-TAG_BYTES:]
     if not hmac.compare_digest(sign(key, body), tag):
         return Rejection.BAD_TAG, None, ""

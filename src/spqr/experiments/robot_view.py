@@ -14,11 +14,16 @@ from typing import Any
 
 import numpy as np
 
-from spqr.coordination.message import SEEN_PACKETS, TAG_BYTES, parse
+from spqr.coordination.message import SEEN_PACKETS, TAG_BYTES, TEAM_BYTE, parse
 from spqr.core import Blackboard
 from spqr.field import normalize_angle, normalized_angles
 from spqr.replay.rounding import rounded
-from spqr.representations.coordination import OutgoingTeamMessage, RoleAssignment, TeamMessages
+from spqr.representations.coordination import (
+    OutgoingTeamMessage,
+    Role,
+    RoleAssignment,
+    TeamMessages,
+)
 from spqr.representations.deliberation import ActivePlan
 from spqr.representations.modeling import (
     BALL_MEMORY,
@@ -27,7 +32,10 @@ from spqr.representations.modeling import (
     PlayerIdentity,
     RobotPose,
 )
-from spqr.representations.motion import MotionRequest
+from spqr.representations.motion import MotionRequest, MotionType
+
+ROLE_NAME = {role: role.value for role in Role}  # an Enum's `value` is a Python property
+MOTION_NAME = {motion: motion.value for motion in MotionType}
 
 
 def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bool,
@@ -36,7 +44,7 @@ def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bo
     the particle cloud only when `particles` (matches record it every few frames)."""
     pose, ball = bb.get(RobotPose), bb.get(BallModel)
     sign = -1.0 if flip else 1.0
-    out: dict[str, Any] = {"motion": request.motion.value,
+    out: dict[str, Any] = {"motion": MOTION_NAME[request.motion],
                            "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
                            "penalized": penalized}
     if pose is not None:
@@ -49,7 +57,7 @@ def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bo
         out.update(cloud_view(cloud, flip))
     roles = bb.get(RoleAssignment)
     if roles is not None:
-        out["role"] = roles.role.value
+        out["role"] = ROLE_NAME[roles.role]
     plan = bb.get(ActivePlan)
     if plan is not None and plan.name:
         out["plan"] = {"name": plan.name, "tick": plan.tick, "marking": plan.marking,
@@ -91,14 +99,31 @@ def message_view(bb: Blackboard, now: float, sign: float) -> dict[str, Any]:
     received = bb.get(TeamMessages)
     if received is not None and received.packets:
         team = bb[PlayerIdentity].team.code
-        entries = [_entry(bytes(p), now, sign) for p in received.packets]
-        heard = [e[1] for e in entries if e is not None and e[0] == team]
+        heard, bad = [], 0
+        for packet in map(bytes, received.packets):
+            # the team byte first: the other team's half of the medium is only checked
+            if len(packet) > TEAM_BYTE and packet[TEAM_BYTE] == team:
+                entry = _entry(packet, now, sign)
+                if entry is None:
+                    bad += 1
+                else:
+                    heard.append(entry[1])
+            elif not _decodes(packet):
+                bad += 1
         if heard:
             out["heard"] = heard
-        bad = entries.count(None)
         if bad:
             out["bad"] = bad
     return out
+
+
+@lru_cache(maxsize=SEEN_PACKETS)
+def _decodes(data: bytes) -> bool:
+    try:
+        parse(data[:-TAG_BYTES])
+    except (ValueError, struct.error):
+        return False
+    return True
 
 
 @lru_cache(maxsize=SEEN_PACKETS)
@@ -112,5 +137,5 @@ def _entry(data: bytes, now: float, sign: float) -> tuple[int, dict[str, Any]] |
     except (ValueError, struct.error):
         return None
     ball = [int(sign * m.ball_x), int(sign * m.ball_y)] if m.ball_age < BALL_MEMORY else None
-    return m.team, {"player": m.player, "seq": m.seq, "role": m.role.value, "ball": ball,
+    return m.team, {"player": m.player, "seq": m.seq, "role": ROLE_NAME[m.role], "ball": ball,
                     "age": max(0, round((now - m.time) * 1000.0))}
