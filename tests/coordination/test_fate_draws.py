@@ -51,6 +51,7 @@ def test_a_frame_of_broadcasts_has_the_fates_of_its_links_asked_one_by_one(burst
     for now in sorted(times[:150]) + times[150:]:
         alone = Radio(radio.loss, radio.delay, radio.jitter, radio.reorder, radio.reorder_delay,
                       radio.duplicate, radio.seed)
-        assert radio.frame_fates(frame, now) == [
-            (alone.copies(s, r, now), alone.arrivals(s, r, now))
-            for s, receivers in frame for r in receivers]
+        links = [(s, r) for s, receivers in frame for r in receivers]
+        assert radio.frame_fates(frame, now) == (
+            [alone.copies(s, r, now) for s, r in links],
+            [(k, due) for k, (s, r) in enumerate(links) for due in alone.arrivals(s, r, now)])

@@ -60,6 +60,8 @@ class Channel:
     down: set[Hashable] = field(default_factory=set)
     _endpoints: dict[Hashable, list] = field(default_factory=dict)
     _order: int = 0
+    _reach_state: tuple[int, frozenset[Hashable]] = (0, frozenset())
+    _reached: dict[Hashable, tuple[int, tuple[Hashable, ...]]] = field(default_factory=dict)
     _radio: Radio = field(init=False)
     _budget: TeamBudget = field(init=False)
 
@@ -90,27 +92,39 @@ class Channel:
                 continue
             self.sent += 1
             self.bytes_sent += len(data)
-            others = tuple(r for r in self._endpoints if r != sender)
-            reached = () if sender in self.down else tuple(r for r in others if r not in self.down)
-            self.lost += len(others) - len(reached)
+            others, reached = self._reach(sender)
+            self.lost += others - len(reached)
             if reached:
                 broadcasts.append((sender, reached, data))
         if not broadcasts:
             return
-        fates = iter(self._radio.frame_fates(tuple((s, r) for s, r, _ in broadcasts), now))
-        for _, reached, data in broadcasts:
-            for receiver in reached:
-                copies, arrivals = next(fates)
-                self.lost += copies - len(arrivals)
-                queue = self._endpoints[receiver]
-                for due in arrivals:
-                    self._order += 1
-                    heapq.heappush(queue, (due, self._order, data))
+        copies, arrivals = self._radio.frame_fates(tuple((s, r) for s, r, _ in broadcasts), now)
+        self.lost += sum(copies) - len(arrivals)
+        queues = [self._endpoints[r] for _, reached, _ in broadcasts for r in reached]
+        packets = [data for _, reached, data in broadcasts for _ in reached]
+        order = self._order
+        for link, due in arrivals:
+            order += 1
+            heapq.heappush(queues[link], (due, order, packets[link]))
+        self._order = order
+
+    def _reach(self, sender: Hashable) -> tuple[int, tuple[Hashable, ...]]:
+        """How many other endpoints there are, and those a broadcast of `sender` reaches
+        (none from a `down` sender, no `down` receiver); kept while no endpoint joins and
+        `down` stays the same."""
+        state = (len(self._endpoints), frozenset(self.down))
+        if state != self._reach_state:
+            self._reach_state, self._reached = state, {}
+        known = self._reached.get(sender)
+        if known is None:
+            others = tuple(r for r in self._endpoints if r != sender)
+            reached = () if sender in self.down else tuple(r for r in others if r not in self.down)
+            known = self._reached[sender] = (len(others), reached)
+        return known
 
     def receive(self, receiver: Hashable, now: float) -> list[bytes]:
         """Packets due for `receiver` by `now`, in arrival order."""
-        self.join(receiver)
-        queue = self._endpoints[receiver]
+        queue = self._endpoints.setdefault(receiver, [])  # joins
         out = []
         limit = due_by(now)
         while queue and queue[0][0] <= limit:

@@ -57,15 +57,20 @@ class Radio:
               ) -> list[tuple[int, list[float]]]:
         """For each receiver: how many copies of a packet sent at `now` (to the ms) go out
         (1, or 2: duplicated), and the due times (s) of those not lost, in copy order."""
-        return self.frame_fates(((sender, receivers),), now)
+        copies, arrivals = self.frame_fates(((sender, receivers),), now)
+        dues: list[list[float]] = [[] for _ in receivers]
+        for link, due in arrivals:
+            dues[link].append(due)
+        return list(zip(copies, dues, strict=True))
 
     def frame_fates(self, broadcasts: tuple[tuple[Hashable, tuple[Hashable, ...]], ...],
-                    now: float) -> list[tuple[int, list[float]]]:
-        """`fates` of every (sender, receivers) broadcast sent at `now`, link after link in
-        that order: one compiled call draws every link's uniforms (`fate_draws`), and the
-        copies' losses and due times are array operations (the same float operations as
-        `_fate`, element by element); a link's burst state is asked of its schedule only
-        when `now` leaves the spell it was last in."""
+                    now: float) -> tuple[list[int], list[tuple[int, float]]]:
+        """Every link of the (sender, receivers) broadcasts sent at `now`, in that order:
+        the copies that go out on each (as `fates`), and (link index, due time) of every
+        copy that is not lost, link after link and copy after copy. One compiled call draws
+        every link's uniforms (`fate_draws`); the losses and due times are array operations
+        (the same float operations as `_fate`, element by element); a link's burst state is
+        asked of its schedule only when `now` leaves the spell it was last in."""
         links = self._frames.get(broadcasts)
         if links is None:
             links = self._frames[broadcasts] = FrameLinks(
@@ -73,19 +78,16 @@ class Radio:
         ms = round(now * 1000.0)
         draws = fate_draws(links.words, ms)
         threshold = np.where(links.bad_at(now, self.loss), self.loss.burst_loss, self.loss.loss)
-        start = ms / 1000.0 + self.delay
         copies = (1 + (draws[:, 0] < self.duplicate) if self.duplicate > 0.0
                   else np.ones(len(draws), dtype=np.int64))
-        dues, arrives = [], []
-        for copy in range(2):
-            u_loss, u_jitter, u_reorder = draws[:, 1 + 3 * copy:4 + 3 * copy].T
-            due = start + self.jitter * u_jitter
-            if self.reorder > 0.0:
-                due = np.where(u_reorder < self.reorder, due + self.reorder_delay, due)
-            dues.append(due.tolist())
-            arrives.append(((u_loss >= threshold) & (copies > copy)).tolist())
-        return [(n, [d for d, arrived in ((d0, a0), (d1, a1)) if arrived])
-                for n, d0, d1, a0, a1 in zip(copies.tolist(), *dues, *arrives, strict=True)]
+        u_loss, u_jitter, u_reorder = draws[:, 1::3], draws[:, 2::3], draws[:, 3::3]  # (L, 2)
+        due = (ms / 1000.0 + self.delay) + self.jitter * u_jitter
+        if self.reorder > 0.0:
+            due = np.where(u_reorder < self.reorder, due + self.reorder_delay, due)
+        arrives = np.flatnonzero((u_loss >= threshold[:, None])
+                                 & (copies[:, None] > np.arange(2)))  # link-major, copy-minor
+        return copies.tolist(), list(zip((arrives // 2).tolist(), due.ravel()[arrives].tolist(),
+                                         strict=True))
 
     def _fate(self, link: tuple[Hashable, Hashable], now: float, ms: int, draws: list[float]
               ) -> tuple[int, list[float]]:
