@@ -34,7 +34,7 @@ def test_refit_writes_the_table_it_returns(tmp_path):
     assert load_toml(out)["params"]["monte_carlo"] == table
 
 
-@given(st.floats(5.0, 150.0), st.floats(0.01, 0.15))
+@given(st.floats(lf.MIN_RHO, 150.0), st.floats(0.01, 0.15))
 def test_the_line_fit_recovers_the_widening_of_rho_with_distance(base, ratio):
     d = np.array([300.0, 800.0, 1300.0, 1800.0, 2500.0])
     bands = {"distance": d.tolist(), "rho_sigma": np.hypot(base, ratio * d).tolist(),
@@ -48,4 +48,13 @@ def test_the_line_fit_recovers_the_widening_of_rho_with_distance(base, ratio):
 def test_marker_sigmas_are_not_sharper_than_the_particles_resolve():
     measured = load_toml(lf.MEASURED)
     sharp = {**measured, "beacon_bearing": {**measured["beacon_bearing"], "robust_sigma": 1e-4}}
-    assert lf.fit(sharp)["beacon_bearing_sigma"] == lf.RESOLUTION["beacon_bearing_sigma"]
+    assert lf.fit(sharp)["beacon_bearing_sigma"] == lf.FLOOR["beacon_bearing_sigma"]
+
+
+def test_the_line_rho_sigma_is_not_sharper_than_the_particles_resolve():
+    d = np.array([400.0, 750.0, 1300.0, 1700.0, 2500.0])
+    bands = {"distance": d.tolist(), "rho_sigma": (0.04 * d).tolist(),
+             "theta_sigma": np.hypot(0.02, 1e-4 * d).tolist(), "count": [100, 200, 300, 300, 500]}
+    rho0, ratio, _, _ = lf.fit_lines(bands)
+    assert rho0 == lf.MIN_RHO
+    assert ratio == pytest.approx(0.04, rel=1e-3)

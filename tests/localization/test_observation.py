@@ -115,8 +115,8 @@ def test_a_post_whose_side_perception_swapped_still_fits_at_the_swap_odds():
     seen = {side: LandmarkPercept(posts=[GoalPostPercept(Color.SKYBLUE, side, distance, bearing,
                                                          1.0)])
             for side in (PostSide.LEFT, PostSide.RIGHT)}
-    trusting, swapping = replace(MclParams(), post_side_swap=0.0), replace(MclParams(),
-                                                                          post_side_swap=0.1)
+    sharp = replace(MclParams(), post_bearing_sigma=0.03)  # the other post 0.3 rad off: 10 sigma
+    trusting, swapping = replace(sharp, post_side_swap=0.0), replace(sharp, post_side_swap=0.1)
     f = MonteCarloFilter(trusting, np.random.default_rng(0))
     at = ParticleSet.from_poses(np.array([pose]))
 

@@ -9,9 +9,10 @@ it, which `MclParams()` loads as its defaults. Regenerate both with
 
 The fit, per kind (robust sigma = 1.4826 x median absolute deviation; errors beyond 4 of
 them are the outlier floor's business, not the sigma's):
-- beacon and post bearing and log distance: the robust sigma, but never below the
-  particle set's resolution (RESOLUTION): with 150 particles a likelihood as sharp as a
-  beacon's 0.002 rad leaves a handful of particles with weight after one frame;
+- beacon and post bearing and log distance: the robust sigma, but never below FLOOR: what
+  the particle set resolves (with 150 particles a likelihood as sharp as a beacon's
+  0.002 rad leaves a handful of particles with weight after one frame), and for a post's
+  bearing the tail the robust sigma does not see (below);
 - `post_side_swap`: the share of posts with a known side that fit the goal's other post;
 - lines: per distance band of the segment's midpoint the robust sigma of rho and theta;
   rho^2 = line_rho_sigma^2 + (line_endpoint_ratio x distance)^2 and theta^2 =
@@ -44,8 +45,14 @@ GATE = 250.0  # mm: the line model's gate (MclParams.line_gate) for the associat
 BANDS = (0.0, 500.0, 1000.0, 1500.0, 2000.0, 3000.0, 6000.0)  # mm, line midpoint distance
 MIN_BAND = 30  # segments a band needs to enter the line fit
 MIN_THETA = 0.01  # rad: the line theta sigma never below this
-RESOLUTION = {"beacon_bearing_sigma": 0.03, "beacon_distance_sigma": 0.08,
-              "post_bearing_sigma": 0.03, "post_distance_sigma": 0.10}
+MIN_RHO = 20.0  # mm: nor the rho sigma (near bands measure 4-12 mm: sharper than 150 particles resolve)
+# A goal post's bearing is heavy-tailed: a robot before the goal or the image border cuts
+# the goal blob, whose edge is then no post (camera, development seeds 60-65: of the posts
+# beyond 3 m 23 % are off by > 0.03 rad, 12 % by > 0.06, robust sigma 0.015); on replays of
+# those matches 0.08 rad took the mean position error from 82 to 64 mm
+# (docs/localization.md, "Where the camera error came from").
+FLOOR = {"beacon_bearing_sigma": 0.03, "beacon_distance_sigma": 0.08,
+         "post_bearing_sigma": 0.08, "post_distance_sigma": 0.10}
 COMMAND = "python -m spqr.experiments.localization_fit"
 DIGITS = 4
 
@@ -119,7 +126,7 @@ def measurement(e: PerceptErrors) -> dict[str, dict]:
 
 def fit(measured: dict) -> dict[str, float]:
     """The [params.monte_carlo] values (MclParams fields) a measurement gives."""
-    out = {name: max(measured[kind]["robust_sigma"], RESOLUTION[name]) for name, kind in (
+    out = {name: max(measured[kind]["robust_sigma"], FLOOR[name]) for name, kind in (
         ("beacon_bearing_sigma", "beacon_bearing"), ("beacon_distance_sigma", "beacon_log_distance"),
         ("post_bearing_sigma", "post_bearing"), ("post_distance_sigma", "post_log_distance"))}
     side = measured["post_side"]
@@ -137,7 +144,7 @@ def fit_lines(bands: dict[str, list]) -> tuple[float, float, float, float]:
     d, n = (np.asarray(bands[k], float) for k in ("distance", "count"))
     rho = _growth(d, np.asarray(bands["rho_sigma"], float), n)
     theta = _growth(d, np.asarray(bands["theta_sigma"], float), n)
-    return rho[0], rho[1], max(theta[0], MIN_THETA), theta[1]
+    return max(rho[0], MIN_RHO), rho[1], max(theta[0], MIN_THETA), theta[1]
 
 
 def _growth(d: np.ndarray, sigma: np.ndarray, n: np.ndarray) -> tuple[float, float]:
