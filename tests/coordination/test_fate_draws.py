@@ -28,13 +28,14 @@ def test_a_broadcast_has_the_fates_of_its_links_asked_one_by_one():
     sent = arrived = 0
     for ms in range(0, 3000, 33):
         now = ms / 1000.0
-        together = radio.fates(("red", 1), receivers, now)
+        copies, arrivals = radio.frame_fates(((("red", 1), receivers),), now)
         alone = Radio(radio.loss, radio.delay, radio.jitter, radio.reorder, radio.reorder_delay,
                       radio.duplicate, radio.seed)
-        assert together == [(alone.copies(("red", 1), r, now), alone.arrivals(("red", 1), r, now))
-                            for r in receivers]
-        sent += sum(copies for copies, _ in together)
-        arrived += sum(len(dues) for _, dues in together)
+        assert copies == [alone.copies(("red", 1), r, now) for r in receivers]
+        assert arrivals == [(k, due) for k, r in enumerate(receivers)
+                            for due in alone.arrivals(("red", 1), r, now)]
+        sent += sum(copies)
+        arrived += len(arrivals)
     links = 91 * len(receivers)
     assert links < sent < 1.5 * links and 0.5 * sent < arrived < 0.85 * sent  # dup 30 %, loss
 

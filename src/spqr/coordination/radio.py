@@ -53,20 +53,10 @@ class Radio:
             h = self._links[link] = word(self.seed, key_word(link), FATE)
         return h
 
-    def fates(self, sender: Hashable, receivers: tuple[Hashable, ...], now: float
-              ) -> list[tuple[int, list[float]]]:
-        """For each receiver: how many copies of a packet sent at `now` (to the ms) go out
-        (1, or 2: duplicated), and the due times (s) of those not lost, in copy order."""
-        copies, arrivals = self.frame_fates(((sender, receivers),), now)
-        dues: list[list[float]] = [[] for _ in receivers]
-        for link, due in arrivals:
-            dues[link].append(due)
-        return list(zip(copies, dues, strict=True))
-
     def frame_fates(self, broadcasts: tuple[tuple[Hashable, tuple[Hashable, ...]], ...],
                     now: float) -> tuple[list[int], list[tuple[int, float]]]:
         """Every link of the (sender, receivers) broadcasts sent at `now`, in that order:
-        the copies that go out on each (as `fates`), and (link index, due time) of every
+        the copies that go out on each (1, or 2: duplicated), and (link index, due time) of every
         copy that is not lost, link after link and copy after copy. One compiled call draws
         every link's uniforms (`fate_draws`); the losses and due times are array operations
         (the same float operations as `_fate`, element by element); a link's burst state is
