@@ -4,6 +4,8 @@ penalty area unless it may defend, and does not walk into the opponent keeper in
 
 import math
 
+from spqr.deliberation.soccer.actions import ClearBall
+from spqr.deliberation.soccer.conditions import ball_dangerous, kickable
 from spqr.deliberation.soccer.guards import HOLD_LIMIT, LINE_GUARD, MOUTH_GUARD, guard
 from spqr.deliberation.soccer.world import SoccerWorld, in_hold_zone
 from spqr.field import FIELD, Pose2D
@@ -191,3 +193,28 @@ def test_the_striker_keeps_out_of_its_own_area_when_two_teammates_are_in_it():
     assert play(inside, ball, Role.STRIKER, stand, 6.0)[-1][0].x > front
     mates = [keeper]
     assert play(inside, ball, Role.STRIKER, stand, 1.0)[-1][0] == inside
+
+
+def test_the_keeper_kicks_a_ball_resting_by_its_goal_line_beside_the_mouth_out():
+    """Camera tournament seed 110 067 (spqr blue): the ball came to rest 48 mm beyond the own
+    goal line's middle, 600 mm beside the goal centre, behind the keeper; the keeper cleared
+    only balls in front of it and from the field every aim's spot behind the ball lay off
+    the field, so nobody played it for 220 s and field players walked into the area (six
+    illegal-defender penalties). The keeper goes for it and, within `MOUTH_GUARD` of its
+    line, lines up a kick out over the line beside the post."""
+    ball = BallModel(-FIELD.half_length - 48.0, 600.0, 0.0, 0.0, 0.0)  # team frame, seen
+    start = Pose2D(-2542.0, 283.0, 0.2)
+    w = SoccerWorld()
+    w.new_frame(start, ball, MotionInfo(), 0.0, Role.GOALKEEPER)
+    assert ball_dangerous(w)
+    frames = play(start, ball, Role.GOALKEEPER, lambda w: ClearBall(w).walk(), 10.0)
+    ready = []
+    for k, (pose, _) in enumerate(frames):
+        w.new_frame(pose, ball, MotionInfo(), k * DT, Role.GOALKEEPER)
+        if kickable(w):
+            ready.append(w.aim())
+    assert ready, "the keeper never has the ball in a kick window, lined up"
+    assert min(p.x for p, _ in frames) >= -FIELD.half_length + MOUTH_GUARD - 10.0
+    for aim in ready:  # out over the goal line, beside the post
+        crossing_y = ball.y + math.tan(aim) * (ball.x + FIELD.half_length)
+        assert math.cos(aim) < 0.0 and abs(crossing_y) > FIELD.goal_width / 2 + 100.0

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 
-from spqr.deliberation.soccer.world import SoccerWorld, in_own_area
+from spqr.deliberation.soccer.world import SoccerWorld, by_own_goal_line, in_own_area
 from spqr.field import FIELD
 from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
@@ -135,9 +135,14 @@ def _goal_line_guard(w: SoccerWorld) -> float:
     line while the ball is believed before the mouth, or within `LINE_GUARD` of that line
     anywhere between the side lines (to play a ball there the robot must stand closer than LINE_GUARD: a
     ball 30-100 mm inside the line beside the mouth held the oracle challenger before it for
-    106 and 158 s of its 3 minutes, development seeds 8 and 15), else `LINE_GUARD`."""
-    if w.pose.x <= 0.0 or not w.ball.known:
+    106 and 158 s of its 3 minutes, development seeds 8 and 15); for the keeper at its own
+    line, `MOUTH_GUARD` while the ball lies by it beside the mouth (it kicks that ball out
+    over the line, `kick_aim`); else `LINE_GUARD`."""
+    if not w.ball.known:
         return LINE_GUARD
+    if w.pose.x <= 0.0:
+        keeper_clears = w.role is Role.GOALKEEPER and by_own_goal_line(w.ball, w.params)
+        return MOUTH_GUARD if keeper_clears else LINE_GUARD
     before_mouth = abs(w.ball.y) < FIELD.goal_width / 2
     on_the_line = w.ball.x > FIELD.half_length - LINE_GUARD and abs(w.ball.y) < FIELD.half_width
     return MOUTH_GUARD if before_mouth or on_the_line else LINE_GUARD

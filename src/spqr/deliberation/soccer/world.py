@@ -42,6 +42,17 @@ def in_own_area(x: float, y: float) -> bool:
             and abs(y) < FIELD.penalty_area_width / 2 + AREA_MARGIN)
 
 
+POST_CLEARANCE = 150.0     # mm beside a post that a ball kicked out over the own goal line passes
+
+
+def by_own_goal_line(ball: BallModel, params: SkillParams) -> bool:
+    """A ball within the approach distance of the own goal line and beside the goal mouth
+    (team frame): from the field no robot gets behind it to kick it away from the line, on
+    any aim (`kick_aim`'s spots behind it lie beyond the line)."""
+    return (ball.x < -FIELD.half_length + params.approach_distance
+            and abs(ball.y) > FIELD.goal_width / 2 + POST_CLEARANCE)
+
+
 IN_PLAY = FIELD.line_width / 2 + FIELD.ball_radius  # mm beyond a line's middle: still in play
 
 
@@ -165,10 +176,15 @@ class SoccerWorld:
         return self.pose.to_local(self.ball.x, self.ball.y)
 
     def aim(self) -> float:
-        """Where a kick should send the ball: to the pass target during a pass, else
-        kick_aim's (the goal, or the centre from a line)."""
+        """Where a kick should send the ball: to the pass target during a pass; for the
+        keeper, out over its goal line beside the mouth from a ball by that line (the one kick
+        within reach: camera tournament seed 110 067 froze 220 s with a ball resting there,
+        behind the keeper, and drew six illegal-defender penalties); else kick_aim's (the
+        goal, or the centre from a line)."""
         if self.pass_target is not None:
             return math.atan2(self.pass_target[1] - self.ball.y, self.pass_target[0] - self.ball.x)
+        if self.role is Role.GOALKEEPER and by_own_goal_line(self.ball, self.params):
+            return math.pi
         return kick_aim(self.ball, self.params, may_defend=self.may_defend)
 
     @property
