@@ -369,7 +369,8 @@ class Match:
         requests = self.think_all(inputs)
         world.command_all(requests, dt)
         if game.phase is GamePhase.PLAYING and self.stats.ball.samples(self.frame):
-            self.sample_balls(on_field.tolist(), percepts_of, bodies, heads)
+            self.sample_balls(on_field.tolist(), percepts_of, bodies, heads,
+                              world.sway.offsets[on_field])
         for i, (agent, request) in enumerate(zip(self.agents, requests, strict=True)):
             flip, truth = flips[world.slots[i].team], truths[i]
             if game.phase is GamePhase.PLAYING and i in playing:
@@ -420,10 +421,10 @@ class Match:
         return (percepts.ball, percepts.landmarks, percepts.lines, percepts.robots, NO_IMAGE)
 
     def sample_balls(self, robots: list[int], percepts_of: dict[int, Percepts],
-                     bodies: np.ndarray, heads: np.ndarray) -> None:
-        """The ball percepts of this frame of the robots on the field (rows of bodies and
-        heads, where they were when the image was taken) against the truth (the oracle's, or
-        what their own perception made of the image), for the summary's percept quality."""
+                     bodies: np.ndarray, heads: np.ndarray, sway: np.ndarray) -> None:
+        """The ball percepts of this frame of the robots on the field (rows of bodies, heads
+        and sway, where they were when the image was taken) against the truth (the oracle's,
+        or what their own perception made of the image), for the summary's percept quality."""
         rows, percepts = [], []
         for row, i in enumerate(robots):
             percept = (percepts_of[i].ball if i in percepts_of
@@ -433,7 +434,7 @@ class Match:
                 percepts.append(percept)
         if rows:
             self.stats.ball.observe_team([robots[r] for r in rows], bodies[rows], heads[rows],
-                                         self.world.ball_position, percepts)
+                                         self.world.ball_position, percepts, sway[rows])
 
     def observe(self, i: int, agent: Agent, truth: GroundTruthPose) -> None:
         """Robot i's stack in this frame of play, for the summary statistics."""
