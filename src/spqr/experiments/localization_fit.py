@@ -46,11 +46,12 @@ BANDS = (0.0, 500.0, 1000.0, 1500.0, 2000.0, 3000.0, 6000.0)  # mm, line midpoin
 MIN_BAND = 30  # segments a band needs to enter the line fit
 MIN_THETA = 0.01  # rad: the line theta sigma never below this
 MIN_RHO = 20.0  # mm: nor the rho sigma (near bands measure 4-12 mm: sharper than 150 particles resolve)
-# A goal post's bearing is heavy-tailed: a robot before the goal or the image border cuts
-# the goal blob, whose edge is then no post (camera, development seeds 60-65: of the posts
-# beyond 3 m 23 % are off by > 0.03 rad, 12 % by > 0.06, robust sigma 0.015); on replays of
-# those matches 0.08 rad took the mean position error from 82 to 64 mm
-# (docs/localization.md, "Where the camera error came from").
+# A goal post's bearing was heavy-tailed: a robot before the goal cut the goal blob, whose
+# edge was then reported as a post (camera, development seeds 60-65: of the posts beyond 3 m
+# 23 % off by > 0.03 rad, 12 % by > 0.06, robust sigma 0.015); on replays of those matches
+# 0.08 rad took the mean position error from 82 to 64 mm (docs/localization.md, "Where the
+# camera error came from"). The detector no longer reports such edges (2 % of those posts
+# off by > 0.03 rad, "Goal posts of cut goal blobs"); 0.08 stays until measured closed loop.
 FLOOR = {"beacon_bearing_sigma": 0.03, "beacon_distance_sigma": 0.08,
          "post_bearing_sigma": 0.08, "post_distance_sigma": 0.10}
 COMMAND = "python -m spqr.experiments.localization_fit"

@@ -1,19 +1,26 @@
 """The goals: the biggest yellow or skyblue blob that is no beacon band, and its posts.
 
-A post is the goal blob's left or right edge when the image border does not cut it there.
+A post is the goal blob's left or right edge where that edge is the post's own side: not
+where the image border cuts the blob, nor where something in front of the goal does.
 Not the blob's outermost column, though: the side walls reach beyond the posts in the image
 (their top corners seen head-on, their outer faces seen from beside the goal), but they are
 farther than the post and so shorter; the post is the outermost column about as tall as the
 tallest one of its half of the blob.
 Its distance comes from the post's height in the columns just inside that edge (0 to 300 mm,
 FIELD.md) and from where its foot meets the ground, fused (`ranging`), each only when that
-end of the post is seen against what surrounds a goal (its top against the hall, carpet,
-lines or a robot's white; its foot on carpet or line; not cut by the border). The edge is
+end of the post is seen against what surrounds a goal: its top against the hall (or carpet),
+its foot on the carpet or on the goal line (no more rows of white below it than the line
+takes at that distance: a robot's body is taller), neither cut by the border. The edge is
 the post's outer side: its centre lies one post radius further in.
 What is no post: an edge with neither end seen (the slanted cut of a side or back wall seen
-from close by, the top and bottom beyond the image), and a blob whose size and foot disagree
+from close by, the top and bottom beyond the image), a blob whose size and foot disagree
 on its distance (`_consistent`: a beacon band whose pink is hidden behind a robot is a third
-of a goal's height, above the ground). Either still counts for the goal's extent.
+of a goal's height, above the ground), and an edge with a robot's colours (white, jersey)
+beside it above the post's foot, where only the hall, the floor and the carpet beyond the
+goal line can be: a robot before the goal ends the blob there (camera matches, development
+seeds 60-61: such edges were most of the posts beyond 3 m off by more than 0.03 rad, and
+read 6 % far). Each still counts for the goal's extent, and a goal with a cut side is not
+complete.
 Looking into a goal from the field, its left post is the blob's left edge; a lone post with
 no goal colour beside it cannot tell which it is.
 """
@@ -35,11 +42,13 @@ from spqr.representations.perception import Blobs
 from spqr.representations.percepts import GoalPercept, GoalPostPercept, PostSide
 
 GOAL_COLORS = (Color.YELLOW, Color.SKYBLUE)
-UNKNOWN = COLOR_CODE[Color.UNKNOWN]
-SURROUND = frozenset(COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE, Color.UNKNOWN))
-"""What is seen above a goal: the hall, or carpet, lines and robots in front of it."""
-GROUND = frozenset(COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE))
-"""What a post's foot stands on: carpet or line."""
+GREEN, WHITE, UNKNOWN = (COLOR_CODE[c] for c in (Color.GREEN, Color.WHITE, Color.UNKNOWN))
+SURROUND = frozenset((GREEN, UNKNOWN))
+"""What is seen above a goal's top: the hall, or the carpet from a camera above the goal."""
+OCCLUDERS = np.array([COLOR_CODE[c] for c in (Color.WHITE, Color.RED, Color.BLUE)], np.uint8)
+"""What is in front of a goal where it touches a post's side or top: a robot (white body and
+head, team jersey). Beside a post above its foot, and above its top, there are only the hall,
+the floor and the carpet beyond the goal line."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,6 +63,8 @@ class GoalParams:
     unknown_distance: float = 2000.0  # mm: where a post of unknown distance is placed for its bearing
     agreement: float = 3.0  # sigmas (+ 10 %) by which height and foot may disagree on the range
     max_distance: float = 7500.0  # mm: farther than the carpet's diagonal is no post
+    cut_columns: int = 3  # columns beside a post's side where a robot's colours cut it
+    line_width: float = FIELD.line_width  # mm: the goal line under the posts
 
 
 @dataclass(slots=True)
@@ -139,24 +150,61 @@ def _tallest(top, bottom, lo, hi):
 
 
 def _post_range(projection: Projection, classes: np.ndarray, columns: tuple[np.ndarray, np.ndarray],
-                u0: int, u1: int, height: float, params: GoalParams
-                ) -> tuple[Estimate | None, float, bool, bool]:
+                u0: int, u1: int, outward: int, height: float, params: GoalParams
+                ) -> tuple[Estimate | None, float, bool, bool, bool]:
     """Horizontal distance from the camera to the post seen in columns u0..u1-1, the row
-    of its middle, whether its height and its foot agree on it, and whether either end
-    is seen."""
+    of its middle, whether its height and its foot agree on it, whether either end is seen,
+    and whether something in front cuts it beside its `outward` side (-1: left)."""
     top, bottom = int(columns[0][u0:u1].min()), int(columns[1][u0:u1].max()) + 1
     h = classes.shape[0]
     u = 0.5 * (u0 + u1)
     column = int(u)
     top_seen = top > 0 and int(classes[top - 1, column]) in SURROUND
-    foot_seen = bottom < h and int(classes[bottom, column]) in GROUND
+    foot = by_ground(projection, u, bottom, 0.0, params.angle_sigma) if bottom < h else None
+    line = _line_rows(projection, foot, params)
+    foot_seen = foot is not None and _stands(classes, column, bottom, line)
     size = by_height(projection, u, top, bottom, height, 0.0, params.pixel_sigma) \
         if top_seen and foot_seen else None
-    foot = by_ground(projection, u, bottom, 0.0, params.angle_sigma) if foot_seen else None
-    reach = fuse([size, foot])
-    agree = _consistent(size, foot, params) and (
+    reach = fuse([size, foot if foot_seen else None])
+    agree = _consistent(size, foot if foot_seen else None, params) and (
         reach is None or reach.distance <= params.max_distance)
-    return reach, 0.5 * (top + bottom), agree, bool(top_seen or foot_seen)
+    # beside the post above its foot (and its line) only the hall and the floor are seen
+    side = (u0 - params.cut_columns, u0) if outward < 0 else (u1, u1 + params.cut_columns)
+    cut = _occluded(classes, max(side[0], 0), min(side[1], classes.shape[1]), top,
+                    bottom - int(line) if foot_seen else bottom)
+    return reach, 0.5 * (top + bottom), agree, bool(top_seen or foot_seen), cut
+
+
+def _line_rows(projection: Projection, foot: Estimate | None, params: GoalParams) -> float:
+    """Rows the goal line under a post's foot may take in the image (its width seen at the
+    foot's distance, and a pixel of blur each side)."""
+    if foot is None:
+        return 0.0
+    return 2.0 + projection.intrinsics.fv * projection.height * params.line_width \
+        / max(foot.distance, 1.0) ** 2
+
+
+@numba.njit(cache=True, nogil=True)
+def _stands(classes, column, bottom, line_rows):
+    """Whether the post ending at row `bottom` stands on the carpet: below it at most
+    `line_rows` rows of line white, then carpet (a robot's white body is taller)."""
+    h = classes.shape[0]
+    v = bottom
+    while v < h and classes[v, column] == WHITE:
+        v += 1
+    return v - bottom <= line_rows and (v == h or classes[v, column] == GREEN)
+
+
+@numba.njit(cache=True, nogil=True)
+def _occluded(classes, u0, u1, v0, v1):
+    """Whether any pixel of the window [u0, u1) x [v0, v1) is a robot's (OCCLUDERS)."""
+    for v in range(max(v0, 0), min(v1, classes.shape[0])):
+        for u in range(u0, u1):
+            c = classes[v, u]
+            for o in OCCLUDERS:
+                if c == o:
+                    return True
+    return False
 
 
 def _consistent(size: Estimate | None, foot: Estimate | None, params: GoalParams) -> bool:
@@ -201,12 +249,14 @@ def detect_goal(classes: np.ndarray, blobs: Blobs, projection: Projection, color
     k = params.post_columns
     left, right = first > 0, last < blobs.width  # not cut by the border
     # the columns just inside each edge, within the image (a sliver at the border is narrower)
-    reach_l, v_l, agree_l, ends_l = _post_range(projection, classes, (top, bottom), u_min,
-                                                min(u_min + k, blobs.width), goal.height, params)
-    reach_r, v_r, agree_r, ends_r = _post_range(projection, classes, (top, bottom),
-                                                max(u_max - k, 0), u_max, goal.height, params)
+    reach_l, v_l, agree_l, ends_l, cut_l = _post_range(
+        projection, classes, (top, bottom), u_min, min(u_min + k, blobs.width), -1,
+        goal.height, params)
+    reach_r, v_r, agree_r, ends_r, cut_r = _post_range(
+        projection, classes, (top, bottom), max(u_max - k, 0), u_max, 1, goal.height, params)
     edges_seen = int(left) + int(right)
-    left, right = left and agree_l and ends_l, right and agree_r and ends_r
+    left = left and agree_l and ends_l and not cut_l
+    right = right and agree_r and ends_r and not cut_r
     near = [r for r, seen in ((reach_l, left), (reach_r, right)) if seen and r is not None]
     # pixels of a post's radius and of the probe at the nearer post (2 m when unknown)
     scale = projection.intrinsics.fu / min([r.distance for r in near] or [params.unknown_distance])
