@@ -9,7 +9,8 @@ while the pose is uncertain), the blue team the baseline; per percept source (`o
 `camera`: rendered images through the spqr team's dynamic segmentation) over SEEDS (held out,
 docs/experiments.md: never used for tuning; 150101-150125, the seeds of before 2026-12-18,
 were looked at while tuning and are held out no more; 150130-150144 were run once each, on
-the filter of before the refit of session 11), one half of HALF seconds each, every
+the filter of before the refit of session 11, and 150145-150150 once on d5096d4, before the
+goal detector's cut sides), one half of HALF seconds each, every
 cognition frame of PLAYING, the position and heading error of every red robot on the field. The honest
 defaults (issue #12: odometry with its measured scale errors, body sway moving the camera,
 correlated percept errors, confusions and false percepts); the `ideal` fidelity preset (the
@@ -54,7 +55,7 @@ from spqr.representations.motion import OdometryData  # noqa: E402
 from spqr.representations.percepts import LandmarkPercept, LinePercept  # noqa: E402
 from spqr.sim import state as S  # noqa: E402
 
-SEEDS = {"oracle": tuple(range(150151, 150163)), "camera": tuple(range(150145, 150151))}
+SEEDS = {"oracle": tuple(range(150151, 150163)), "camera": tuple(range(150163, 150169))}
 HALF = {"oracle": 60.0, "camera": 30.0}  # s of PLAYING per match
 KIDNAPS = {"oracle": 5, "camera": 3}  # per seed
 SPEED_SEED = 11  # development seed of the recorded frames the filter update is timed on

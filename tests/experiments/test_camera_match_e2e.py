@@ -17,11 +17,11 @@ SEED = 1801  # a development seed
 # differently); ~62 s CPU for the 3 camera robots
 HALF = 60
 # benchmarks/localization.py's accuracy run, camera source: the spqr team's mean MCL
-# position error while playing, 77.3 mm on fresh held-out seeds 150145-150150 (one 30 s half
-# each, main d5096d4: the observation sigmas refitted with the walk phase's sway;
-# benchmarks/results/localization_camera.json; 60.6 mm on the three seeds 150142-150144 of
-# the filter before); the test allows twice it: rerun it and tighten this.
-CAMERA_BENCHMARK_MM = 77.3
+# position error while playing, 62.0 mm on fresh held-out seeds 150163-150168 (one 30 s half
+# each, 780f433 + the goal detector's cut sides of 7af7fc4;
+# benchmarks/results/localization_camera.json; 77.3 mm on seeds 150145-150150 before it);
+# the test allows twice it: rerun it and tighten this.
+CAMERA_BENCHMARK_MM = 62.0
 SPQR, BASELINE = ("red 1", "red 2"), ("blue 1",)
 
 
