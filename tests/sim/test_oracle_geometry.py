@@ -54,12 +54,15 @@ def test_the_optical_axis_is_in_the_image_and_the_image_corners_bound_it():
 def test_a_robot_box_blocks_sight_lines_through_it_but_not_over_it():
     world = camera_in_world(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, CHAIN)
     robots = np.array([[800.0, 0.0, 0.3]])
-    trig = np.array([[math.cos(0.3), math.sin(0.3)]])
+    # cos, sin of the heading and whether the body is in the view cone (`occluded` reads all three)
+    trig = np.array([[math.cos(0.3), math.sin(0.3), 1.0]])
     assert occluded(world, 2000.0, 0.0, 42.0, robots, trig, -1, -1, BOX)
     assert not occluded(world, 2000.0, 0.0, 1500.0, robots, trig, -1, -1, BOX)
     assert not occluded(world, 2000.0, 600.0, 42.0, robots, trig, -1, -1, BOX)
     assert not occluded(world, 500.0, 0.0, 42.0, robots, trig, -1, -1, BOX)  # in front
     assert not occluded(world, 2000.0, 0.0, 42.0, robots, trig, 0, -1, BOX)  # skipped
+    outside_cone = np.array([[math.cos(0.3), math.sin(0.3), 0.0]])
+    assert not occluded(world, 2000.0, 0.0, 42.0, robots, outside_cone, -1, -1, BOX)
 
 
 def test_clipping_keeps_exactly_the_visible_part_of_a_ground_segment():
