@@ -163,10 +163,12 @@ def _post_range(projection: Projection, classes: np.ndarray, columns: tuple[np.n
     foot = by_ground(projection, u, bottom, 0.0, params.angle_sigma) if bottom < h else None
     line = _line_rows(projection, foot, params)
     foot_seen = foot is not None and _stands(classes, column, bottom, line)
+    if not foot_seen:
+        foot = None
     size = by_height(projection, u, top, bottom, height, 0.0, params.pixel_sigma) \
         if top_seen and foot_seen else None
-    reach = fuse([size, foot if foot_seen else None])
-    agree = _consistent(size, foot if foot_seen else None, params) and (
+    reach = fuse([size, foot])
+    agree = _consistent(size, foot, params) and (
         reach is None or reach.distance <= params.max_distance)
     # beside the post above its foot (and its line) only the hall and the floor are seen
     side = (u0 - params.cut_columns, u0) if outward < 0 else (u1, u1 + params.cut_columns)
