@@ -12,7 +12,7 @@ from oracle_views import perceive
 
 from spqr.localization.field_map import field_map
 from spqr.localization.filter import MonteCarloFilter
-from spqr.localization.observation import likelihoods, likelihoods_reference
+from spqr.localization.observation import likelihoods, likelihoods_reference, off_carpet
 from spqr.localization.params import MclParams
 from spqr.localization.particles import ParticleSet
 from spqr.localization.percepts import NO_LINES, NO_MARKS, Observations, observations
@@ -170,3 +170,15 @@ def test_a_line_seen_nearer_than_it_is_favours_poses_that_expect_it_farther():
     true, behind, ahead = values(0.0)
     assert true > behind and behind == pytest.approx(ahead)
 
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_the_off_carpet_factor_is_the_numpy_one_bit_for_bit(seed):
+    rng = np.random.default_rng(seed)
+    x, y = rng.normal(0.0, 2500.0, 300), rng.normal(0.0, 1800.0, 300)
+    x[:5] = [FIELD.carpet_x, -FIELD.carpet_x, np.nextafter(FIELD.carpet_x, np.inf), 0.0, np.nan]
+    likely = rng.random(300) ** 6
+    plain = likely * np.where((np.abs(x) > FIELD.carpet_x) | (np.abs(y) > FIELD.carpet_y),
+                              0.01, 1.0)
+    off_carpet(x, y, FIELD.carpet_x, FIELD.carpet_y, likely)
+    assert likely.tobytes() == plain.tobytes()

@@ -80,8 +80,7 @@ class MonteCarloFilter:
         if k == 0:
             return Correction(1.0, 0)
         p, params = self.particles, self.params
-        likely = self.likelihood(obs, field)
-        likely *= self._on_carpet(p, field)
+        likely = self._weigh(obs, field, p)
         evidence = float(np.dot(p.weight, likely))
         quality = evidence ** (1.0 / k)
         if self.w_slow == 0.0:
@@ -133,7 +132,7 @@ class MonteCarloFilter:
         else:
             samples = priors.uniform(n, self.rng, field.half_length, field.half_width)
         fresh = ParticleSet.from_poses(samples)
-        fresh_likely = self.likelihood(obs, field, fresh) * self._on_carpet(fresh, field)
+        fresh_likely = self._weigh(obs, field, fresh)
         lightest = np.argsort(p.weight, kind="stable")[:n]
         p.replace(lightest, samples)
         p.weight *= evidence
@@ -154,8 +153,9 @@ class MonteCarloFilter:
                                           self.last_estimate, self.params.cluster_keep)
         return self.last_estimate
 
-    @staticmethod
-    def _on_carpet(p: ParticleSet, field: FieldMap) -> np.ndarray:
-        """1 on the carpet, a small factor beyond it (the robot is never far off it)."""
-        out = (np.abs(p.x) > field.carpet_x) | (np.abs(p.y) > field.carpet_y)
-        return np.where(out, 0.01, 1.0)
+    def _weigh(self, obs: Observations, field: FieldMap, p: ParticleSet) -> np.ndarray:
+        """The likelihood of `p`, times a small factor for a particle off the carpet (one
+        compiled pass; the buffer of `likelihood`)."""
+        likely = self.likelihood(obs, field, p)
+        observation.off_carpet(p.x, p.y, field.carpet_x, field.carpet_y, likely)
+        return likely

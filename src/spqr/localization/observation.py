@@ -41,6 +41,7 @@ M_GATE, M_OUTLIER, M_DISTANCE_OUTLIER, M_RANGE_FLOOR = range(4)
 
 
 TWO_PI = 2.0 * math.pi
+OFF_CARPET = 0.01  # the likelihood factor of a pose off the carpet
 
 
 @njit(cache=True, inline="always")
@@ -75,7 +76,8 @@ def _floored(cost: float, floor: float) -> float:
 
 @njit(cache=True)
 def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarray,
-               field: np.ndarray, field_angle: np.ndarray, model: np.ndarray) -> float:
+               field: np.ndarray, field_angle: np.ndarray, field_length: np.ndarray,
+               model: np.ndarray) -> float:
     """Smallest half squared error of one observed line over the field lines it may be."""
     best, floor = math.inf, model[M_RANGE_FLOOR]
     mx = x + c * obs[2] - s * obs[3]  # observed midpoint in the team frame
@@ -83,7 +85,7 @@ def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarra
     for j in range(field.shape[0]):
         nx, ny, cst, ax, ay, bx, by = field[j]
         ux, uy = bx - ax, by - ay
-        length = math.hypot(ux, uy)
+        length = field_length[j]
         t = ((mx - ax) * ux + (my - ay) * uy) / length
         if t < -model[M_GATE] or t > length + model[M_GATE]:
             continue
@@ -108,9 +110,14 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
     """out[i] = likelihood of all the percepts from particle i (product of floored terms)."""
     floor, distance_floor = model[M_OUTLIER], model[M_DISTANCE_OUTLIER]
     field_angle = np.arctan2(field[:, 1], field[:, 0])
+    field_length = np.empty(field.shape[0])  # each segment's length, once a call
+    for j in range(field.shape[0]):
+        field_length[j] = math.hypot(field[j, 5] - field[j, 3], field[j, 6] - field[j, 4])
     for i in range(px.shape[0]):
         x, y, th = px[i], py[i], pth[i]
-        c, s = math.cos(th), math.sin(th)
+        c = s = 0.0
+        if lines.shape[0]:  # the lines' midpoints turn with the particle
+            c, s = math.cos(th), math.sin(th)
         total = 1.0
         k = 0
         while k < marks.shape[0]:
@@ -121,8 +128,19 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
             total *= floor + (1.0 - floor) * math.exp(-best)
         for m in range(lines.shape[0]):
             total *= floor + (1.0 - floor) * math.exp(-_line_cost(x, y, th, c, s, lines[m], field,
-                                                                 field_angle, model))
+                                                                 field_angle, field_length,
+                                                                 model))
         out[i] = total
+
+
+@njit(cache=True)
+def off_carpet(px: np.ndarray, py: np.ndarray, half_x: float, half_y: float,
+               likely: np.ndarray) -> None:
+    """In place: the likelihood of a particle off the carpet (|x| > half_x or |y| > half_y)
+    times OFF_CARPET; the robot is never far off it."""
+    for i in range(px.shape[0]):
+        if abs(px[i]) > half_x or abs(py[i]) > half_y:
+            likely[i] *= OFF_CARPET
 
 
 def likelihoods_reference(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarray,
