@@ -17,6 +17,7 @@ from spqr.localization.field_map import FieldMap, field_map
 from spqr.localization.filter import MonteCarloFilter
 from spqr.localization.motion import StartLag, odometry_delta
 from spqr.localization.params import MclParams
+from spqr.localization.particles import rounded_poses
 from spqr.localization.percepts import observations
 from spqr.representations.game import GamePhase, GameState
 from spqr.representations.modeling import FrameInfo, ParticleCloud, PlayerIdentity, RobotPose
@@ -67,9 +68,10 @@ class MonteCarloLocalization(Module):
         seen = observations(bb[LandmarkPercept], bb[LinePercept], field, self.config)
         correction = self.filter.correct(seen, field)
         estimate = self.filter.estimate()
-        valid = (estimate.deviation <= self.config.valid_deviation and estimate.weight >= 0.5
+        deviation = estimate.deviation
+        valid = (deviation <= self.config.valid_deviation and estimate.weight >= 0.5
                  and not self.filter.lost)
-        self.pose = RobotPose(estimate.x, estimate.y, estimate.theta, estimate.deviation, valid)
+        self.pose = RobotPose(estimate.x, estimate.y, estimate.theta, deviation, valid)
         bb[RobotPose] = self.pose
         bb[ParticleCloud] = self._cloud(estimate.weight, correction.quality, correction.replaced,
                                         estimate.covariance)
@@ -100,10 +102,10 @@ class MonteCarloLocalization(Module):
 
     def _cloud(self, weight: float, quality: float, resets: int,
                covariance: np.ndarray | None = None) -> ParticleCloud:
-        p, pick = self.filter.particles, self._cloud_pick
-        poses = np.column_stack((p.x[pick], p.y[pick], p.theta[pick]))
-        return ParticleCloud(np.round(poses, 3), np.zeros((3, 3)) if covariance is None
-                             else covariance, weight, quality, resets)
+        p = self.filter.particles
+        return ParticleCloud(rounded_poses(p.x, p.y, p.theta, self._cloud_pick),
+                             np.zeros((3, 3)) if covariance is None else covariance, weight,
+                             quality, resets)
 
 
 def _side_and_penalty(game: GameState, me: PlayerIdentity) -> tuple[bool, bool]:

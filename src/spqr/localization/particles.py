@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 
 @dataclass(slots=True)
@@ -52,3 +53,18 @@ class ParticleSet:
 def wrap(angle: np.ndarray) -> np.ndarray:
     """Angles to (-pi, pi]."""
     return np.pi - np.mod(np.pi - angle, 2.0 * np.pi)
+
+
+@njit(cache=True)
+def rounded_poses(x: np.ndarray, y: np.ndarray, theta: np.ndarray,
+                  pick: np.ndarray) -> np.ndarray:
+    """(k, 3) poses of the particles at `pick`, each value rounded to 3 decimals as
+    `np.round` does it (times 1000, to the nearest integer, half to even, divided by 1000):
+    one compiled pass instead of the three gathers, the stack and the rounding in numpy."""
+    out = np.empty((pick.shape[0], 3))
+    for r in range(pick.shape[0]):
+        i = pick[r]
+        out[r, 0] = np.rint(x[i] * 1000.0) / 1000.0
+        out[r, 1] = np.rint(y[i] * 1000.0) / 1000.0
+        out[r, 2] = np.rint(theta[i] * 1000.0) / 1000.0
+    return out
