@@ -51,16 +51,17 @@ def _wrap(a: float) -> float:
 
 
 @njit(cache=True)
-def _mark_cost(x: float, y: float, th: float, row: np.ndarray, floor: float) -> float:
-    """-log of one marker row's likelihood from pose (x, y, th) before the outlier floor:
+def _mark_cost(x: float, y: float, th: float, marks: np.ndarray, k: int, floor: float) -> float:
+    """-log of marker row k's likelihood from pose (x, y, th) before the outlier floor:
     half the squared normalised bearing error, the alternative's prior cost and the
-    distance term's -log (floored at `floor`)."""
-    dx, dy = row[1] - x, row[2] - y
-    db = _wrap(row[4] - (math.atan2(dy, dx) - th)) / row[5]
-    cost = 0.5 * db * db + row[7]
-    if row[6] > 0.0 and row[3] > 0.0:
+    distance term's -log (floored at `floor`). Reads the row in place (a row view costs a
+    reference count per call)."""
+    dx, dy = marks[k, 1] - x, marks[k, 2] - y
+    db = _wrap(marks[k, 4] - (math.atan2(dy, dx) - th)) / marks[k, 5]
+    cost = 0.5 * db * db + marks[k, 7]
+    if marks[k, 6] > 0.0 and marks[k, 3] > 0.0:
         expected = max(math.hypot(dx, dy), 1.0)
-        dd = math.log(row[3] / expected) / row[6]
+        dd = math.log(marks[k, 3] / expected) / marks[k, 6]
         cost += _floored(0.5 * dd * dd, floor)
     return cost
 
@@ -75,28 +76,31 @@ def _floored(cost: float, floor: float) -> float:
 
 
 @njit(cache=True)
-def _line_cost(x: float, y: float, th: float, c: float, s: float, obs: np.ndarray,
+def _line_cost(x: float, y: float, th: float, c: float, s: float, lines: np.ndarray, m: int,
                field: np.ndarray, field_angle: np.ndarray, field_length: np.ndarray,
                model: np.ndarray) -> float:
-    """Smallest half squared error of one observed line over the field lines it may be."""
+    """Smallest half squared error of observed line m over the field lines it may be (rows
+    read in place, as `_mark_cost`)."""
     best, floor = math.inf, model[M_RANGE_FLOOR]
-    mx = x + c * obs[2] - s * obs[3]  # observed midpoint in the team frame
-    my = y + s * obs[2] + c * obs[3]
+    seen_theta, seen_rho = lines[m, 0], lines[m, 1]
+    theta_sigma, rho_sigma = lines[m, 4], lines[m, 5]
+    mx = x + c * lines[m, 2] - s * lines[m, 3]  # observed midpoint in the team frame
+    my = y + s * lines[m, 2] + c * lines[m, 3]
     for j in range(field.shape[0]):
-        nx, ny, cst, ax, ay, bx, by = field[j]
-        ux, uy = bx - ax, by - ay
+        ax, ay = field[j, 3], field[j, 4]
+        ux, uy = field[j, 5] - ax, field[j, 6] - ay
         length = field_length[j]
         t = ((mx - ax) * ux + (my - ay) * uy) / length
         if t < -model[M_GATE] or t > length + model[M_GATE]:
             continue
         # the field line in the robot frame: normal R^T n (angle turned by -th), c - n.t
         theta = field_angle[j] - th
-        rho = cst - (nx * x + ny * y)
+        rho = field[j, 2] - (field[j, 0] * x + field[j, 1] * y)
         for sign in (1.0, -1.0):  # (theta, rho) and (theta + pi, -rho) are one line
-            dt = _wrap(obs[0] - theta - (0.0 if sign > 0.0 else math.pi)) / obs[4]
-            dr = (obs[1] - sign * rho) / obs[5]
+            dt = _wrap(seen_theta - theta - (0.0 if sign > 0.0 else math.pi)) / theta_sigma
+            dr = (seen_rho - sign * rho) / rho_sigma
             if floor > 0.0:
-                dr *= (obs[1] + floor) / (max(sign * rho, 0.0) + floor)
+                dr *= (seen_rho + floor) / (max(sign * rho, 0.0) + floor)
             cost = 0.5 * (dt * dt + dr * dr)
             if cost < best:
                 best = cost
@@ -123,11 +127,11 @@ def likelihoods(px: np.ndarray, py: np.ndarray, pth: np.ndarray, marks: np.ndarr
         while k < marks.shape[0]:
             group, best = marks[k, 0], math.inf
             while k < marks.shape[0] and marks[k, 0] == group:
-                best = min(best, _mark_cost(x, y, th, marks[k], distance_floor))
+                best = min(best, _mark_cost(x, y, th, marks, k, distance_floor))
                 k += 1
             total *= floor + (1.0 - floor) * math.exp(-best)
         for m in range(lines.shape[0]):
-            total *= floor + (1.0 - floor) * math.exp(-_line_cost(x, y, th, c, s, lines[m], field,
+            total *= floor + (1.0 - floor) * math.exp(-_line_cost(x, y, th, c, s, lines, m, field,
                                                                  field_angle, field_length,
                                                                  model))
         out[i] = total
