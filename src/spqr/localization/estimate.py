@@ -73,13 +73,13 @@ def neighbourhood_weights(x: np.ndarray, y: np.ndarray, c: np.ndarray, s: np.nda
 
 
 @njit(cache=True)
-def heaviest_neighbourhood(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
-                           radius: float, previous: np.ndarray, keep: float,
-                           member: np.ndarray) -> None:
-    """member[j] = particle j is within `radius` and HEADING_RADIUS of the particle whose
-    such neighbourhood weighs the most, or of `previous` (x, y, theta; NaN x: none) while
-    that one's neighbourhood keeps at least `keep` times the most."""
-    c, s = np.cos(theta), np.sin(theta)
+def heaviest_neighbourhood(x: np.ndarray, y: np.ndarray, c: np.ndarray, s: np.ndarray,
+                           w: np.ndarray, radius: float, previous: tuple[float, float, float],
+                           keep: float, member: np.ndarray) -> None:
+    """member[j] = particle j (headings of cosine c, sine s) is within `radius` and
+    HEADING_RADIUS of the particle whose such neighbourhood weighs the most, or of
+    `previous` (x, y, theta; NaN x: none) while that one's neighbourhood keeps at least
+    `keep` times the most."""
     r2, cos_limit = radius * radius, math.cos(HEADING_RADIUS)
     weight = neighbourhood_weights(x, y, c, s, w, r2, cos_limit)
     best_i = np.argmax(weight)
@@ -92,8 +92,9 @@ def heaviest_neighbourhood(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: n
 
 
 @njit(cache=True)
-def _moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
-             member: np.ndarray, cov: np.ndarray) -> tuple[float, float, float, float]:
+def _moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, c: np.ndarray, s: np.ndarray,
+             w: np.ndarray, member: np.ndarray, cov: np.ndarray
+             ) -> tuple[float, float, float, float]:
     """Weighted mean (circular in theta) and covariance (into `cov`) of the members."""
     total = sx = sy = ss = sc = 0.0
     for j in range(x.shape[0]):
@@ -101,8 +102,8 @@ def _moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
             total += w[j]
             sx += w[j] * x[j]
             sy += w[j] * y[j]
-            ss += w[j] * math.sin(theta[j])
-            sc += w[j] * math.cos(theta[j])
+            ss += w[j] * s[j]
+            sc += w[j] * c[j]
     mx, my, mth = sx / total, sy / total, math.atan2(ss, sc)
     cov[:, :] = 0.0
     d = np.empty(3)
@@ -116,7 +117,20 @@ def _moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
     return mx, my, mth, total
 
 
-NO_PREVIOUS = np.array([np.nan, 0.0, 0.0])
+@njit(cache=True)
+def cluster_moments(x: np.ndarray, y: np.ndarray, theta: np.ndarray, w: np.ndarray,
+                    radius: float, previous: tuple[float, float, float], keep: float,
+                    cov: np.ndarray) -> tuple[float, float, float, float]:
+    """Mean x, y, theta and weight of the cluster `heaviest_neighbourhood` picks, its
+    covariance into `cov`: one compiled call, the headings' cosines and sines taken once
+    for both (the same values `math.cos` and `math.sin` give one by one)."""
+    c, s = np.cos(theta), np.sin(theta)
+    member = np.empty(x.shape[0], np.bool_)
+    heaviest_neighbourhood(x, y, c, s, w, radius, previous, keep, member)
+    return _moments(x, y, theta, c, s, w, member, cov)
+
+
+NO_PREVIOUS = (math.nan, 0.0, 0.0)
 
 
 def best_cluster(particles: ParticleSet, radius: float, previous: PoseEstimate | None = None,
@@ -124,10 +138,8 @@ def best_cluster(particles: ParticleSet, radius: float, previous: PoseEstimate |
     """The estimate from the heaviest cluster (see the module docstring), or from the cluster
     around the `previous` estimate while it keeps `keep` of the heaviest one's weight (the
     estimate does not jump between near-equal hypotheses). Weights normalised, positive."""
-    x, y, th, w = particles.x, particles.y, particles.theta, particles.weight
-    member = np.empty(len(x), np.bool_)
-    prev = NO_PREVIOUS if previous is None else np.array([previous.x, previous.y, previous.theta])
-    heaviest_neighbourhood(x, y, th, w, radius, prev, keep, member)
+    prev = NO_PREVIOUS if previous is None else (previous.x, previous.y, previous.theta)
     cov = np.empty((3, 3))
-    mx, my, mth, total = _moments(x, y, th, w, member, cov)
+    mx, my, mth, total = cluster_moments(particles.x, particles.y, particles.theta,
+                                         particles.weight, radius, prev, keep, cov)
     return PoseEstimate(mx, my, mth, cov, total)
