@@ -37,11 +37,11 @@ def played(tmp_path_factory):
 def test_the_plan_team_walks_and_kicks(played):
     result, _, _ = played
     red = [r for r in result.stats.rows() if r["robot"].startswith("red")]
-    # honest simulator, measured oracle, 90 s spqr_pass v baseline: seed 3 (this match) red
-    # touched the ball 15 times (a kick is a touch too) and kicked once, seed 4 8 and 6; the
-    # field players walked 15.4-15.8 m (seed 4: 8.7 m for the one penalized 30 s, 15.7-18.3),
-    # the keeper 3.7 m (5.1). Bounds about half of seed 3's; the play varies a lot from seed
-    # to seed (seed 5: red never touched the ball, its field players walked 10-18 m).
+    # honest simulator, measured oracle, 90 s spqr_pass v baseline, main at 21905ad: red
+    # touched the ball 10 / 8 / 8 / 8 / 10 times (a kick is a touch too) and kicked 6 / 5 /
+    # 6 / 0 / 6 times on seeds 3-7 (seed 3 is this match; seed 6 would fail the kick bound:
+    # one trajectory, the play varies a lot from seed to seed, docs/plans.md); earlier the
+    # field players walked 15.4-15.8 m and the keeper 3.7 m on seed 3.
     assert sum(r["touches"] for r in red) >= 7 and sum(r["kicks"] for r in red) >= 1
     assert red[0]["distance_m"] > 1.8 and all(r["distance_m"] > 7.5 for r in red[1:])
 
