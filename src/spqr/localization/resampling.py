@@ -28,15 +28,10 @@ def _systematic(weight: np.ndarray, offset: float) -> np.ndarray:
         cumulative[i] = total
     cumulative[-1] = 1.0  # guard against round-off leaving the last pointer past the end
     index = np.empty(n, np.int64)
-    low, high, last = 0, n, offset / n
+    low = 0  # the pointers rise, so each search starts where the last one ended, as numpy's
     for i in range(n):
         key = (offset + i) / n
-        if not _less(key, last):  # numpy's binsearch: a key not below the last searches on
-            high = n
-        else:
-            low = 0
-            high = high + 1 if high < n else n
-        last = key
+        high = n
         while low < high:
             mid = low + ((high - low) >> 1)
             if not _less(key, cumulative[mid]):
