@@ -44,6 +44,7 @@ from spqr.sim.oracle import Oracle
 from spqr.sim.oracle_config import OracleConfig
 from spqr.sim.params import SimParams
 from spqr.sim.render_scene import OBJ_BALL, OBJ_GOAL
+from spqr.sim.sway import sensed_stance
 from spqr.sim.world import TICK, World
 
 SEGMENTERS = {"dynamic": ("spqr", "camera"), "color_table": ("spqr_color_table", "camera"),
@@ -232,26 +233,32 @@ class LightingChallenge:
                 "events": [e.to_dict() for e in self.referee.events[n_before:]] + lights}
 
     def sense(self, now: float, penalized: bool) -> tuple[tuple[Any, ...], PixelTruth | None]:
-        """The challenger's camera image and head angles, or its oracle percepts; nothing
-        while penalized (off the field)."""
+        """The challenger's camera image and joint angles, or its oracle percepts; nothing
+        seen while penalized (off the field). As in a match (`spqr.experiments.match`) the
+        walking body's sway moves the true camera of the renderer and the oracle, and the
+        joints tell the robot its stance plus the part of the sway its walk phase knows."""
         world = self.world
         head = world.slots[CHALLENGER].head
         on = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
         bodies = np.ascontiguousarray(world.robots[on][:, [S.X, S.Y, S.TH]])
         teams = world.robots[on, S.TEAM].astype(np.int64)
         heads = np.array([world.slots[i].head for i in on]).reshape(-1, 3)
+        sway, believed = world.sway.offsets[on], world.sway.believed[on]
         if self.camera is not None:
+            joints = JointAngles(*(float(a) for a in head),
+                                 *sensed_stance(self.camera.stance, world.sway.believed[CHALLENGER]))
             if penalized:
-                return (NO_IMAGE, JointAngles(*(float(a) for a in head))), None
+                return (NO_IMAGE, joints), None
             image, truth = self.camera.render(bodies, teams, heads, world.ball_position,
-                                              CHALLENGER, now, indices=on)
-            return (image, JointAngles(*(float(a) for a in head))), truth
+                                              CHALLENGER, now, indices=on, sway=sway)
+            return (image, joints), truth
         seen = Percepts()
         if not penalized:
-            row = int(np.flatnonzero(on == CHALLENGER)[0])
-            seen = self.oracle.perceive_team(bodies, heads[[row]], world.ball_position, teams,
-                                             self.oracle_rng, observers=[row], ids=on,
-                                             time=now)[0]
+            row = np.flatnonzero(on == CHALLENGER)[:1]
+            seen = self.oracle.perceive_team(bodies, heads[row], world.ball_position, teams,
+                                             self.oracle_rng, observers=row, ids=on,
+                                             time=now, sway=sway[row],
+                                             believed=believed[row])[0]
         return (seen.ball, seen.landmarks, seen.lines, seen.robots, NO_IMAGE), None
 
     def detect(self, now: float, x: float, y: float, truth: PixelTruth | None) -> None:
