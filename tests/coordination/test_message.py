@@ -3,6 +3,7 @@ fresh and newest, with a reason, without raising."""
 
 import hashlib
 import hmac
+import struct
 
 import pytest
 from hypothesis import given
@@ -17,7 +18,7 @@ from spqr.coordination import (
     TeamReceiver,
     TokenKind,
 )
-from spqr.coordination.message import MAX_BYTES, MIN_BYTES, TAG_BYTES, encode, parse, sign
+from spqr.coordination.message import MAX_BYTES, MIN_BYTES, TAG_BYTES, Flags, encode, parse, sign
 
 KEY = b"spqr-2005"
 
@@ -181,3 +182,39 @@ def test_what_is_encoded_is_decoded(m):
 @given(st.binary(min_size=0, max_size=100), st.binary(min_size=0, max_size=128))
 def test_the_tag_is_the_truncated_hmac_sha256_of_the_body(key, body):
     assert sign(key, body) == hmac.new(key, body, hashlib.sha256).digest()[:TAG_BYTES]
+
+
+def wire_body(m: TeamMessage) -> bytes:
+    """The body as the module docstring's layout reads, field by field: each number rounded
+    half to even and clamped to its type's range."""
+    def i16(v):
+        return min(max(round(v), -32768), 32767)
+
+    def u16(v):
+        return min(max(round(v), 0), 65535)
+
+    previous = m.previous or (0, 0, 0, 0)
+    previous_ms = round(m.previous_age * 1000.0) if m.previous else 0
+    code = {Role.NONE: 0, Role.GOALKEEPER: 1, Role.STRIKER: 2, Role.DEFENDER: 3, Role.SUPPORTER: 4}
+    return struct.pack("<2sBBBBII hhhH hhhhH 4HB 4HBH B", b"SQ", 2, int(m.flags), m.team, m.player,
+                       m.seq, round(m.time * 1000.0) % 2**32, i16(m.x), i16(m.y),
+                       i16(m.theta * 1e4), u16(m.deviation), i16(m.ball_x), i16(m.ball_y),
+                       i16(m.ball_vx), i16(m.ball_vy), u16(m.ball_age * 100.0),
+                       *map(u16, m.utilities), code[m.role], *map(u16, previous),
+                       code[m.previous_role], previous_ms if 0 < previous_ms < 65536 else 0, 0)
+
+
+wide = st.floats(-5e4, 5e4, allow_nan=False)
+
+
+@given(st.builds(
+    message_of, team=st.integers(0, 255), player=st.integers(1, 255),
+    seq=st.integers(0, 2**32 - 1), time=st.floats(0, 5e6), x=wide, y=wide,
+    theta=st.floats(-4.0, 4.0), deviation=st.floats(-10.0, 7e4), ball_x=wide, ball_y=wide,
+    ball_vx=wide, ball_vy=wide, ball_age=st.floats(0.0, 700.0),
+    utilities=st.tuples(*[st.integers(0, 10_000)] * 4), role=st.sampled_from(list(Role)),
+    flags=st.integers(0, 7).map(Flags),
+    previous=st.sampled_from([(), (1, 9000, 4500, 300)]),
+    previous_role=st.sampled_from(list(Role)), previous_age=st.floats(0.0, 80.0)))
+def test_the_packet_is_the_documented_layout_field_by_field(m):
+    assert encode(m, KEY) == signed(wire_body(m))

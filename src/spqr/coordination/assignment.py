@@ -10,6 +10,7 @@ every frame.
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
+from operator import itemgetter
 from typing import NamedTuple
 
 import numpy as np
@@ -20,6 +21,7 @@ from spqr.representations.coordination import Role
 
 KEEPER_NUMBER = 1
 ROLE_INDEX = {role: i for i, role in enumerate(ROLES)}
+_PLAYER = itemgetter(0)  # Bid.player, read in C when sorting
 
 
 class Bid(NamedTuple):
@@ -42,7 +44,7 @@ def keeper_split(bids: Iterable[Bid], order: Sequence[Role], keeper_fixed: bool
                  ) -> tuple[dict[int, Role], list[Bid], list[Role]]:
     """With a fixed goalkeeper, player 1 keeps the goal (when able) and nobody else may: the
     rest is assigned among the others. Returns (fixed part, remaining bids, remaining roles)."""
-    able = sorted([b for b in bids if any(b.utilities)], key=_player)
+    able = sorted([b for b in bids if any(b.utilities)], key=_PLAYER)
     if not keeper_fixed:
         return {}, able, list(order)
     fixed = {b.player: Role.GOALKEEPER for b in able if b.player == KEEPER_NUMBER}
@@ -70,10 +72,6 @@ def greedy(bids: Iterable[Bid], order: Sequence[Role], hysteresis: int = 0,
     for b in bids:
         result.setdefault(b.player, Role.NONE)
     return result
-
-
-def _player(bid: Bid) -> int:
-    return bid.player
 
 
 def by_number(bids: Iterable[Bid]) -> dict[int, Role]:

@@ -56,6 +56,7 @@ class Coordinator:
         self.last_time: float | None = None
         self.role = Role.NONE
         self.seq = 0
+        self.key = self.params.key       # the receiver's too
         self.team_ball = TeamBall()      # the freshest ball of the last step
 
     def step(self, now: float, seen: Situation, packets: list[bytes],
@@ -77,19 +78,21 @@ class Coordinator:
             assignment[self.player] = vacant(assignment, self.player, self.order,
                                              self.params.keeper_fixed, self.params.dynamic_roles)
         self.previous, self.role = assignment, assignment[self.player]
+        me = self.player
         on_field = [(m.player, m.x, m.y, m.fallen) for m in live
-                    if m.player != self.player and not m.penalized and m.player not in penalized]
+                    if m.player != me and m.player not in penalized and not m.penalized]
         return RoleAssignment(self.role, sorted(assignment.items()),
                               [u / UTILITY_SCALE for u in mine], sorted(assignment),
                               on_field), packet
 
     def hear(self, packets: list[bytes], now: float) -> None:
+        accept, hear, plan = self.receiver.accept, self.teammates.hear, self.plan
         for data in packets:
-            message = self.receiver.accept(data, now)
+            message = accept(data, now)
             if message is not None:
-                self.teammates.hear(message)
-                if self.plan is not None:
-                    self.plan.hear(message)
+                hear(message)
+                if plan is not None:
+                    plan.hear(message)
 
     def with_incumbents(self, bids: list[Bid]) -> list[Bid]:
         """Each bid's announced role replaced by its incumbent role, or NONE (see the module
@@ -100,10 +103,11 @@ class Coordinator:
             claims[role] = claims.get(role, 0) + 1
         previous, none = self.previous, Role.NONE
         out = []
-        for player, offer, _ in bids:
+        for bid in bids:
+            player, offer, role = bid
             held = previous.get(player, none)
             keep = held is not none and announced[player] is held and claims[held] == 1
-            out.append(Bid(player, offer, held if keep else none))
+            out.append(bid if role is (held if keep else none) else Bid(player, offer, none))
         return out
 
     def smooth(self, values: tuple[float, ...], now: float) -> tuple[float, ...]:
@@ -114,7 +118,7 @@ class Coordinator:
             self.smoothed = values
         else:
             alpha = 1.0 - math.exp(-max(now - self.last_time, 0.0) / tau)
-            self.smoothed = tuple(s + alpha * (v - s) for s, v in zip(self.smoothed, values, strict=True))
+            self.smoothed = tuple([s + alpha * (v - s) for s, v in zip(self.smoothed, values, strict=True)])
         self.last_time = now
         return self.smoothed
 
@@ -152,4 +156,4 @@ class Coordinator:
                               min(seen.ball_age, 655.0), mine, self.role, flags, tokens,
                               previous.utilities, previous.role, now - stamp)
         self.announced.add(now, Bid(self.player, mine, self.role))
-        return encode(message, self.params.key)
+        return encode(message, self.key)

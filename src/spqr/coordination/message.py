@@ -136,34 +136,42 @@ def _pads(key: bytes) -> tuple[Any, Any]:
             hashlib.sha256(bytes(b ^ 0x5C for b in padded)))
 
 
-def _clamped(values: tuple[float, ...], low: int, high: int) -> list[int]:
-    """Each value rounded and clamped to the wire's [low, high]: one pass for a whole field
-    group (a call per field cost ~1 µs here, 20 fields a packet, 30 packets a second)."""
-    return [low if v < low else high if v > high else v for v in map(round, values)]
+NO_BID = (0,) * len(ROLES)
+WIRE_LOW = (-32768,) * 3 + (0,) + (-32768,) * 4 + (0,) * 9
+WIRE_HIGH = (32767,) * 3 + (65535,) + (32767,) * 4 + (65535,) * 9
+"""The range of each rounded field of `encode`'s one pass, in wire order: pose x, y, theta
+(i16), deviation (u16), the ball's x, y, vx, vy (i16), its age, the utilities and the
+previous bid's (u16)."""
 
 
 def encode(m: TeamMessage, key: bytes) -> bytes:
     """The signed packet; CoordinationError if it would exceed `MAX_BYTES` or a field is out
-    of its range (values such as positions are clamped, identities are not)."""
-    if not (0 <= m.team < 256 and 0 < m.player < 256 and 0 <= m.seq < 2**32):
-        raise CoordinationError(f"team message: team {m.team}, player {m.player}, seq {m.seq} "
+    of its range (values such as positions are clamped, identities are not). The numbers
+    are rounded and clamped in one pass (a call per field cost ~1 µs, 17 fields a packet)."""
+    (team, player, seq, time, x, y, theta, deviation, ball_x, ball_y, ball_vx, ball_vy, ball_age,
+     utilities, role, flags, tokens, previous, previous_role, previous_age) = m
+    if not (0 <= team < 256 and 0 < player < 256 and 0 <= seq < 2**32):
+        raise CoordinationError(f"team message: team {team}, player {player}, seq {seq} "
                                 "out of range")
-    previous = m.previous or (0,) * len(ROLES)
-    previous_ms = round(m.previous_age * 1000.0) if m.previous else 0
-    if len(m.utilities) != len(ROLES) or len(previous) != len(ROLES) or len(m.tokens) > 255:
-        raise CoordinationError(f"team message: {len(m.utilities)} utilities (expected "
-                                f"{len(ROLES)}), {len(m.tokens)} tokens")
-    x, y, theta, ball_x, ball_y, ball_vx, ball_vy = _clamped(
-        (m.x, m.y, m.theta * 1e4, m.ball_x, m.ball_y, m.ball_vx, m.ball_vy), -32768, 32767)
-    deviation, age, *bids = _clamped((m.deviation, m.ball_age * 100.0, *m.utilities, *previous),
-                                     0, 65535)
-    body = BODY.pack(MAGIC, VERSION, int(m.flags), m.team, m.player, m.seq,
-                     round(m.time * 1000.0) % 2**32, x, y, theta, deviation,
-                     ball_x, ball_y, ball_vx, ball_vy, age, *bids[:4], ROLE_CODE[m.role],
-                     *bids[4:], ROLE_CODE[m.previous_role],
-                     previous_ms if 0 < previous_ms < 65536 else 0, len(m.tokens))
-    if m.tokens:
-        body += b"".join(_token_bytes(t) for t in m.tokens)
+    previous_ms = 0
+    if previous:
+        previous_ms = round(previous_age * 1000.0)
+        if not 0 < previous_ms < 65536:
+            previous_ms = 0
+    else:
+        previous = NO_BID
+    if len(utilities) != len(ROLES) or len(previous) != len(ROLES) or len(tokens) > 255:
+        raise CoordinationError(f"team message: {len(utilities)} utilities (expected "
+                                f"{len(ROLES)}), {len(tokens)} tokens")
+    numbers = (x, y, theta * 1e4, deviation, ball_x, ball_y, ball_vx, ball_vy, ball_age * 100.0,
+               *utilities, *previous)
+    wire = [low if v < low else high if v > high else v
+            for low, high, v in zip(WIRE_LOW, WIRE_HIGH, map(round, numbers), strict=True)]
+    body = BODY.pack(MAGIC, VERSION, int(flags), team, player, seq, round(time * 1000.0) % 2**32,
+                     *wire[:13], ROLE_CODE[role], *wire[13:], ROLE_CODE[previous_role],
+                     previous_ms, len(tokens))
+    if tokens:
+        body += b"".join(_token_bytes(t) for t in tokens)
     if len(body) + TAG_BYTES > MAX_BYTES:
         raise CoordinationError(f"team message: {len(body) + TAG_BYTES} bytes, limit {MAX_BYTES}")
     return body + sign(key, body)

@@ -31,6 +31,9 @@ from spqr.coordination.message import (
     sign,
 )
 
+PERIOD = 2**32 / 1000.0  # s: the wire's millisecond clock wraps at 2**32 ms
+HALF_PERIOD = PERIOD / 2
+
 
 class Rejection(str, Enum):
     TOO_SHORT = "shorter than the smallest message (truncated)"
@@ -75,33 +78,32 @@ class TeamReceiver:
         return f"{reason.value}{': ' + detail if detail else ''}"
 
     def accept(self, data: bytes, now: float) -> TeamMessage | None:
-        """The message if it passes every check, else None (reason counted, `last_reason` set)."""
-        reason, message, detail = authentic(bytes(data), self.team, self.key)
-        if reason is None:
-            reason, message, detail = self._judge(message, now)
-        if reason is not None:
-            self.rejected[reason] += 1
-            self.last_rejection = (reason, detail)
-            return None
-        self.accepted += 1
-        sender = self.senders.get(message.player)
-        if sender is None:
-            self.senders[message.player] = SenderState(message.seq, now)
-        else:
-            sender.seq, sender.heard = message.seq, now
-        return message
-
-    def _judge(self, m: TeamMessage, now: float) -> tuple[Rejection | None, TeamMessage | None, str]:
-        if m.player == self.player:
-            return Rejection.OWN, None, ""
-        skew = clock_difference(m.time, now)
-        if abs(skew) > self.max_skew:
-            return Rejection.STALE, None, f"{skew:+.3f} s"
-        last = self.senders.get(m.player)
-        restarted = last is not None and now - last.heard > self.restart_after
-        if last is not None and not restarted and m.seq <= last.seq:
-            return Rejection.REPLAYED, None, f"player {m.player} seq {m.seq} <= {last.seq}"
-        return None, m, ""
+        """The message if it passes every check, else None (reason counted, `last_reason` set).
+        One function for all checks: a robot hears ~6 packets a frame."""
+        reason, message, detail = authentic(data if type(data) is bytes else bytes(data),
+                                            self.team, self.key)
+        if message is not None:
+            player = message.player
+            sender = self.senders.get(player)
+            skew = (message.time - now + HALF_PERIOD) % PERIOD - HALF_PERIOD  # wrapped stamp - now
+            if player == self.player:
+                reason = Rejection.OWN
+            elif abs(skew) > self.max_skew:
+                reason, detail = Rejection.STALE, f"{skew:+.3f} s"
+            elif (sender is not None and not now - sender.heard > self.restart_after
+                  and message.seq <= sender.seq):  # a sender silent that long may restart
+                reason, detail = Rejection.REPLAYED, \
+                    f"player {player} seq {message.seq} <= {sender.seq}"
+            else:
+                self.accepted += 1
+                if sender is None:
+                    self.senders[player] = SenderState(message.seq, now)
+                else:
+                    sender.seq, sender.heard = message.seq, now
+                return message
+        self.rejected[reason] += 1
+        self.last_rejection = (reason, detail)
+        return None
 
 
 @lru_cache(maxsize=SEEN_PACKETS)
@@ -126,9 +128,3 @@ def authentic(data: bytes, team: int, key: bytes
         return None, parse(body), ""
     except (ValueError, IndexError, struct.error) as err:
         return Rejection.MALFORMED, None, str(err)
-
-
-def clock_difference(stamp: float, now: float) -> float:
-    """stamp - now in s, with the wire's millisecond clock wrapping at 2**32 ms."""
-    period = 2**32 / 1000.0
-    return (stamp - now + period / 2) % period - period / 2

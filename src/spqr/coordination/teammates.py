@@ -43,9 +43,10 @@ class BidHistory:
         else:
             self.stamps.append(time)
             self.bids.append((time, bid))
-        old = bisect_right(self.stamps, time - HISTORY) - 1
-        if old > 0:
-            del self.stamps[:old], self.bids[:old]
+        stamps = self.stamps
+        if len(stamps) > 1 and stamps[1] <= time - HISTORY:  # two or more at or before it
+            old = bisect_right(stamps, time - HISTORY) - 1
+            del stamps[:old], self.bids[:old]
 
     def at(self, time: float) -> Bid:
         """The newest bid announced at or before `time`, else the oldest one known."""
@@ -65,15 +66,18 @@ class Teammates:
     def hear(self, message: TeamMessage) -> None:
         """Also the previous bid the message repeats, when its copy was lost on our link:
         then a lost copy leaves no gap in the bids every robot reads at `now - delay`."""
-        self.latest[message.player] = message
-        self.heard[message.player] = message.time
-        history = self.history.get(message.player)
+        player, time = message.player, message.time
+        self.latest[player] = message
+        self.heard[player] = time
+        history = self.history.get(player)
         if history is None:  # not setdefault: that builds a BidHistory at every message
-            history = self.history[message.player] = BidHistory()
-        stamp = message.time - message.previous_age
-        if message.previous and (not history.bids or history.bids[-1][0] < stamp - 0.0015):
-            history.add(stamp, Bid(message.player, message.previous, message.previous_role))
-        history.add(message.time, Bid(message.player, message.utilities, message.role))
+            history = self.history[player] = BidHistory()
+        previous = message.previous
+        if previous:
+            stamp = time - message.previous_age
+            if not history.bids or history.bids[-1][0] < stamp - 0.0015:
+                history.add(stamp, Bid(player, previous, message.previous_role))
+        history.add(time, Bid(player, message.utilities, message.role))
 
     def live(self, now: float) -> list[TeamMessage]:
         """Newest messages of the teammates heard within the timeout, by player number."""

@@ -58,13 +58,14 @@ def fuse(estimates: list[BallEstimate], p: FusionParams = FusionParams()) -> Bal
     live = sorted([e for e in estimates if e.age < BALL_MEMORY], key=_SIGMA)
     if not live:
         return None
-    anchor = live[0]
+    anchor_x, anchor_y, anchor_sigma, age, anchor_player = live[0]
+    anchor_var, gate = anchor_sigma ** 2, p.gate
     wx = wy = wsum = 0.0
-    age = anchor.age
-    for e in live:
-        d2 = ((e.x - anchor.x) ** 2 + (e.y - anchor.y) ** 2) / (e.sigma ** 2 + anchor.sigma ** 2)
-        if d2 <= p.gate:
-            w = 1.0 / e.sigma ** 2
-            wx, wy, wsum = wx + w * e.x, wy + w * e.y, wsum + w
-            age = min(age, e.age)
-    return BallEstimate(wx / wsum, wy / wsum, math.sqrt(1.0 / wsum), age, anchor.player)
+    for x, y, sigma, e_age, _ in live:  # unpacked: a robot fuses ~4 estimates a frame
+        var = sigma ** 2
+        if ((x - anchor_x) ** 2 + (y - anchor_y) ** 2) / (var + anchor_var) <= gate:
+            w = 1.0 / var
+            wx, wy, wsum = wx + w * x, wy + w * y, wsum + w
+            if e_age < age:  # min(age, e_age)
+                age = e_age
+    return BallEstimate(wx / wsum, wy / wsum, math.sqrt(1.0 / wsum), age, anchor_player)
