@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from spqr.coordination.channel import ChannelParams
 from spqr.coordination.draws import FATE_COLUMNS, fate_draws, fate_row
-from spqr.coordination.radio import Radio
+from spqr.coordination.radio import Radio, outside_spells
 
 WORDS = st.lists(st.integers(0, 2**64 - 1), min_size=1, max_size=8)
 
@@ -56,3 +56,15 @@ def test_a_frame_of_broadcasts_has_the_fates_of_its_links_asked_one_by_one(burst
         assert radio.frame_fates(frame, now) == (
             [alone.copies(s, r, now) for s, r in links],
             [(k, due) for k, (s, r) in enumerate(links) for due in alone.arrivals(s, r, now)])
+
+
+def test_the_links_outside_their_spell_are_the_array_expressions():
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        start = rng.choice([0.0, 1.0, 2.5], 12) + rng.uniform(0, 1, 12)
+        end = start + rng.choice([0.0, 0.5, np.inf], 12)
+        never, fresh = rng.uniform(size=12) < 0.2, rng.uniform(size=12) < 0.2  # as FrameLinks
+        start[never], end[never], start[fresh], end[fresh] = -np.inf, np.inf, np.inf, -np.inf
+        now = float(rng.uniform(-0.5, 4.0))
+        assert outside_spells(start, end, now).tolist() == \
+            np.flatnonzero((now < start) | (now >= end)).tolist()

@@ -11,6 +11,7 @@ from collections.abc import Hashable
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from spqr.coordination.draws import fate_draws, fate_row, key_word, word
 from spqr.coordination.loss import BurstSchedule, BurstyLoss
@@ -58,26 +59,20 @@ class Radio:
         """Every link of the (sender, receivers) broadcasts sent at `now`, in that order:
         the copies that go out on each (1, or 2: duplicated), and (link index, due time) of every
         copy that is not lost, link after link and copy after copy. One compiled call draws
-        every link's uniforms (`fate_draws`); the losses and due times are array operations
-        (the same float operations as `_fate`, element by element); a link's burst state is
-        asked of its schedule only when `now` leaves the spell it was last in."""
+        every link's uniforms and decides its losses and due times (`frame_kernel`: the float
+        operations of `_fate`; numpy on ~56 links cost ~80 µs a frame in a dozen calls); a
+        link's burst state is asked of its schedule only when `now` leaves the spell it was
+        last in."""
         links = self._frames.get(broadcasts)
         if links is None:
             links = self._frames[broadcasts] = FrameLinks(
                 [(sender, r) for sender, receivers in broadcasts for r in receivers], self)
         ms = round(now * 1000.0)
-        draws = fate_draws(links.words, ms)
-        threshold = np.where(links.bad_at(now, self.loss), self.loss.burst_loss, self.loss.loss)
-        copies = (1 + (draws[:, 0] < self.duplicate) if self.duplicate > 0.0
-                  else np.ones(len(draws), dtype=np.int64))
-        u_loss, u_jitter, u_reorder = draws[:, 1::3], draws[:, 2::3], draws[:, 3::3]  # (L, 2)
-        due = (ms / 1000.0 + self.delay) + self.jitter * u_jitter
-        if self.reorder > 0.0:
-            due = np.where(u_reorder < self.reorder, due + self.reorder_delay, due)
-        arrives = np.flatnonzero((u_loss >= threshold[:, None])
-                                 & (copies[:, None] > np.arange(2)))  # link-major, copy-minor
-        return copies.tolist(), list(zip((arrives // 2).tolist(), due.ravel()[arrives].tolist(),
-                                         strict=True))
+        copies, arriving, due = frame_kernel(links.words, ms, links.bad_at(now, self.loss),
+                                             self.loss.loss, self.loss.burst_loss, self.duplicate,
+                                             self.delay, self.jitter, self.reorder,
+                                             self.reorder_delay)
+        return copies.tolist(), list(zip(arriving.tolist(), due.tolist(), strict=True))
 
     def _fate(self, link: tuple[Hashable, Hashable], now: float, ms: int, draws: list[float]
               ) -> tuple[int, list[float]]:
@@ -127,6 +122,46 @@ class FrameLinks:
     def bad_at(self, now: float, loss: BurstyLoss) -> np.ndarray:
         """Each link's state at `now` (`BurstyLoss.bad`), its schedule asked only for the
         links whose spell does not hold `now`."""
-        for i in np.flatnonzero((now < self.start) | (now >= self.end)).tolist():
+        for i in outside_spells(self.start, self.end, now).tolist():
             self.bad[i], self.start[i], self.end[i] = self.schedules[i].spell(now)
         return self.bad
+
+
+@njit(cache=True)
+def frame_kernel(words: np.ndarray, ms: int, bad: np.ndarray, loss: float, burst_loss: float,
+                 duplicate: float, delay: float, jitter: float, reorder: float,
+                 reorder_delay: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """`Radio.frame_fates` of the links whose words are `words`, sent at `ms`: each link's
+    copies, and the link index and due time of every copy that arrives (link after link,
+    copy after copy). The float operations of `Radio._fate`, in its order."""
+    draws = fate_draws(words, ms)
+    n = words.shape[0]
+    copies = np.ones(n, dtype=np.int64)
+    arriving = np.empty(2 * n, dtype=np.int64)
+    due = np.empty(2 * n)
+    sent = ms / 1000.0 + delay
+    k = 0
+    for i in range(n):
+        if duplicate > 0.0 and draws[i, 0] < duplicate:
+            copies[i] = 2
+        threshold = burst_loss if bad[i] else loss
+        for copy in range(copies[i]):
+            if draws[i, 1 + 3 * copy] >= threshold:  # not lost
+                at = sent + jitter * draws[i, 2 + 3 * copy]
+                if reorder > 0.0 and draws[i, 3 + 3 * copy] < reorder:
+                    at += reorder_delay
+                arriving[k], due[k] = i, at
+                k += 1
+    return copies, arriving[:k], due[:k]
+
+
+@njit(cache=True)
+def outside_spells(start: np.ndarray, end: np.ndarray, now: float) -> np.ndarray:
+    """The links whose burst spell [start, end) does not hold `now`."""
+    out = np.empty(start.shape[0], dtype=np.int64)
+    k = 0
+    for i in range(start.shape[0]):
+        if now < start[i] or now >= end[i]:
+            out[k] = i
+            k += 1
+    return out[:k]
