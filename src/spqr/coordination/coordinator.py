@@ -66,15 +66,15 @@ class Coordinator:
         self.hear(packets, now)
         live = self.teammates.live(now)
         situation = self.situation(seen, live, now)
-        mine = quantize(self.smooth(utilities(situation, self.params.utility), now), situation.able)
+        able = situation.able
+        mine = quantize(self.smooth(utilities(situation, self.params.utility), now), able)
         packet = self.broadcast(now, seen, mine)
-        own = Bid(self.player, mine, self.role)
-        if situation.able and self.announced.bids:
-            own = self.announced.at(now - self.params.consensus_delay)
+        own = (self.announced.at(now - self.params.consensus_delay) if able and self.announced.bids
+               else Bid(self.player, mine, self.role))
         bids = self.with_incumbents([own] + self.teammates.bids(now, penalized, live))
         assignment = (greedy(bids, self.order, self.params.hysteresis, self.params.keeper_fixed)
                       if self.params.dynamic_roles else by_number(bids))
-        if situation.able and not own.able:  # back in play before the consensus time
+        if able and not own.able:  # back in play before the consensus time
             assignment[self.player] = vacant(assignment, self.player, self.order,
                                              self.params.keeper_fixed, self.params.dynamic_roles)
         self.previous, self.role = assignment, assignment[self.player]

@@ -59,17 +59,17 @@ class RoleAssignmentProvider(Module):
         return coordination_params(dict(table), where)
 
     def update(self, bb: Blackboard) -> None:
-        me, pose, ball = bb[PlayerIdentity], bb[RobotPose], bb[BallModel]
+        me, pose, ball, game = bb[PlayerIdentity], bb[RobotPose], bb[BallModel], bb[GameState]
         if self.coordinator is None:
             team = self.config.team_number if self.config.team_number >= 0 else me.team.code
             self.coordinator = Coordinator(team, me.number, self.config)
         seen = Situation(pose.x, pose.y, pose.theta, pose.deviation, ball.x, ball.y, ball.vx,
-                           ball.vy, ball.age, pose.valid, bb[GameState].penalized(me.team, me.number),
+                           ball.vy, ball.age, pose.valid, game.penalized(me.team, me.number),
                            bb[MotionInfo].posture is Posture.FALLEN, ball.deviation)
         sync = bb.get(PlanSync)            # a play's tokens (last frame's plan module), if any
         self.coordinator.plan = sync.transport if sync is not None else None
         assignment, packet = self.coordinator.step(bb[FrameInfo].time, seen, self.packets(bb),
-                                                   referee_penalized(bb[GameState], me))
+                                                   referee_penalized(game, me))
         bb[RoleAssignment] = assignment
         bb[OutgoingTeamMessage] = OutgoingTeamMessage(packet)
         bb[TeamBall] = self.coordinator.team_ball
