@@ -378,8 +378,9 @@ challenge_app = typer.Typer(no_args_is_help=True, pretty_exceptions_enable=False
 def challenge_lighting(
     segmenter: Annotated[str, typer.Option(
         help="How the challenger sees: dynamic (the seed's dynamic colour segmentation), "
-             "color_table (the table calibrated under constant light), or oracle (percepts "
-             "from the truth: the upper bound).")] = "dynamic",
+             "color_table (the table calibrated under constant light), oracle (percepts "
+             "from the truth through the honest percept model), or exact (the visible truth: "
+             "the upper bound).")] = "dynamic",
     schedule: Annotated[str, typer.Option(
         help="Lighting schedule: a name in configs/lighting.toml (constant, dimming, half_off, "
              "flicker, warm, cold, combined), FILE.toml:NAME, or random (drawn from --seed; "

@@ -1,6 +1,7 @@
 """The challenger of `spqr challenge lighting` walks with the body sway of a match: its
 camera (renderer or oracle) looks through the swayed camera and its joints tell it the
-stance plus the sway its walk phase knows, as `spqr.experiments.match` does."""
+stance plus the sway its walk phase knows, as `spqr.experiments.match` does; `exact`
+percepts are the visible truth, `oracle` ones the honest percept model's."""
 
 import copy
 
@@ -10,6 +11,7 @@ from spqr.experiments.lighting_challenge import CHALLENGER, ChallengeConfig, Lig
 from spqr.representations.motion import JointAngles
 from spqr.representations.percepts import BallPercept
 from spqr.sim import state as S
+from spqr.sim.oracle_config import OracleConfig
 from spqr.sim.sway import sensed_stance
 from spqr.sim.world import TICK
 
@@ -55,3 +57,11 @@ def test_the_oracle_challenger_sees_through_its_swayed_camera():
         assert (seen.seen, seen.x, seen.y) == (swayed.seen, swayed.x, swayed.y)
         moved += swayed.seen and (swayed.x, swayed.y) != (still.x, still.y)
     assert moved > 10  # the sway moved the ball it saw
+
+
+def test_the_exact_challenger_sees_the_visible_truth_the_oracle_challenger_its_model():
+    exact, honest = (LightingChallenge(ChallengeConfig(seed=3, segmenter=name,
+                                                       schedule="constant", duration=2.0))
+                     for name in ("exact", "oracle"))
+    assert exact.oracle.config == OracleConfig.exact() and honest.oracle.config == OracleConfig()
+    assert exact.camera is None and exact.team == honest.team == "spqr"

@@ -48,8 +48,10 @@ from spqr.sim.sway import sensed_stance
 from spqr.sim.world import TICK, World
 
 SEGMENTERS = {"dynamic": ("spqr", "camera"), "color_table": ("spqr_color_table", "camera"),
-              "oracle": ("spqr", "oracle")}
-"""--segmenter -> (team config of the challenger, perception source)."""
+              "oracle": ("spqr", "oracle"), "exact": ("spqr", "oracle")}
+"""--segmenter -> (team config of the challenger, perception source). `oracle` percepts go
+through the fidelity preset's percept model (the honest one by default), `exact` ones are
+the visible truth (`OracleConfig.exact()`): the upper bound of perception."""
 CHALLENGER_NUMBER = 2  # a field player: number 1 would be the keeper of the role assignment
 NO_IMAGE = CameraImage()
 
@@ -152,8 +154,9 @@ class LightingChallenge:
         self.referee = ChallengeReferee(self.world, rules, place_rng)
         self.lighting: ScheduledLighting = load_schedule(config.schedule, seed=config.seed)
         self.camera = CameraRenderer(self.lighting) if self.perception == "camera" else None
-        self.oracle = (Oracle(OracleConfig.load(files["oracle"]) if "oracle" in files
-                              else OracleConfig()) if self.camera is None else None)
+        self.oracle = None if self.camera is not None else Oracle(
+            OracleConfig.exact() if config.segmenter == "exact"
+            else OracleConfig.load(files["oracle"]) if "oracle" in files else OracleConfig())
         self.agent = Agent(self.team, PlayerIdentity(color, CHALLENGER_NUMBER), self.perception)
         self.stats = MatchStats(self.world)
         self.flip = rules.attack_sign < 0  # the team frame is the global one turned
