@@ -43,7 +43,7 @@ from spqr.representations.coordination import (  # noqa: E402
     TeamBall,
 )
 
-SEED = 150241  # benchmark range, never used for tuning
+SEED = 150239  # benchmark range (session 14's block), never used for tuning
 SECONDS = 10.0
 PASSES = 3
 
