@@ -1,8 +1,9 @@
 """The Variable Lighting Challenge in simulation: one challenger, two obstacles, changing light.
 
 Only the challenger thinks and sees: its camera image is rendered each frame under the
-lighting schedule (with `oracle` perception its percepts come from the truth instead, the
-upper bound); the obstacles stand still and need neither. The `ChallengeReferee` scores.
+lighting schedule (with `oracle` perception its percepts come from the truth instead,
+through the honest percept model, or exactly: `exact`, the upper bound); the obstacles
+stand still and need neither. The `ChallengeReferee` scores.
 Each frame also records whether the ball and a goal were in the image (enough of their
 pixels, `PRESENT` of `spqr perception eval`) and whether the robot's percepts had them:
 detection recall against the light level over time.
