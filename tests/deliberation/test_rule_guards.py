@@ -4,12 +4,14 @@ penalty area unless it may defend, and does not walk into the opponent keeper in
 
 import math
 
-from spqr.deliberation.soccer.actions import ClearBall
+import pytest
+
+from spqr.deliberation.soccer.actions import ClearBall, GuardGoal
 from spqr.deliberation.soccer.conditions import ball_dangerous, kickable
 from spqr.deliberation.soccer.guards import HOLD_LIMIT, LINE_GUARD, MOUTH_GUARD, guard
 from spqr.deliberation.soccer.world import SoccerWorld, in_hold_zone
 from spqr.field import FIELD, Pose2D
-from spqr.representations.coordination import Role
+from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.game import TeamColor
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import MotionInfo, MotionRequest, MotionType
@@ -28,12 +30,17 @@ def play(pose, ball, role, ask, seconds, robots=()):
     for k in range(round(seconds / DT)):
         w.new_frame(pose, ball, MotionInfo(), k * DT, role)
         request = guard(ask(w), w, list(robots))
-        c, s = math.cos(pose.theta), math.sin(pose.theta)
-        vx, vy = (request.vx, request.vy) if request.motion is MotionType.WALK else (0.0, 0.0)
-        pose = Pose2D(pose.x + DT * (vx * c - vy * s), pose.y + DT * (vx * s + vy * c),
-                      pose.theta + DT * request.omega)
+        pose = moved(pose, request)
         out.append((pose, request))
     return out
+
+
+def moved(pose: Pose2D, request: MotionRequest) -> Pose2D:
+    """Where an ideal walk puts the robot one frame on."""
+    c, s = math.cos(pose.theta), math.sin(pose.theta)
+    vx, vy = (request.vx, request.vy) if request.motion is MotionType.WALK else (0.0, 0.0)
+    return Pose2D(pose.x + DT * (vx * c - vy * s), pose.y + DT * (vx * s + vy * c),
+                  pose.theta + DT * request.omega)
 
 
 def test_a_striker_that_cannot_kick_the_ball_at_its_chin_lets_go_within_the_holding_time():
@@ -218,3 +225,82 @@ def test_the_keeper_kicks_a_ball_resting_by_its_goal_line_beside_the_mouth_out()
     for aim in ready:  # out over the goal line, beside the post
         crossing_y = ball.y + math.tan(aim) * (ball.x + FIELD.half_length)
         assert math.cos(aim) < 0.0 and abs(crossing_y) > FIELD.goal_width / 2 + 100.0
+
+
+CAMERA = (1.5, 185.0)  # rad off the heading, mm: the keeper sees a ball within and beyond
+
+
+def keeper_clears_a_reported_ball(start: Pose2D, bx: float, by: float, seconds: float = 15.0):
+    """The goalkeeper plan's legs in a closed loop, a still ball that a teammate reports all
+    along: `GuardGoal` until `ball_dangerous`, then `ClearBall`. The keeper's own ball is the
+    true one, aged since it last lay in view (within `CAMERA`); the guard has the last word.
+    The poses until the ball is in a kick window, lined up, and the heading then (None if
+    never)."""
+    reported = TeamBall(bx, by, 0.0, player=2)
+    pose, seen_at = start, -1e9
+    w = SoccerWorld()
+    w.team, w.number = TeamColor.RED, 1
+    poses = [pose]
+    for k in range(round(seconds / DT)):
+        lx, ly = pose.to_local(bx, by)
+        if abs(math.atan2(ly, lx)) < CAMERA[0] and math.hypot(lx, ly) > CAMERA[1]:
+            seen_at = k * DT
+        w.new_frame(pose, BallModel(bx, by, 0.0, 0.0, k * DT - seen_at), MotionInfo(), k * DT,
+                    Role.GOALKEEPER, reported)
+        clearing = ball_dangerous(w)
+        if clearing and kickable(w):
+            return poses, pose.theta
+        pose = moved(pose, guard((ClearBall(w) if clearing else GuardGoal(w)).walk(), w, []))
+        poses.append(pose)
+    return poses, None
+
+
+@pytest.mark.parametrize("start, ball, guard_line", [
+    # development seed 3 (spqr_pass v baseline, oracle, with the player number's READY spot):
+    # the ball rested 326 mm inside the line, 224 mm behind and right of the keeper, 35 s
+    ((-2330.0, -23.0, 0.53), (-2374.0, -243.0), LINE_GUARD),
+    ((-FIELD.half_length + 350.0, 0.0, 0.0), (-FIELD.half_length + 120.0, 60.0), MOUTH_GUARD),
+])
+def test_the_keeper_goes_to_a_teammates_ball_behind_it_and_kicks_it_away_from_its_goal(
+        start, ball, guard_line):
+    """Development seed 3 stalled for 35 s: the keeper, facing the field, never saw the ball
+    behind it and stood (`GuardGoal` ignored the teammates' fresh ball); from the field no
+    spot behind the ball on `kick_aim` was within the line guard's reach; walking to the
+    guard spot of that ball or turning to it where it stood put the ball under its chin,
+    where the camera cannot see it, and drew ball-holding penalties. Now the keeper walks to
+    the spot behind the reported ball, sees it, and lines up a kick away from the goal's
+    middle into the field, from a spot inside the guard of its line, never holding the ball."""
+    bx, by = ball
+    poses, heading = keeper_clears_a_reported_ball(Pose2D(*start), bx, by)
+    assert heading is not None, "the keeper never has the ball in a kick window, lined up"
+    assert min(p.x for p in poses) >= -FIELD.half_length + guard_line - 10.0
+    assert math.cos(heading) > 0.2 and math.sin(heading) * by > 0.5 * abs(by)
+    rules = Rules()
+    held, longest = 0.0, 0.0
+    for p in poses:   # the referee's chin region
+        lx, ly = p.to_local(bx, by)
+        chin = rules.holding_x_min < lx < rules.holding_x_max and abs(ly) < rules.holding_half_width
+        held = held + DT if chin else 0.0
+        longest = max(longest, held)
+    assert longest < rules.holding_time - 1.0
+
+
+def test_the_striker_makes_way_for_the_keeper_at_a_ball_by_the_own_goal_line():
+    """Development seed 3: the striker stood between the ball and the own goal line, the
+    keeper beside the ball; each one's walk towards the other within `CLEARANCE` was taken
+    out, and neither played it. With a live keeper the striker leaves a ball near the own
+    line in the penalty area to it (it may not defend there) and walks out of the area; with
+    none, or the ball farther out, it stays."""
+    inside, near_line = Pose2D(-2510.0, -300.0, 1.0), BallModel(-2374.0, -243.0, 0.0, 0.0, 0.0)
+
+    def stand(w):
+        w.teammates, w.keeper = [(1, -2330.0, -23.0, False)], keeper
+        return MotionRequest(MotionType.STAND)
+
+    keeper = 1
+    front = -FIELD.half_length + FIELD.penalty_area_depth
+    assert play(inside, near_line, Role.STRIKER, stand, 6.0)[-1][0].x > front
+    assert play(inside, BallModel(-2000.0, -243.0, 0.0, 0.0, 0.0), Role.STRIKER, stand,
+                1.0)[-1][0] == inside
+    keeper = None
+    assert play(inside, near_line, Role.STRIKER, stand, 1.0)[-1][0] == inside

@@ -15,9 +15,9 @@ from functools import partial
 from typing import ClassVar
 
 from spqr.deliberation.pnp import Action, Registry
-from spqr.deliberation.soccer.conditions import ball_dangerous, ball_in_zone, kickable
+from spqr.deliberation.soccer.conditions import DANGER_DISTANCE, ball_dangerous, ball_in_zone, kickable
 from spqr.deliberation.soccer.world import SoccerWorld
-from spqr.representations.coordination import Role
+from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import BlockType, MotionRequest, MotionType
 from spqr.skills.head import look_at
@@ -209,13 +209,21 @@ class GoToHome(LegsAction):
 
 
 class GuardGoal(LegsAction):
-    """The keeper on its arc between the ball and the goal centre, facing the ball."""
+    """The keeper on its arc between the ball and the goal centre, facing the ball; with no
+    ball of its own, to the spot behind a teammate's near the goal (`reported_by_goal`)."""
 
     def done(self) -> bool:
         return ball_dangerous(self.world)
 
     def walk(self) -> MotionRequest:
         w = self.world
+        if not w.ball.known and (reported := self.reported_by_goal()) is not None:
+            told = w.with_ball(BallModel(reported.x, reported.y))
+            if (step_back := back_off(w.pose, told.ball, w.gait)) is not None:
+                return step_back   # at the feet, unseen: no hold guard counts a reported ball
+            aim = told.aim()
+            x, y = approach_point(w.pose, told.ball, aim, w.params, lateral=told.kick_line().y)
+            return walk_to(w.pose, x, y, heading=aim, gait=w.gait)
         if not w.ball.known:
             x, y, heading = OWN_GOAL[0] + w.params.keeper_radius, 0.0, 0.0
         else:
@@ -224,6 +232,20 @@ class GuardGoal(LegsAction):
         if math.hypot(x - w.pose.x, y - w.pose.y) < 80.0 and not w.ball.known:
             return MotionRequest(MotionType.STAND, gait=w.gait)
         return walk_to(w.pose, x, y, heading=heading, gait=w.gait)
+
+    def reported_by_goal(self) -> TeamBall | None:
+        """A teammate's ball within `DANGER_DISTANCE` of the own goal: behind the keeper it is
+        out of its camera's reach, and facing the field the keeper never saw it (development
+        seed 3: 35 s with the ball resting 224 mm behind it). The keeper walks to where it
+        would clear it from (`ClearBall`'s spot, the ball ahead in view), stepping back from
+        one at its feet: the guard spot of a ball that near lies on the ball, and turning to
+        it where it stands put it under the chin (at 150 mm the camera cannot see it; both
+        drew ball-holding penalties, and so did walking round it into it, seed 6)."""
+        reported = self.world.reported_ball()
+        gx, gy = OWN_GOAL
+        if reported is None or math.hypot(reported.x - gx, reported.y - gy) > DANGER_DISTANCE:
+            return None
+        return reported
 
 
 class StaticAction(LegsAction, ABC):

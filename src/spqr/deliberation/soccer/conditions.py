@@ -11,7 +11,7 @@ import math
 from collections.abc import Callable
 
 from spqr.deliberation.pnp import Registry
-from spqr.deliberation.soccer.world import SoccerWorld, by_own_goal_line
+from spqr.deliberation.soccer.world import SoccerWorld, by_own_goal_line, near_own_line
 from spqr.representations.coordination import Role
 from spqr.skills.positions import OWN_GOAL
 
@@ -50,9 +50,12 @@ def shot_coming(w: SoccerWorld) -> bool:
 
 
 def ball_dangerous(w: SoccerWorld) -> bool:
-    """A ball near the own goal and in front of the keeper, or by its goal line beside the
-    mouth (behind it, out of every field player's reach): go out and clear it."""
-    return (w.ball.known and (w.ball.x > w.pose.x or by_own_goal_line(w.ball, w.params))
+    """A ball near the own goal and in front of the keeper, or by or near its goal line
+    (behind it: beside the mouth no field player gets behind it, before it they make way,
+    `SoccerWorld.keeper_clears`): go out and clear it."""
+    p = w.params
+    return (w.ball.known
+            and (w.ball.x > w.pose.x or by_own_goal_line(w.ball, p) or near_own_line(w.ball, p))
             and math.hypot(w.ball.x - OWN_GOAL[0], w.ball.y - OWN_GOAL[1]) < DANGER_DISTANCE)
 
 

@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 
-from spqr.deliberation.soccer.world import SoccerWorld, by_own_goal_line, in_own_area
+from spqr.deliberation.soccer.world import LINE_GUARD, MOUTH_GUARD, SoccerWorld, by_own_goal_line, in_own_area
 from spqr.field import FIELD
 from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
@@ -38,8 +38,6 @@ from spqr.skills.positions import legal_target
 from spqr.skills.walk import walk_to
 
 HOLD_LIMIT = 1.5     # s with the ball in front of the chest before stepping back (rule: 3 s)
-LINE_GUARD = 200.0   # mm inside a line where walking outwards stops
-MOUTH_GUARD = 80.0   # mm before the opponent goal's mouth, where it stops
 AREA_MARGIN = 60.0   # mm around the opponent's penalty area that counts as inside
 CONTACT = (320.0, 200.0)  # mm ahead and beside an opponent that walking forward would push
 CLEARANCE = 350.0    # mm centre to centre: closer, no walking towards a teammate (contact
@@ -136,8 +134,9 @@ def _goal_line_guard(w: SoccerWorld) -> float:
     anywhere between the side lines (to play a ball there the robot must stand closer than LINE_GUARD: a
     ball 30-100 mm inside the line beside the mouth held the oracle challenger before it for
     106 and 158 s of its 3 minutes, development seeds 8 and 15); for the keeper at its own
-    line, `MOUTH_GUARD` while the ball lies by it beside the mouth (it kicks that ball out
-    over the line, `kick_aim`); else `LINE_GUARD`."""
+    line, `MOUTH_GUARD` while the ball lies by it (it kicks that ball over or along the
+    line, `SoccerWorld.aim`); else `LINE_GUARD` (`SoccerWorld.own_line_aim` aims from a spot
+    inside it)."""
     if not w.ball.known:
         return LINE_GUARD
     if w.pose.x <= 0.0:

@@ -43,14 +43,50 @@ def in_own_area(x: float, y: float) -> bool:
 
 
 POST_CLEARANCE = 150.0     # mm beside a post that a ball kicked out over the own goal line passes
+LINE_GUARD = 200.0         # mm inside a line where the guards stop walking outwards
+MOUTH_GUARD = 80.0         # mm inside a goal line where they stop a robot playing a ball by it
+REACH_MARGIN = 40.0        # mm a spot behind the ball keeps inside the guard (the walk overshoots)
 
 
 def by_own_goal_line(ball: BallModel, params: SkillParams) -> bool:
-    """A ball within the approach distance of the own goal line and beside the goal mouth
-    (team frame): from the field no robot gets behind it to kick it away from the line, on
-    any aim (`kick_aim`'s spots behind it lie beyond the line)."""
+    """A ball within the approach distance of the own goal line, beside the mouth or inside
+    the field (team frame): from the field no robot gets behind it to kick it away from the
+    line (`kick_aim`'s spots behind it lie beyond the line); only the keeper plays it, over
+    or along the line (`SoccerWorld.aim`). One on the line before the mouth is not: pressed,
+    it goes in."""
     return (ball.x < -FIELD.half_length + params.approach_distance
-            and abs(ball.y) > FIELD.goal_width / 2 + POST_CLEARANCE)
+            and (beside_own_mouth(ball) or ball.x > -FIELD.half_length))
+
+
+def near_own_line(ball: BallModel, params: SkillParams) -> bool:
+    """A ball within the penalty area's width so near the own goal line that the spot behind
+    it on `kick_aim` may lie beyond the line guard: it needs a steeper aim (`off_own_line`).
+    Beside the area the robots play as before (`kick_aim`, for the keeper `by_own_goal_line`)."""
+    return (ball.x < -FIELD.half_length + LINE_GUARD + REACH_MARGIN + params.approach_distance
+            and abs(ball.y) < FIELD.penalty_area_width / 2)
+
+
+def beside_own_mouth(ball: BallModel) -> bool:
+    """Far enough beside the own goal mouth that a ball kicked out over the line passes the post."""
+    return abs(ball.y) > FIELD.goal_width / 2 + POST_CLEARANCE
+
+
+def off_own_line(ball: BallModel, aim: float, params: SkillParams, guard: float) -> float | None:
+    """An aim from a ball near the own goal line whose spot behind the ball (the paw on the
+    field side) lies `guard` + `REACH_MARGIN` inside the line, where the robot may walk:
+    away from the goal's middle, as little off `aim` into the side as that allows, at most
+    along the line; None when `aim`'s own spot is in reach. Development seed 3 stalled 35 s
+    with a ball resting 326 mm inside the line before the mouth: `kick_aim`'s spot lay
+    beyond the line guard, the striker stood at the guard beside the ball, the keeper behind it."""
+    lateral = abs(kick_line(1.0, params, False).y)
+    room = ball.x + FIELD.half_length - guard - REACH_MARGIN
+    if ball.x - params.approach_distance * math.cos(aim) - lateral * abs(math.sin(aim)) >= \
+            -FIELD.half_length + guard + REACH_MARGIN:
+        return None
+    reach = math.hypot(params.approach_distance, lateral)
+    steepness = (math.acos(max(-1.0, min(1.0, room / reach)))
+                 - math.atan2(lateral, params.approach_distance))
+    return math.copysign(max(0.0, min(math.pi / 2, steepness)), ball.y)
 
 
 IN_PLAY = FIELD.line_width / 2 + FIELD.ball_radius  # mm beyond a line's middle: still in play
@@ -122,6 +158,10 @@ class SoccerWorld:
             return dataclasses.replace(ball, age=max(ball.age, BALL_MEMORY))
         return on_field(ball)
 
+    def with_ball(self, ball: BallModel) -> SoccerWorld:
+        """This world believing `ball` (a teammate's): where the actions would play it from."""
+        return dataclasses.replace(self, ball=ball)
+
     def see_robots(self, robots: list[SeenRobot]) -> None:
         """Note the opponent keeper seen, and a teammate seen nearer the ball than this robot
         and close to it (robot frame)."""
@@ -180,21 +220,43 @@ class SoccerWorld:
         keeper, out over its goal line beside the mouth from a ball by that line (the one kick
         within reach: camera tournament seed 110 067 froze 220 s with a ball resting there,
         behind the keeper, and drew six illegal-defender penalties); else kick_aim's (the
-        goal, or the centre from a line)."""
+        goal, or the centre from a line), steepened off the own line where its spot behind
+        the ball is out of reach (`own_line_aim`)."""
         if self.pass_target is not None:
             return math.atan2(self.pass_target[1] - self.ball.y, self.pass_target[0] - self.ball.x)
-        if self.role is Role.GOALKEEPER and by_own_goal_line(self.ball, self.params):
+        if self.keeper_by_own_line() and beside_own_mouth(self.ball):
             return math.pi
-        return kick_aim(self.ball, self.params, may_defend=self.may_defend)
+        steep = self.own_line_aim()
+        return kick_aim(self.ball, self.params, self.may_defend) if steep is None else steep
+
+    def own_line_aim(self) -> float | None:
+        """`off_own_line`'s aim for a ball near the own goal line, from the spot the line
+        guard lets this robot reach; None where `kick_aim`'s spot is in reach."""
+        if not near_own_line(self.ball, self.params):
+            return None
+        guard = MOUTH_GUARD if self.keeper_by_own_line() else LINE_GUARD
+        return off_own_line(self.ball, kick_aim(self.ball, self.params, self.may_defend),
+                            self.params, guard)
 
     @property
     def may_defend(self) -> bool:
         """The one field player allowed into its own penalty area beside the keeper: the
         striker, unless two teammates are in it already (a fallen one beside the keeper made
-        the striker coming in the third robot, 6 of 9 penalties in a probe)."""
+        the striker coming in the third robot, 6 of 9 penalties in a probe) or the ball lies
+        where the keeper clears it (`keeper_clears`)."""
         if self.role is Role.STRIKER:
-            return sum(in_own_area(x, y) for _, x, y, _ in self.teammates) < MAX_IN_AREA
+            return (sum(in_own_area(x, y) for _, x, y, _ in self.teammates) < MAX_IN_AREA
+                    and not self.keeper_clears())
         return self.role is Role.GOALKEEPER
+
+    def keeper_clears(self) -> bool:
+        """A live teammate keeper, and the ball near the own goal line (`near_own_line`),
+        where the keeper goes for it (`ball_dangerous`): the other robot there makes way. On
+        development seed 3 the striker stood between ball and line and the keeper came no
+        nearer (each walk towards the other within `CLEARANCE` is taken out by the teammate
+        guard), and the ball lay there for 35 s."""
+        return (self.keeper is not None and self.keeper != self.number and self.ball.known
+                and near_own_line(self.ball, self.params))
 
     def kick_offset(self) -> tuple[float, float, float]:
         """Ball ahead (mm), ball beside the kick's line (mm), heading error to the aim (rad)."""
@@ -202,9 +264,17 @@ class SoccerWorld:
         heading_error = math.remainder(self.aim() - self.pose.theta, math.tau)
         return lx, ly - self.kick_line().y, heading_error
 
+    def keeper_by_own_line(self) -> bool:
+        """The keeper with the ball by its own goal line (`by_own_goal_line`)."""
+        return self.role is Role.GOALKEEPER and by_own_goal_line(self.ball, self.params)
+
     def kick_line(self) -> KickLine:
-        """The kick to make here and where the ball must lie for it (`spqr.skills.kick`)."""
-        return kick_line(self.ball_local()[1], self.params, self.near_opponent_goal())
+        """The kick to make here and where the ball must lie for it (`spqr.skills.kick`): the
+        paw nearer the ball, or off the own goal line the one on the field side
+        (`own_line_aim`: for the other the spot behind the ball lies nearer the line)."""
+        steep = self.own_line_aim()
+        side = self.ball_local()[1] if steep is None else math.sin(steep)
+        return kick_line(side, self.params, self.near_opponent_goal())
 
     def near_opponent_goal(self) -> bool:
         return near_opponent_goal(self.ball)
