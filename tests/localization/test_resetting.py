@@ -13,7 +13,14 @@ from oracle_views import perceive
 from spqr.localization.field_map import field_map
 from spqr.localization.params import MclParams
 from spqr.localization.particles import wrap
+from spqr.localization.percepts import NO_LINES, observations
 from spqr.localization.resetting import donut, sample_from_percepts, triangulate, triangulated
+from spqr.representations.percepts import (
+    GoalPercept,
+    GoalPostPercept,
+    LandmarkPercept,
+    LinePercept,
+)
 
 FIELD = field_map(False)
 BEACONS = list(FIELD.beacons.values())
@@ -157,3 +164,80 @@ def test_a_lost_filter_that_sees_only_a_goal_re_seeds_around_its_centre(exact_or
     assert f.correct(seen, FIELD).replaced > 0
     ring = np.hypot(f.particles.x - goal[0], f.particles.y - goal[1])
     assert np.sum(np.abs(ring - math.hypot(*goal)) < 400.0) >= MclParams().particles // 5
+
+
+
+def goal_ahead(pose, distance_known: bool, params: MclParams | None = None):
+    """Both posts of the goal at +x seen exactly from pose, each with its side, and the goal
+    complete, as observations; `distance_known` False: the posts' feet were not seen (their
+    distances and the goal's are 0)."""
+    keys = [k for k in FIELD.posts if FIELD.posts[k][0] > 0]
+    seen = [sighting(pose, FIELD.posts[k]) for k in keys]
+    posts = [GoalPostPercept(k[0], k[1], float(s[2]) if distance_known else 0.0, float(s[3]))
+             for k, s in zip(keys, seen, strict=True)]
+    centre = sighting(pose, FIELD.goals[keys[0][0]])
+    goal = GoalPercept(keys[0][0], float(centre[2]) if distance_known else 0.0,
+                       float(centre[3]), float(seen[0][3]), float(seen[1][3]), True)
+    return observations(LandmarkPercept([], posts, [goal]), LinePercept(), FIELD,
+                        params or MclParams())
+
+
+def test_posts_and_goals_of_unknown_distance_are_nothing_to_sample_from():
+    """A post whose foot was not seen has a bearing and no distance: a donut of radius 0 (or
+    a triangulation from it) would put the robot on the post. Such posts and goals are no
+    anchors even when sides are trusted, and no fallback of a lost filter."""
+    pose = (800.0, -300.0, 0.2)
+    trusted = dataclasses.replace(MclParams(), post_side_swap=0.0)
+    assert len(goal_ahead(pose, True, trusted).anchors) == 2
+    assert len(goal_ahead(pose, True).fallback) == 1  # the complete goal's centre
+    for params in (trusted, MclParams()):
+        blind = goal_ahead(pose, False, params)
+        assert blind.count == 2  # their bearings still weigh the particles
+        assert len(blind.anchors) == 0 and len(blind.fallback) == 0
+
+
+def test_a_lost_filter_seeing_posts_of_unknown_distance_keeps_its_cloud():
+    f = confident_elsewhere(MclParams())
+    f.w_slow, f.w_fast = 0.9, 0.01  # lost
+    assert f.correct(goal_ahead((800.0, -300.0, 0.2), False), FIELD).replaced == 0
+    assert np.hypot(f.particles.x + 500.0, f.particles.y - 800.0).max() < 1e-9
+
+
+def test_donut_samples_near_points_lie_where_the_ring_is_nearest_them():
+    anchor = np.array([1350.0, 1950.0, 1500.0, 0.3, 0.0, 0.0])
+    near = np.array([[1350.0, 0.0], [0.0, 1950.0]])  # below and left of the beacon
+    samples = donut(anchor, 100, np.random.default_rng(5), near=near,
+                    bounds=(FIELD.carpet_x, FIELD.carpet_y))
+    np.testing.assert_allclose(samples[:2, :2], [[1350.0, 450.0], [-150.0, 1950.0]], atol=1e-6)
+    bearing = np.arctan2(1950.0 - samples[:, 1], 1350.0 - samples[:, 0]) - samples[:, 2]
+    np.testing.assert_allclose(wrap(bearing - 0.3), 0.0, atol=1e-9)
+    phi = np.arctan2(samples[2:, 1] - 1950.0, samples[2:, 0] - 1350.0)
+    assert np.ptp(phi) > 4.0  # the rest all around
+
+
+def test_a_lost_filter_re_seeds_half_of_a_donut_beside_its_cloud(exact_oracle):
+    """A lost cloud 700 mm off the ring of the one beacon it sees (a heading that lagged a
+    turn, a misread post): at `donut_near` 0.5 half of the ring's poses are drawn where the
+    ring passes the cloud, so the cloud is corrected beside where it was, not thrown to
+    wherever the ring meets the next bearing; the other half covers the whole ring."""
+    seen = perceive((1000.0, 800.0, 1.2), exact_oracle, np.random.default_rng(7))
+    one = dataclasses.replace(seen, lines=NO_LINES)  # the beacon alone: every ring pose fits
+    lx, ly, radius = one.anchors[0, :3]
+    cloud = np.array([600.0, 200.0])
+    off = cloud - (lx, ly)
+    assert abs(np.hypot(*off) - radius) > 600.0
+    beside = (lx, ly) + off * radius / np.hypot(*off)
+
+    def near_it(params):
+        from spqr.localization.filter import MonteCarloFilter
+
+        f = MonteCarloFilter(params, np.random.default_rng(3))
+        f.reset(np.tile([*cloud, 1.0], (params.particles, 1)))
+        f.w_slow, f.w_fast = 0.9, 0.01  # lost
+        replaced = f.correct(one, FIELD).replaced
+        return replaced, int(np.sum(np.hypot(f.particles.x - beside[0],
+                                              f.particles.y - beside[1]) < 250.0))
+
+    replaced, near = near_it(MclParams(donut_near=0.5))
+    assert replaced == MclParams().particles // 2 and near >= 0.4 * replaced
+    assert near_it(MclParams())[1] < 0.3 * replaced  # the default: the whole ring

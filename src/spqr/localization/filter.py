@@ -126,9 +126,13 @@ class MonteCarloFilter:
         if len(anchors):
             anchors = anchors.copy()
             anchors[:, 4:] *= params.reset_spread
+            near = None
+            if len(anchors) == 1:  # part of a donut where the cloud is: a misfit, not a kidnap
+                pick = self.rng.choice(len(p), int(round(params.donut_near * n)), p=p.weight)
+                near = np.column_stack((p.x[pick], p.y[pick]))
             samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
                                                      params.reset_theta_sigma,
-                                                     (field.carpet_x, field.carpet_y))
+                                                     (field.carpet_x, field.carpet_y), near)
         else:
             samples = priors.uniform(n, self.rng, field.half_length, field.half_width)
         fresh = ParticleSet.from_poses(samples)

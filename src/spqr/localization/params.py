@@ -76,6 +76,7 @@ class MclParams:
     reset_weight: float = 0.1  # prior weight of a re-seeded particle, x 1/N (1: one frame decides)
     random_fraction: float = 0.0  # lost, no landmark seen: this share of it, uniform
     donut_fraction: float = 0.0  # one landmark, not lost: this share of it (a ring, no fix)
+    donut_near: float = 0.0  # share of a donut's samples on the ring where the cloud is
     lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
     reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
     reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)
@@ -104,7 +105,7 @@ class MclParams:
         for name in ("outlier", "distance_outlier", "reset_threshold", "reset_fraction",
                      "max_reset_fraction", "alpha_slow", "alpha_fast", "reset_ratio",
                      "reset_weight", "cluster_keep", "random_fraction", "donut_fraction",
-                     "lost_quality"):
+                     "donut_near", "lost_quality"):
             if not 0.0 <= getattr(self, name) <= 1.0:
                 raise ConfigError(f"{where} {name}: must be in [0, 1], got {getattr(self, name)}")
         if not 0.0 <= self.post_side_swap < 0.5:

@@ -31,7 +31,8 @@ class Observations:
     rows, in the same layout, those it samples from only when lost and without an anchor:
     each goal in view by its centre, or by its posts of a side perception may have swapped
     (a re-seed that is wrong 13 % of the time beats none: a lost robot that saw only a goal
-    stayed lost for seconds)."""
+    stayed lost for seconds). Neither holds a post or goal of unknown distance (0): a donut of
+    radius 0 would put the robot on the post."""
 
     marks: np.ndarray
     lines: np.ndarray
@@ -70,7 +71,8 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
         for x, y, prior in _alternatives(candidates, field, p, params):
             marks.append((group, x, y, p.distance, p.bearing, params.post_bearing_sigma,
                           params.post_distance_sigma, prior))
-        if p.side is not PostSide.UNKNOWN and params.post_distance_sigma > 0.0:
+        # of unknown distance (0: the foot not seen) a post is only a bearing, no donut
+        if p.side is not PostSide.UNKNOWN and p.distance > 0.0 and params.post_distance_sigma:
             x, y = candidates[0]  # a post that may be the other is no sure anchor
             (anchors if params.post_side_swap == 0.0 else fallback.setdefault(p.goal, [])
              ).append((x, y, p.distance, p.bearing, params.post_distance_sigma,
@@ -80,7 +82,7 @@ def observations(landmarks: LandmarkPercept, lines: LinePercept, field: FieldMap
         if not g.complete or g.color not in field.goals:
             continue
         x, y = field.goals[g.color]
-        if params.post_distance_sigma > 0.0:  # the centre, not two posts 800 mm apart
+        if g.distance > 0.0 and params.post_distance_sigma > 0.0:  # the centre, not two posts
             fallback[g.color] = [(x, y, g.distance, g.bearing, params.post_distance_sigma,
                                   params.post_bearing_sigma)]
         if g.color not in post_goals:

@@ -17,16 +17,24 @@ from spqr.localization.particles import wrap
 
 
 def donut(anchor: np.ndarray, n: int, rng: np.random.Generator, xy_sigma: float = 0.0,
-          theta_sigma: float = 0.0, bounds: tuple[float, float] | None = None) -> np.ndarray:
+          theta_sigma: float = 0.0, bounds: tuple[float, float] | None = None,
+          near: np.ndarray | None = None) -> np.ndarray:
     """(n, 3) poses on the ring of radius `distance` around one landmark.
 
-    `bounds` (half-extents x, y of the carpet): points off it are drawn again (a few times).
+    `near` (m <= n rows of x, y): the first m poses lie on the ring where it is nearest these
+    points (a cloud that misfits the landmark by a little is moved onto the ring, not thrown
+    across the field), the rest all around it. `bounds` (half-extents x, y of the carpet):
+    points of the rest off it are drawn again (a few times).
     """
     lx, ly, dist, bearing, dsig, bsig = anchor
     phi = rng.uniform(-np.pi, np.pi, n)
+    m = 0 if near is None else min(len(near), n)
+    if m:
+        phi[:m] = np.arctan2(near[:m, 1] - ly, near[:m, 0] - lx)
     if bounds is not None:
         for _ in range(4):
             out = _outside(lx + dist * np.cos(phi), ly + dist * np.sin(phi), bounds)
+            out[:m] = False
             if not out.any():
                 break
             phi[out] = rng.uniform(-np.pi, np.pi, int(out.sum()))
@@ -91,14 +99,14 @@ def triangulated(anchors: np.ndarray, n: int, rng: np.random.Generator, xy_sigma
 
 
 def sample_from_percepts(anchors: np.ndarray, n: int, rng: np.random.Generator,
-                         xy_sigma: float, theta_sigma: float,
-                         bounds: tuple[float, float]) -> np.ndarray:
+                         xy_sigma: float, theta_sigma: float, bounds: tuple[float, float],
+                         near: np.ndarray | None = None) -> np.ndarray:
     """n poses consistent with the anchors: triangulated from two or more, a donut around
-    one, none (shape (0, 3)) without any."""
+    one (partly near `near`, as `donut`), none (shape (0, 3)) without any."""
     if len(anchors) >= 2:
         return triangulated(anchors, n, rng, xy_sigma, theta_sigma)
     if len(anchors) == 1:
-        return donut(anchors[0], n, rng, xy_sigma, theta_sigma, bounds)
+        return donut(anchors[0], n, rng, xy_sigma, theta_sigma, bounds, near)
     return np.zeros((0, 3))
 
 
