@@ -127,7 +127,7 @@ class MonteCarloFilter:
             anchors = anchors.copy()
             anchors[:, 4:] *= params.reset_spread
             near = None
-            if len(anchors) == 1:  # part of a donut where the cloud is: a misfit, not a kidnap
+            if len(anchors) == 1 and params.donut_near > 0.0:  # a donut partly by the cloud
                 pick = self.rng.choice(len(p), int(round(params.donut_near * n)), p=p.weight)
                 near = np.column_stack((p.x[pick], p.y[pick]))
             samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
