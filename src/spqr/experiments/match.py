@@ -72,6 +72,7 @@ def robot_sight(agent: Any, perception: str) -> dict[str, str | None]:
 
 
 NOTHING_SEEN = Percepts()
+OTHER_PERCEPTS = frozenset((LandmarkPercept, LinePercept, RobotPercept))  # than the ball
 NO_IMAGE = CameraImage()  # oracle mode, or a penalized robot
 PROGRESS_FRAMES = FRAMES_PER_SECOND // 2
 
@@ -198,6 +199,8 @@ class Match:
         self.stats.sight = [robot_sight(a, config.perception) for a in self.agents]
         self.reads_truth = {i for i, a in enumerate(self.agents)
                             if (pose := a.manager.providers.get(RobotPose)) and pose.reads_truth()}
+        # robots whose stacks read no percept but the ball: the oracle makes only their ball
+        self.ball_only = np.array([not (a.reads & OTHER_PERCEPTS) for a in self.agents])
         self.frame = 0
         self.gamecontroller = (
             GameControllerLink(config.gamecontroller or LinkConfig(), config.robots_hear_gamecontroller,
@@ -252,16 +255,18 @@ class Match:
         (their bodies' sway and the part of it they know: `spqr.sim.sway`)."""
         ball = self.world.ball_position
         sway, believed = self.world.sway.offsets[on_field], self.world.sway.believed[on_field]
+        ball_only = self.ball_only[on_field]
         if self.oracles[0] is self.oracles[1]:
             return self.oracles[0].perceive_team(bodies, heads, ball, teams, self.oracle_rng,
                                                  ids=on_field, time=now, sway=sway,
-                                                 believed=believed)
+                                                 believed=believed, ball_only=ball_only)
         seen: list[Percepts] = [NOTHING_SEEN] * len(on_field)
         for code, oracle in enumerate(self.oracles):
             rows = np.flatnonzero(teams == code)
             for row, percepts in zip(rows, oracle.perceive_team(
                     bodies, heads[rows], ball, teams, self.oracle_rng, observers=rows,
-                    ids=on_field, time=now, sway=sway[rows], believed=believed[rows]),
+                    ids=on_field, time=now, sway=sway[rows], believed=believed[rows],
+                    ball_only=ball_only[rows]),
                     strict=True):
                 seen[row] = percepts
         return seen

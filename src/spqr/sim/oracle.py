@@ -42,6 +42,8 @@ ROBOT_BODY_BOTTOM = 95.0  # mm: lower edge of the ERS-7's white body (render_sce
 
 Rows = list[list[float]]
 """The perceived objects of one frame, one row each (layout of `oracle_kernel.observe`)."""
+NO_LANDMARKS, NO_LINES, NO_ROBOTS = LandmarkPercept(), LinePercept(), RobotPercept()
+"""What an observer that reads only its ball gets of the rest (`perceive_team`'s ball_only)."""
 
 
 class Oracle:
@@ -195,8 +197,8 @@ class Oracle:
                       teams: np.ndarray, rng: np.random.Generator,
                       observers: Sequence[int] | None = None,
                       ids: Sequence[int] | None = None, time: float | None = None,
-                      sway: np.ndarray | None = None, believed: np.ndarray | None = None
-                      ) -> list[Percepts]:
+                      sway: np.ndarray | None = None, believed: np.ndarray | None = None,
+                      ball_only: Sequence[bool] | None = None) -> list[Percepts]:
         """This frame's percepts of several robots at once, in one compiled call.
 
         robots and teams as for `perceive`; observers: the rows that perceive (default all),
@@ -207,7 +209,10 @@ class Oracle:
         g for all, ...). sway[m]: observer m's body (pitch, roll, height) offsets from its
         stance (`spqr.sim.sway`), which move its true camera; believed[m]: the part of them
         it knows (its camera matrix's stance, `BodySway.believed`; default none: it believes
-        in its standing stance).
+        in its standing stance). ball_only[m]: observer m reads no percept but its ball (the
+        baseline team), so only its ball is made (the kernel skips the landmarks and lines)
+        and the rest is left empty: the same draws, persistence and confusions, the same
+        ball.
         """
         robots = _robot_table(robots)
         rows_of = np.arange(len(robots)) if observers is None else np.asarray(observers)
@@ -228,17 +233,28 @@ class Oracle:
         sway, believed = (np.zeros((m, 3)) if a is None
                           else np.ascontiguousarray(np.asarray(a, dtype=np.float64).reshape(m, 3))
                           for a in (sway, believed))
+        only = np.zeros(m, np.bool_) if ball_only is None else np.asarray(ball_only, np.bool_)
         kernel.observe_team(rows_of, heads,
                             *self._ball_centre(ball), robots, sway, believed, self._chain,
                             self._lens,
                             self._beacons, self._posts, self._goal_x, self._lines, self._box,
-                            self._noise, self._misc, u, g, table, seen)
+                            self._noise, self._misc, u, g, table, seen, only)
         if self._confused:
             confusion.confuse_team(table, seen, self._layout_array, robots, rows_of, heads,
                                    self._chain, self._lens, np.asarray(teams, np.int64),
                                    self._beacon_post, self._rates, w)
-        return [self._assemble(table[i, :n].tolist(), teams)
-                for i, n in enumerate(seen.tolist())]
+        return [self._ball_percepts(table[i], n) if ball
+                else self._assemble(table[i, :n].tolist(), teams)
+                for i, (n, ball) in enumerate(zip(seen.tolist(), only.tolist(), strict=True))]
+
+    @staticmethod
+    def _ball_percepts(table: np.ndarray, n: int) -> Percepts:
+        """`_assemble`'s ball of the first n rows of `table` (at most one row is the ball's,
+        tagged 0: the kernel's, or a confusion's when the kernel saw none), nothing else."""
+        tags = table[:n, 0].tolist()
+        ball = (BallPercept(True, *table[tags.index(0.0), 1:].tolist()) if 0.0 in tags
+                else BallPercept())
+        return Percepts(ball, NO_LANDMARKS, NO_LINES, NO_ROBOTS)
 
     def _ball_centre(self, ball: Sequence[float]) -> tuple[float, float, float]:
         z = float(ball[2]) if len(ball) > 2 else self.field.ball_radius

@@ -325,9 +325,12 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
             ball_x: float, ball_y: float, ball_z: float, robots: np.ndarray, observer: int,
             chain: np.ndarray, belief: np.ndarray, lens: np.ndarray, beacons: np.ndarray, posts: np.ndarray,
             goal_x: np.ndarray, lines: np.ndarray, box: np.ndarray, noise: np.ndarray,
-            misc: np.ndarray, u: np.ndarray, g: np.ndarray, out: np.ndarray) -> int:
+            misc: np.ndarray, u: np.ndarray, g: np.ndarray, out: np.ndarray,
+            ball_only: bool = False) -> int:
     """The objects perceived by the robot at global pose (x, y, theta) with head angles
-    (tilt, pan, nod): their count n, and their rows at the top of `out`.
+    (tilt, pan, nod): their count n, and their rows at the top of `out`; with `ball_only`
+    the ball and the robots only (what an observer that reads only its ball needs: a
+    robot may be taken for the ball, `oracle_confusion`), the same rows of them.
 
     `out` has a row for every object (rows as in `table_rows`, ROW_WIDTH columns); the first
     n rows on return are the perceived ones, column 0 their object row. Ball: row, distance,
@@ -349,13 +352,26 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
         trig[k, 2] = 1.0 if in_view_cone(world, robots[k, 0], robots[k, 1], 0.5 * box[2],
                                          _box_reach(box), lens) else 0.0
     out[:, :] = 0.0
+    r0 = 1 + beacons.shape[0] + posts.shape[0] + goal_x.shape[0] + lines.shape[0]
+    _ball(out[0], world, believed, pose, ball, lens, robots, trig, observer, box,
+          noise[K_BALL], misc, u, g)
+    if not ball_only:
+        _landmarks_and_lines(out, world, believed, pose, beacons, posts, goal_x, lines, lens,
+                             robots, trig, observer, box, noise, misc, u, g)
+    _robots(out[r0:r0 + n], world, pose, robots, lens, trig, observer, box, noise[K_ROBOT],
+            misc, u, g, lines.shape[0])
+    return compact(out)
+
+
+@njit(cache=True)
+def _landmarks_and_lines(out, world, believed, pose, beacons, posts, goal_x, lines, lens,
+                         robots, trig, observer, box, noise, misc, u, g) -> None:
+    """`observe`'s beacon, post, goal and line rows."""
     b0 = 1
     p0 = b0 + beacons.shape[0]
     g0 = p0 + posts.shape[0]
     l0 = g0 + goal_x.shape[0]
     r0 = l0 + lines.shape[0]
-    _ball(out[0], world, believed, pose, ball, lens, robots, trig, observer, box,
-          noise[K_BALL], misc, u, g)
     _beacons(out[b0:p0], world, pose, beacons, lens, robots, trig, observer, box,
              noise[K_BEACON], misc, u, g)
     counts = _post_counts(world, posts, lens, robots, trig, observer, box, misc)
@@ -364,9 +380,6 @@ def observe(x: float, y: float, theta: float, tilt: float, pan: float, nod: floa
            noise[K_GOAL], misc, u, g)
     _lines(out[l0:r0], world, believed, pose, lines, lens, robots, trig, observer, box,
            noise[K_LINE], misc, u, g)
-    _robots(out[r0:r0 + n], world, pose, robots, lens, trig, observer, box, noise[K_ROBOT],
-            misc, u, g, lines.shape[0])
-    return compact(out)
 
 
 @njit(cache=True)
@@ -375,11 +388,13 @@ def observe_team(observers: np.ndarray, heads: np.ndarray, ball_x: float, ball_y
                  stance: np.ndarray, lens: np.ndarray,
                  beacons: np.ndarray, posts: np.ndarray, goal_x: np.ndarray,
                  lines: np.ndarray, box: np.ndarray, noise: np.ndarray, misc: np.ndarray,
-                 u: np.ndarray, g: np.ndarray, out: np.ndarray, seen: np.ndarray) -> None:
+                 u: np.ndarray, g: np.ndarray, out: np.ndarray, seen: np.ndarray,
+                 ball_only: np.ndarray) -> None:
     """`observe` for each robot row observers[m] with heads[m] (tilt, pan, nod), its body
     swaying by sway[m] (pitch, roll, height offsets from `stance`: its true head chain)
     while it believes in believed[m] (the same offsets, of the chain it projects through),
-    draws u[m] and g[m], into out[m]; seen[m] receives its count of perceived rows."""
+    draws u[m] and g[m], into out[m], its ball and robots only where ball_only[m]; seen[m]
+    receives its count of perceived rows."""
     chain, belief = np.empty_like(stance), np.empty_like(stance)
     for m in range(observers.shape[0]):
         k = observers[m]
@@ -388,7 +403,8 @@ def observe_team(observers: np.ndarray, heads: np.ndarray, ball_x: float, ball_y
         seen[m] = observe(robots[k, 0], robots[k, 1], robots[k, 2], heads[m, 0], heads[m, 1],
                           heads[m, 2], ball_x, ball_y, ball_z, robots, k, chain, belief,
                           lens,
-                          beacons, posts, goal_x, lines, box, noise, misc, u[m], g[m], out[m])
+                          beacons, posts, goal_x, lines, box, noise, misc, u[m], g[m], out[m],
+                          ball_only[m])
 
 
 @njit(cache=True)
