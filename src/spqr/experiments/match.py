@@ -42,7 +42,7 @@ from spqr.representations.modeling import (
     PlayerIdentity,
     RobotPose,
 )
-from spqr.representations.motion import JointAngles, MotionRequest
+from spqr.representations.motion import JointAngles, MotionInfo, MotionRequest, OdometryData
 from spqr.representations.perception import SegmentedImage
 from spqr.representations.percepts import (
     BallPercept,
@@ -69,6 +69,12 @@ def robot_sight(agent: Any, perception: str) -> dict[str, str | None]:
     module that made its SegmentedImage (None when nothing segments: oracle percepts)."""
     segmenter = agent.manager.providers.get(SegmentedImage)
     return {"percepts": perception, "segmenter": segmenter.name if segmenter else None}
+
+
+def stack_reads(agent: Any) -> frozenset[type[Representation]]:
+    """Every representation some module of a robot's stack requires or uses."""
+    return frozenset(kind for module in agent.manager.modules
+                     for kind in module.requires + module.uses)
 
 
 NOTHING_SEEN = Percepts()
@@ -200,12 +206,19 @@ class Match:
         self.reads_truth = {i for i, a in enumerate(self.agents)
                             if (pose := a.manager.providers.get(RobotPose)) and pose.reads_truth()}
         # robots whose stacks read no percept but the ball: the oracle makes only their ball
-        self.ball_only = np.array([not (a.reads & OTHER_PERCEPTS) for a in self.agents])
+        self.ball_only = np.array([not (stack_reads(a) & OTHER_PERCEPTS) for a in self.agents])
         self.frame = 0
         self.gamecontroller = (
             GameControllerLink(config.gamecontroller or LinkConfig(), config.robots_hear_gamecontroller,
                                robots_answer=self.robots_in_process)
             if config.gamecontroller or config.robots_hear_gamecontroller else None)
+        # body inputs that no module of the match reads are not made (the baseline team reads
+        # neither); a GameController link's robot reports read the motion info
+        reads = frozenset().union(*map(stack_reads, self.agents))
+        self.body_parts = [make for make, wanted in (
+            (self.world.odometry_all, OdometryData in reads),
+            (self.world.motion_infos, MotionInfo in reads or self.gamecontroller is not None))
+            if wanted]
 
     def make_agents(self, roster: list[tuple[TeamColor, int]]) -> list[Any]:
         """One robot stack per roster entry, in this process (`ProcessMatch`: one process each)."""
@@ -359,16 +372,15 @@ class Match:
             seen = self.perceive(bodies, heads, teams, on_field, now)
             percepts_of = dict(zip(on_field.tolist(), seen, strict=True))
         poses = world.robots[:, S.X:S.TH + 1].tolist()
-        odometry = world.odometry_all()
         frame_info = FrameInfo(self.frame, now)
         heard = self.gamecontroller.robot_state(game) if self.gamecontroller else game
         truths, inputs = [], []
-        motions = world.motion_infos()
+        body = self.body_inputs()
         for i in range(len(self.agents)):
             x, y, theta = poses[i]
             truths.append(GroundTruthPose(-x, -y, normalize_angle(theta + math.pi))
                           if flips[world.slots[i].team] else GroundTruthPose(x, y, theta))
-            inputs.append((heard, frame_info, odometry[i], motions[i], truths[i],
+            inputs.append((heard, frame_info, *body[i], truths[i],
                            *self.sensed(i, images, percepts_of)))
         views = []
         requests = self.think_all(inputs)
@@ -410,6 +422,11 @@ class Match:
             "events": [e.to_dict() for e in self.referee.events[n_before:]]
             + self.role_changes(views, now, game.phase is not GamePhase.INITIAL),
         }
+
+    def body_inputs(self) -> list[tuple[Representation, ...]]:
+        """Each robot's odometry and motion info this frame, those the match makes."""
+        made = [make() for make in self.body_parts]
+        return list(zip(*made, strict=True)) if made else [()] * len(self.agents)
 
     def sensed(self, i: int, images: dict[int, CameraImage], percepts_of: dict[int, Percepts]
                ) -> tuple[Representation, ...]:

@@ -108,12 +108,6 @@ class Agent:
         self._thought = frozenset(self.manager.modules) - self.sight
         self._seen = False  # `see` ran this frame's sight modules
 
-    @property
-    def reads(self) -> frozenset[type[Representation]]:
-        """Every representation some module of this robot requires or uses."""
-        return frozenset(kind for module in self.manager.modules
-                         for kind in module.requires + module.uses)
-
     def see(self, inputs: Iterable[Representation]) -> None:
         """Put this frame's sensor inputs on the blackboard and run the sight modules only;
         `think` then runs the others."""

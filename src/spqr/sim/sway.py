@@ -55,13 +55,23 @@ class BodySway:
         self.offsets = np.zeros((n, 3))
         self.believed = np.zeros((n, 3))
         self._gaits: tuple[object, tuple[str, ...], GaitTable] | None = None
+        self._decays: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # of the gait table
 
     def gait_table(self, world: World) -> GaitTable:
         """The sway figures of the gaits the robots walk with now (kept until one changes)."""
         names, known = tuple(slot.gait for slot in world.slots), world.params.gaits
         if self._gaits is None or self._gaits[0] is not known or self._gaits[1] != names:
             self._gaits = (known, names, GaitTable.of([known[name] for name in names]))
+            self._decays = {}
         return self._gaits[2]
+
+    def decay(self, table: GaitTable, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """The residue's memory over dt s and the weight of its fresh draw (n, 3), kept per
+        dt while the gait table stands (a frame is 4 or 5 ticks)."""
+        if dt not in self._decays:
+            keep = np.exp(-dt / table.residue_time)
+            self._decays[dt] = keep, np.sqrt(1.0 - keep * keep)
+        return self._decays[dt]
 
     def step(self, world: World, dt: float) -> None:
         if not world.params.motion.body_sway:
@@ -70,11 +80,11 @@ class BodySway:
             self.phase = self.rng.random(len(self.activity))
         stepping = world.robots[:, S.POSTURE] == S.POSTURE_WALKING
         table = self.gait_table(world)
-        keep = np.exp(-dt / table.residue_time)  # (n, 3)
+        keep, fresh = self.decay(table, dt)
         noise = self.rng.standard_normal(self.residue.shape)
         sway_step(self.phase, self.activity, self.residue, self.offsets, self.believed,
                   stepping, table.frequency, table.std, table.residue_std, noise, dt, keep,
-                  np.sqrt(1.0 - keep * keep), CAMERA_LEVER)
+                  fresh, CAMERA_LEVER)
 
 
 @dataclass(frozen=True, slots=True)
