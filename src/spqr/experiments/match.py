@@ -42,7 +42,13 @@ from spqr.representations.modeling import (
     PlayerIdentity,
     RobotPose,
 )
-from spqr.representations.motion import JointAngles, MotionInfo, MotionRequest, OdometryData
+from spqr.representations.motion import (
+    JointAngles,
+    MotionInfo,
+    MotionRequest,
+    OdometryData,
+    Posture,
+)
 from spqr.representations.perception import SegmentedImage
 from spqr.representations.percepts import (
     BallPercept,
@@ -78,6 +84,7 @@ def stack_reads(agent: Any) -> frozenset[type[Representation]]:
 
 
 NOTHING_SEEN = Percepts()
+POSTURE_NAME = {posture: posture.value for posture in Posture}  # `value` is a property
 OTHER_PERCEPTS = frozenset((LandmarkPercept, LinePercept, RobotPercept))  # than the ball
 NO_IMAGE = CameraImage()  # oracle mode, or a penalized robot
 PROGRESS_FRAMES = FRAMES_PER_SECOND // 2
@@ -357,8 +364,9 @@ class Match:
         world = self.world
         now = world.tick * TICK
         dt = ticks_in_frame(self.frame) * TICK
-        flips = {t.color: t.defends_positive_x for t in game.teams}
-        on_field = np.flatnonzero(world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED)
+        defends = {t.color: t.defends_positive_x for t in game.teams}
+        flips = [defends[slot.team] for slot in world.slots]  # robot i's frame is turned
+        on_field = (world.robots[:, S.POSTURE] != S.POSTURE_PENALIZED).nonzero()[0]
         bodies = world.robots[on_field, S.X:S.TH + 1]  # a new C-contiguous (m, 3) array
         teams = world.robots[on_field, S.TEAM].astype(np.int64)
         heads = world.heads[on_field]
@@ -379,7 +387,7 @@ class Match:
         for i in range(len(self.agents)):
             x, y, theta = poses[i]
             truths.append(GroundTruthPose(-x, -y, normalize_angle(theta + math.pi))
-                          if flips[world.slots[i].team] else GroundTruthPose(x, y, theta))
+                          if flips[i] else GroundTruthPose(x, y, theta))
             inputs.append((heard, frame_info, *body[i], truths[i],
                            *self.sensed(i, images, percepts_of)))
         views = []
@@ -389,11 +397,10 @@ class Match:
             self.sample_balls(on_field.tolist(), percepts_of, bodies, heads,
                               world.sway.offsets[on_field])
         for i, (agent, request) in enumerate(zip(self.agents, requests, strict=True)):
-            flip, truth = flips[world.slots[i].team], truths[i]
             if game.phase is GamePhase.PLAYING and i in playing:
-                self.observe(i, agent, truth)
+                self.observe(i, agent, truths[i])
             if record:
-                views.append(self.view(agent, flip, request, i not in playing, now))
+                views.append(self.view(agent, flips[i], request, i not in playing, now))
         n_before = len(self.referee.events)
         events = world.step(ticks_in_frame(self.frame))
         game = self.referee.update(events, events.ticks * TICK)
@@ -505,7 +512,7 @@ class Match:
         """True robots (x, y, theta, posture, head tilt/pan/nod) and ball (x, y, vx, vy)."""
         w = self.world
         rows = np.concatenate((w.robots[:, S.X:S.TH + 1], w.heads), axis=1).round(3).tolist()
-        robots = [[x, y, theta, posture.value, [tilt, pan, nod]]
+        robots = [[x, y, theta, POSTURE_NAME[posture], [tilt, pan, nod]]
                   for (x, y, theta, tilt, pan, nod), posture in zip(rows, w.postures(),
                                                                      strict=True)]
         return {"robots": robots, "ball": w.ball.round(1).tolist()}

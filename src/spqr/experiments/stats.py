@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from spqr.experiments.percept_quality import BallQuality
-from spqr.representations.game import GameState
+from spqr.representations.game import GamePhase, GameState, Penalty, TeamColor
 from spqr.sim import state as S
 from spqr.sim.world import World
 
@@ -31,7 +31,10 @@ class MatchStats:
         self.ball = BallQuality(len(world))
 
     def record(self, dt: float) -> None:
-        self.penalized_seconds += dt * (self.world.robots[:, S.POSTURE] == S.POSTURE_PENALIZED)
+        """dt s more for every robot penalized now (the others' sums stay as they are)."""
+        for i, posture in enumerate(self.world.robots[:, S.POSTURE].tolist()):
+            if posture == S.POSTURE_PENALIZED:
+                self.penalized_seconds[i] += dt
 
     def observe(self, i: int, error: float | None, role: str | None, plans: int | None) -> None:
         """One cognition frame of play of robot i: its pose error when it estimates its pose
@@ -82,16 +85,20 @@ class MatchStats:
                 for i, name in enumerate(self.names)]
 
 
+NAME = {member: member.value for kind in (GamePhase, TeamColor, Penalty) for member in kind}
+"""The game's enums by value (an Enum's `value` is a Python property: ~15 reads a frame)."""
+
+
 def game_record(game: GameState) -> dict[str, Any]:
     """The game state as the replay stores it each frame: compact, every field kept."""
     return {
-        "phase": game.phase.value, "first_half": game.first_half,
-        "secs_remaining": round(game.secs_remaining, 2), "kickoff_team": game.kickoff_team.value,
+        "phase": NAME[game.phase], "first_half": game.first_half,
+        "secs_remaining": round(game.secs_remaining, 2), "kickoff_team": NAME[game.kickoff_team],
         "last_event": game.last_event,
-        "drop_in_team": game.drop_in_team.value if game.drop_in_team else None,
+        "drop_in_team": NAME[game.drop_in_team] if game.drop_in_team else None,
         "secs_since_drop_in": round(game.secs_since_drop_in, 2),
-        "teams": [{"color": t.color.value, "score": t.score,
+        "teams": [{"color": NAME[t.color], "score": t.score,
                    "defends_positive_x": t.defends_positive_x,
-                   "players": [[p.penalty.value, round(p.secs_till_unpenalized, 1)]
+                   "players": [[NAME[p.penalty], round(p.secs_till_unpenalized, 1)]
                                for p in t.players]} for t in game.teams],
     }

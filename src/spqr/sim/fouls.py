@@ -83,6 +83,5 @@ class FoulWatch:
         K.judge_fouls(w.robots, w.ball, defends_sign, self.keeper, self.geometry, now, ticks,
                       w.push, self.last_push, self.push_time, self.push_gap, self.hold,
                       self.hold_gap, self.fallen, self.area_since, self.fouls)
-        if not self.fouls.any():
-            return []
-        return [(int(i), PENALTY_OF_FOUL[int(self.fouls[i])]) for i in np.flatnonzero(self.fouls)]
+        codes = self.fouls.tolist()  # a list: numpy's any on 8 codes cost ~2.5 us a frame
+        return [(i, PENALTY_OF_FOUL[code]) for i, code in enumerate(codes) if code != K.NO_FOUL]

@@ -144,6 +144,6 @@ class PerceptMemory:
         key = tuple(ids.tolist()) if isinstance(ids, np.ndarray) else tuple(ids)
         cols_u, cols_g, tau_g, f_u, rate_u = self._layout(key)
         observers = np.asarray(observers, np.int64)
-        self._grow(int(observers.max()) + 2, max(key) + 1 if key else 0)  # id -1 -> row 0
+        self._grow(max(observers.tolist()) + 2, max(key) + 1 if key else 0)  # id -1 -> row 0
         advance(u, g, v, observers, np.nan if time is None else float(time), period,
                 self._time, self._bad, self._err, cols_u, cols_g, tau_g, f_u, rate_u)
