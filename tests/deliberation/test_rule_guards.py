@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from spqr.deliberation.soccer.actions import ClearBall, GuardGoal
+from spqr.deliberation.soccer.actions import ApproachBall, ClearBall, GuardGoal
 from spqr.deliberation.soccer.conditions import ball_dangerous, kickable
 from spqr.deliberation.soccer.guards import HOLD_LIMIT, LINE_GUARD, MOUTH_GUARD, guard
 from spqr.deliberation.soccer.world import SoccerWorld, in_hold_zone
@@ -304,3 +304,24 @@ def test_the_striker_makes_way_for_the_keeper_at_a_ball_by_the_own_goal_line():
                 1.0)[-1][0] == inside
     keeper = None
     assert play(inside, near_line, Role.STRIKER, stand, 1.0)[-1][0] == inside
+
+
+@pytest.mark.parametrize("side", [1.0, -1.0])
+def test_a_ball_resting_by_a_side_line_is_played_along_it(side):
+    """Development seed 3 (`test_soccer_team`'s match, the keeper with its own start lag): the
+    ball rested 9 mm inside a side line, the striker stood 350 mm behind it at the line guard
+    for 35 s: every aim into the field (the goal, the centre) had its spot behind the ball
+    beyond the guard. Now it lines up a kick along the line towards the opponent goal from
+    within `MOUTH_GUARD` of the line, never beyond it."""
+    ball = BallModel(-435.0, side * 1791.0, 0.0, 0.0, 0.0)  # seen all along
+    start = Pose2D(-804.0, side * 1609.0, side * -0.46)
+    frames = play(start, ball, Role.STRIKER, lambda w: ApproachBall(w).walk(), 10.0)
+    w = SoccerWorld()
+    ready = []
+    for k, (pose, _) in enumerate(frames):
+        w.new_frame(pose, ball, MotionInfo(), k * DT, Role.STRIKER)
+        if kickable(w):
+            ready.append(pose.theta)
+    assert ready, "the striker never has the ball in a kick window, lined up"
+    assert max(abs(p.y) for p, _ in frames) <= FIELD.half_width - MOUTH_GUARD + 10.0
+    assert all(abs(math.remainder(theta, math.tau)) < 0.3 for theta in ready)

@@ -44,7 +44,7 @@ class MonteCarloLocalization(Module):
         self.phase: GamePhase | None = None
         self.penalized = False
         self.pose = RobotPose(valid=False)
-        self.lag = StartLag(self.config.start_lag_forward, self.config.start_lag_turn)
+        self.lag: StartLag | None = None  # the walk's lag, once the robot's number is known
         self.last_time: float | None = None
         k = min(self.config.cloud_size, self.config.particles)
         self._cloud_pick = np.linspace(0, self.config.particles - 1, k).astype(np.int64)
@@ -54,6 +54,7 @@ class MonteCarloLocalization(Module):
         if self.filter is None:
             rng = np.random.default_rng([self.config.seed, me.seed, me.team.code, me.number])
             self.filter = MonteCarloFilter(self.config, rng)
+            self.lag = start_lag(self.config, me)
         flipped, penalized = _side_and_penalty(game, me)
         field = field_map(flipped)
         delta = self._odometry(bb[OdometryData], bb[FrameInfo].time)
@@ -106,6 +107,14 @@ class MonteCarloLocalization(Module):
         return ParticleCloud(rounded_poses(p.x, p.y, p.theta, self._cloud_pick),
                              np.zeros((3, 3)) if covariance is None else covariance, weight,
                              quality, resets)
+
+
+def start_lag(config: MclParams, me: PlayerIdentity) -> StartLag:
+    """The body's start lag of the gait this player walks: the goalkeeper's (player 1) or
+    the field players' normal gait."""
+    if me.is_goalkeeper:
+        return StartLag(config.keeper_start_lag_forward, config.keeper_start_lag_turn)
+    return StartLag(config.start_lag_forward, config.start_lag_turn)
 
 
 def _side_and_penalty(game: GameState, me: PlayerIdentity) -> tuple[bool, bool]:

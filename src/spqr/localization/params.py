@@ -39,9 +39,16 @@ class MclParams:
     # (the body lags the walk engine, 0.52 s in MuJoCo; field players turn 0.73-0.86 of what
     # their odometry says, docs/localization.md)
     odometry_rot_ratio: float = 0.5
-    # from standing the body lags the odometry's walk engine (s; 0: no lag; motion.StartLag)
+    # from standing the body lags the odometry's walk engine (s; 0: no lag; motion.StartLag):
+    # the normal gait's (configs/motion_calibration.toml), and the goalkeeper's (player 1),
+    # whose goalkeeper pose follows its walk engine at once (lag_forward = lag_turn = 0
+    # there). With the normal gait's lag the keeper believed 0.3-0.4 rad less of each short turn
+    # than it made: its heading was off by 0.32 rad (95th percentile) against 0.05 with its
+    # own, and its pose invalid for 3.4 s (test_soccer_team's match, docs/plans.md)
     start_lag_forward: float = 0.12
     start_lag_turn: float = 0.52
+    keeper_start_lag_forward: float = 0.0
+    keeper_start_lag_turn: float = 0.0
     odometry_drift: float = 0.0005  # extra rotation sigma per mm moved (rad/mm)
     # constant sigma per frame (mm, rad): keeps the cloud from collapsing onto one pose and
     # follows what odometry never sees (pushes, a blocked walk: up to ~6 mm a frame)

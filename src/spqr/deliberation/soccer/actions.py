@@ -9,6 +9,7 @@ is what lets a fork of one legs and one head action join.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from abc import ABC, abstractmethod
 from functools import partial
@@ -16,7 +17,7 @@ from typing import ClassVar
 
 from spqr.deliberation.pnp import Action, Registry
 from spqr.deliberation.soccer.conditions import DANGER_DISTANCE, ball_dangerous, ball_in_zone, kickable
-from spqr.deliberation.soccer.world import SoccerWorld
+from spqr.deliberation.soccer.world import MOUTH_GUARD, SoccerWorld, by_side_line
 from spqr.representations.coordination import Role, TeamBall
 from spqr.representations.modeling import BallModel
 from spqr.representations.motion import BlockType, MotionRequest, MotionType
@@ -122,6 +123,8 @@ class ApproachBall(LegsAction):
         x, y = approach_point(w.pose, w.ball, aim, p, lateral=w.kick_line().y)
         if w.role is Role.GOALKEEPER:
             return walk_to(w.pose, x, y, heading=aim, gait=w.gait)
+        if by_side_line(w.ball):  # its spot lies within the side line's `MOUTH_GUARD`
+            p = dataclasses.replace(p, line_margin=MOUTH_GUARD)
         return walk_to(w.pose, *legal_target(x, y, p, may_defend=w.may_defend), heading=aim)
 
 

@@ -10,7 +10,8 @@ guards act on what the robot believes, each frame, after the action:
   chest for `HOLD_LIMIT` s without a kick: step back until it is clear (the referee ends a
   hold once the ball has been out of the region for 0.25 s);
 - **leaving the field**: no velocity outwards within `LINE_GUARD` mm of a line, `MOUTH_GUARD`
-  mm before the opponent goal's mouth or while the ball lies by the opponent goal line
+  mm before the opponent goal's mouth or while the ball lies by the opponent goal line or
+  by the robot's side line
   (leaving needs all four paws beyond the line; with the wider guard a ball resting on the
   goal line was out of reach and the striker dithered before it for minutes);
 - **illegal defender**: a field player that may not defend (not the striker, nor the striker
@@ -29,7 +30,8 @@ from __future__ import annotations
 
 import math
 
-from spqr.deliberation.soccer.world import LINE_GUARD, MOUTH_GUARD, SoccerWorld, by_own_goal_line, in_own_area
+from spqr.deliberation.soccer.world import (LINE_GUARD, MOUTH_GUARD, SoccerWorld, by_own_goal_line,
+                                            by_side_line, in_own_area)
 from spqr.field import FIELD
 from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
@@ -123,9 +125,17 @@ def _inside_lines(w: SoccerWorld, vx: float, vy: float) -> tuple[float, float]:
     fx, fy = vx * c - vy * s, vx * s + vy * c
     if abs(w.pose.x) > FIELD.half_length - _goal_line_guard(w) and fx * w.pose.x > 0.0:
         fx = 0.0
-    if abs(w.pose.y) > FIELD.half_width - LINE_GUARD and fy * w.pose.y > 0.0:
+    if abs(w.pose.y) > FIELD.half_width - _side_line_guard(w) and fy * w.pose.y > 0.0:
         fy = 0.0
     return fx * c + fy * s, -fx * s + fy * c
+
+
+def _side_line_guard(w: SoccerWorld) -> float:
+    """How far inside a side line walking outwards stops: `MOUTH_GUARD` while the ball is
+    believed by that line (`by_side_line`: it is played along the line from there), else
+    `LINE_GUARD`."""
+    near = w.ball.known and by_side_line(w.ball) and w.ball.y * w.pose.y > 0.0
+    return MOUTH_GUARD if near else LINE_GUARD
 
 
 def _goal_line_guard(w: SoccerWorld) -> float:

@@ -89,6 +89,17 @@ def off_own_line(ball: BallModel, aim: float, params: SkillParams, guard: float)
     return math.copysign(max(0.0, min(math.pi / 2, steepness)), ball.y)
 
 
+def by_side_line(ball: BallModel) -> bool:
+    """A ball within `LINE_GUARD` of a side line, away from the goal lines: on every aim
+    into the field (`kick_aim`'s, the goal or the centre) the spot behind it lies beyond
+    the line guard. It is played along the line towards the opponent goal, the paw on the
+    line side, from `MOUTH_GUARD` of the line (`guards`): on development seed 3 (the test
+    match of `test_soccer_team` with the keeper's own start lag) a ball resting 9 mm inside
+    a side line lay 35 s with the striker standing 350 mm from it at the line guard."""
+    return (abs(ball.y) > FIELD.half_width - LINE_GUARD
+            and abs(ball.x) < FIELD.half_length - LINE_GUARD)
+
+
 IN_PLAY = FIELD.line_width / 2 + FIELD.ball_radius  # mm beyond a line's middle: still in play
 
 
@@ -221,11 +232,14 @@ class SoccerWorld:
         within reach: camera tournament seed 110 067 froze 220 s with a ball resting there,
         behind the keeper, and drew six illegal-defender penalties); else kick_aim's (the
         goal, or the centre from a line), steepened off the own line where its spot behind
-        the ball is out of reach (`own_line_aim`)."""
+        the ball is out of reach (`own_line_aim`); along a side line from a ball by it
+        (`by_side_line`)."""
         if self.pass_target is not None:
             return math.atan2(self.pass_target[1] - self.ball.y, self.pass_target[0] - self.ball.x)
         if self.keeper_by_own_line() and beside_own_mouth(self.ball):
             return math.pi
+        if by_side_line(self.ball):
+            return 0.0
         steep = self.own_line_aim()
         return kick_aim(self.ball, self.params, self.may_defend) if steep is None else steep
 
@@ -271,9 +285,13 @@ class SoccerWorld:
     def kick_line(self) -> KickLine:
         """The kick to make here and where the ball must lie for it (`spqr.skills.kick`): the
         paw nearer the ball, or off the own goal line the one on the field side
-        (`own_line_aim`: for the other the spot behind the ball lies nearer the line)."""
+        (`own_line_aim`: for the other the spot behind the ball lies nearer the line), and
+        by a side line the one on the line side."""
         steep = self.own_line_aim()
-        side = self.ball_local()[1] if steep is None else math.sin(steep)
+        if by_side_line(self.ball):
+            side = self.ball.y  # the line on the left (+y) facing along it: the left paw
+        else:
+            side = self.ball_local()[1] if steep is None else math.sin(steep)
         return kick_line(side, self.params, self.near_opponent_goal())
 
     def near_opponent_goal(self) -> bool:
