@@ -14,7 +14,13 @@ from spqr.localization.field_map import field_map
 from spqr.localization.params import MclParams
 from spqr.localization.particles import wrap
 from spqr.localization.percepts import NO_LINES, observations
-from spqr.localization.resetting import donut, sample_from_percepts, triangulate, triangulated
+from spqr.localization.resetting import (
+    donut,
+    near_misses,
+    sample_from_percepts,
+    triangulate,
+    triangulated,
+)
 from spqr.representations.percepts import (
     GoalPercept,
     GoalPostPercept,
@@ -215,29 +221,76 @@ def test_donut_samples_near_points_lie_where_the_ring_is_nearest_them():
     assert np.ptp(phi) > 4.0  # the rest all around
 
 
-def test_a_lost_filter_re_seeds_half_of_a_donut_beside_its_cloud(exact_oracle):
-    """A lost cloud 700 mm off the ring of the one beacon it sees (a heading that lagged a
-    turn, a misread post): at `donut_near` 0.5 half of the ring's poses are drawn where the
-    ring passes the cloud, so the cloud is corrected beside where it was, not thrown to
-    wherever the ring meets the next bearing; the other half covers the whole ring."""
-    seen = perceive((1000.0, 800.0, 1.2), exact_oracle, np.random.default_rng(7))
-    one = dataclasses.replace(seen, lines=NO_LINES)  # the beacon alone: every ring pose fits
-    lx, ly, radius = one.anchors[0, :3]
-    cloud = np.array([600.0, 200.0])
-    off = cloud - (lx, ly)
-    assert abs(np.hypot(*off) - radius) > 600.0
-    beside = (lx, ly) + off * radius / np.hypot(*off)
+ROBOT = (1000.0, 800.0, 1.2)  # sees one beacon, 1.2 m away, nearly ahead
 
-    def near_it(params):
-        from spqr.localization.filter import MonteCarloFilter
 
-        f = MonteCarloFilter(params, np.random.default_rng(3))
-        f.reset(np.tile([*cloud, 1.0], (params.particles, 1)))
-        f.w_slow, f.w_fast = 0.9, 0.01  # lost
-        replaced = f.correct(one, FIELD).replaced
-        return replaced, int(np.sum(np.hypot(f.particles.x - beside[0],
-                                              f.particles.y - beside[1]) < 250.0))
+def one_beacon(exact_oracle):
+    """The beacon alone that a robot at ROBOT sees (no lines: every pose on its ring fits)."""
+    seen = perceive(ROBOT, exact_oracle, np.random.default_rng(7))
+    assert len(seen.anchors) == 1
+    return dataclasses.replace(seen, lines=NO_LINES)
 
-    replaced, near = near_it(MclParams(donut_near=0.5))
-    assert replaced == MclParams().particles // 2 and near >= 0.4 * replaced
-    assert near_it(MclParams())[1] < 0.3 * replaced  # the default: the whole ring
+
+def lost_cloud_after(one, cloud, params):
+    """A lost filter whose whole cloud is at the pose `cloud`, after one frame seeing `one`:
+    how many particles it re-seeded, and its particles."""
+    from spqr.localization.filter import MonteCarloFilter
+
+    f = MonteCarloFilter(params, np.random.default_rng(3))
+    f.reset(np.tile(cloud, (params.particles, 1)))
+    f.w_slow, f.w_fast = 0.9, 0.01  # lost
+    return f.correct(one, FIELD).replaced, f.particles
+
+
+def test_near_misses_are_poses_at_the_landmarks_distance_seeing_it_near_its_bearing(
+        exact_oracle):
+    """A heading behind a turn, or a place a little along the ring, misfits the landmark by
+    a little; a pose at another distance, or seeing it far off its bearing, is no near miss
+    (it may be a kidnapped robot's)."""
+    anchor = one_beacon(exact_oracle).anchors[0]
+    lx, ly, radius = anchor[:3]
+    x, y, th = ROBOT
+    phi = math.atan2(y - ly, x - lx) + 0.2  # 240 mm along the ring, seeing the beacon ahead
+    along_ring = (lx + radius * math.cos(phi), ly + radius * math.sin(phi), phi + math.pi)
+    poses = np.array([ROBOT, (x, y, th - 0.3), along_ring,
+                      (x - 400.0, y - 700.0, th),  # 0.8 m farther from the beacon
+                      (x, y, th + 0.5)])  # facing 0.5 rad away
+    near = near_misses(anchor, poses[:, 0], poses[:, 1], poses[:, 2], 3.0, 0.35)
+    assert near.tolist() == [True, True, True, False, False]
+
+
+def test_a_lost_filter_whose_heading_lags_re_seeds_half_of_a_donut_beside_its_cloud(
+        exact_oracle):
+    """A lost cloud in the right place, its heading 0.2 rad behind a turn (6 bearing
+    sigmas off the beacon): at `donut_near` 0.5 half of the ring's poses are drawn where the
+    ring passes the cloud, turned to see the beacon at its bearing, so the heading is
+    corrected beside where the cloud was, not thrown to wherever the ring meets the next
+    bearing; the other half covers the whole ring."""
+    one = one_beacon(exact_oracle)
+    cloud = (ROBOT[0], ROBOT[1], ROBOT[2] - 0.2)
+
+    def beside(params):
+        replaced, p = lost_cloud_after(one, cloud, params)
+        fresh = np.abs(wrap(p.theta - cloud[2])) > 1e-9  # the cloud's own poses kept theirs
+        there = fresh & (np.hypot(p.x - cloud[0], p.y - cloud[1]) < 250.0)
+        return replaced, int(there.sum()), p.theta[there]
+
+    replaced, near, heading = beside(MclParams(donut_near=0.5))
+    assert replaced == MclParams().particles // 2
+    assert near >= 0.4 * replaced  # (after resampling: the new poses fit, the cloud not)
+    assert abs(np.median(wrap(heading - ROBOT[2]))) < 0.05  # the lag corrected
+    assert beside(MclParams())[1] < 0.3 * replaced  # the default 0: the whole ring only
+
+
+def test_a_kidnapped_cloud_gets_no_donut_beside_it(exact_oracle):
+    """A lost cloud 0.8 m off the beacon's ring, or at its distance but facing 0.5 rad away,
+    is no near miss: the filter re-seeds the whole ring, particle for particle what it does
+    at `donut_near` 0, the default (no sample is drawn beside it, nor a random number spent)."""
+    one = one_beacon(exact_oracle)
+    for cloud in ((ROBOT[0] - 400.0, ROBOT[1] - 700.0, ROBOT[2]),
+                  (ROBOT[0], ROBOT[1], ROBOT[2] + 0.5)):
+        replaced, p = lost_cloud_after(one, cloud, MclParams(donut_near=0.5))
+        alone, q = lost_cloud_after(one, cloud, MclParams())
+        assert replaced == alone == MclParams().particles // 2
+        np.testing.assert_array_equal(np.column_stack((p.x, p.y, p.theta, p.weight)),
+                                      np.column_stack((q.x, q.y, q.theta, q.weight)))

@@ -124,12 +124,11 @@ class MonteCarloFilter:
         if n == 0:
             return 0
         if len(anchors):
-            anchors = anchors.copy()
-            anchors[:, 4:] *= params.reset_spread
             near = None
             if len(anchors) == 1 and params.donut_near > 0.0:  # a donut partly by the cloud
-                pick = self.rng.choice(len(p), int(round(params.donut_near * n)), p=p.weight)
-                near = np.column_stack((p.x[pick], p.y[pick]))
+                near = self._beside_cloud(anchors[0], int(round(params.donut_near * n)))
+            anchors = anchors.copy()
+            anchors[:, 4:] *= params.reset_spread
             samples = resetting.sample_from_percepts(anchors, n, self.rng, params.reset_xy_sigma,
                                                      params.reset_theta_sigma,
                                                      (field.carpet_x, field.carpet_y), near)
@@ -143,6 +142,21 @@ class MonteCarloFilter:
         p.weight[lightest] = params.reset_weight * fresh_likely / len(p)
         p.normalize()
         return n
+
+    def _beside_cloud(self, anchor: np.ndarray, m: int) -> np.ndarray:
+        """(<= m, 2) points where a donut around `anchor` is to pass the cloud: m particles
+        drawn by weight, of which those the landmark's ring misses by a little only
+        (`resetting.near_misses`). A cloud at another distance, or seeing the landmark far
+        from its bearing, may have been kidnapped: none, and (no particle of it near) nothing
+        drawn, so the ring all around is what `donut_near` 0 would give."""
+        p, params = self.particles, self.params
+        near = resetting.near_misses(anchor, p.x, p.y, p.theta, params.near_distance_sigmas,
+                                     params.near_bearing)
+        if not near.any():
+            return np.zeros((0, 2))
+        pick = self.rng.choice(len(p), m, p=p.weight)
+        pick = pick[near[pick]]
+        return np.column_stack((p.x[pick], p.y[pick]))
 
     @property
     def lost(self) -> bool:

@@ -83,7 +83,10 @@ class MclParams:
     reset_weight: float = 0.1  # prior weight of a re-seeded particle, x 1/N (1: one frame decides)
     random_fraction: float = 0.0  # lost, no landmark seen: this share of it, uniform
     donut_fraction: float = 0.0  # one landmark, not lost: this share of it (a ring, no fix)
-    donut_near: float = 0.0  # share of a donut's samples on the ring where the cloud is
+    donut_near: float = 0.0  # share of a donut's samples on the ring where the cloud is,
+    # drawn from cloud points the ring misses by little: within this x the distance sigma...
+    near_distance_sigmas: float = 3.0
+    near_bearing: float = 0.35  # ...seeing the landmark this near its bearing (rad)
     lost_quality: float = 0.15  # fast likelihood average below this: RobotPose not valid
     reset_spread: float = 0.5  # samples redraw distances, bearings at this x the model sigmas
     reset_xy_sigma: float = 60.0  # and add this noise to triangulated / donut samples (mm)

@@ -46,6 +46,19 @@ def donut(anchor: np.ndarray, n: int, rng: np.random.Generator, xy_sigma: float 
     return np.column_stack((x, y, wrap(theta)))
 
 
+def near_misses(anchor: np.ndarray, x: np.ndarray, y: np.ndarray, theta: np.ndarray,
+                distance_sigmas: float, bearing: float) -> np.ndarray:
+    """Which poses the landmark's ring misses by a little only: their distance to it agrees
+    with the measured one within `distance_sigmas` x its (relative) sigma, and they see it
+    within `bearing` (rad) of the measured bearing. Such a pose misfits the landmark by its
+    heading (a lag behind a turn) more than by its place, and is corrected beside itself;
+    a pose at another distance, or facing elsewhere, may be a kidnapped robot's."""
+    lx, ly, dist, seen, dsig, _ = anchor
+    ratio = np.log(np.maximum(np.hypot(x - lx, y - ly), 1.0) / dist)
+    turn = wrap(np.arctan2(ly - y, lx - x) - theta - seen)
+    return (np.abs(ratio) < distance_sigmas * dsig) & (np.abs(turn) < bearing)
+
+
 def triangulate(first: np.ndarray, second: np.ndarray) -> np.ndarray:
     """The pose (x, y, theta) from two landmarks' rows of x, y, distance, bearing (vectorised:
     rows may be (4,) or (n, 4+)).
