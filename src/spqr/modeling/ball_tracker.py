@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from spqr.core import Blackboard, Module, register
-from spqr.field import Pose2D
 from spqr.representations.modeling import BallModel, FrameInfo, RobotPose
 from spqr.representations.percepts import BallPercept
 
@@ -39,7 +39,10 @@ class BallTracker(Module):
         if not percept.seen:
             self.model = BallModel(old.x, old.y, old.vx, old.vy, old.age + dt)
         else:
-            zx, zy = Pose2D(pose.x, pose.y, pose.theta).to_global(percept.x, percept.y)
+            # `Pose2D.to_global`'s float operations, without building a frozen pose each frame
+            c, sn = math.cos(pose.theta), math.sin(pose.theta)
+            zx = pose.x + c * percept.x - sn * percept.y
+            zy = pose.y + sn * percept.x + c * percept.y
             gap = old.age + dt  # time since the previous estimate was last corrected
             if old.age > 0.5 or gap <= 0.0:  # lost for a while: start again from this percept
                 self.model = BallModel(zx, zy, 0.0, 0.0, 0.0)

@@ -40,9 +40,8 @@ def look_at(lx: float, ly: float) -> tuple[float, float, float]:
     """(tilt, pan, nod) that centre a ball at (lx, ly) in the robot frame."""
     distances, angles = look_table()
     k = min(bisect_left(distances, math.hypot(lx, ly)), len(distances) - 1)
-    tilt, nod = angles[k]
-    pan = max(-1.5, min(1.5, math.atan2(ly, lx - NECK_X)))
-    return float(tilt), pan, float(nod)
+    tilt, nod = angles[k]  # floats already (the table is made of lists)
+    return tilt, max(-1.5, min(1.5, math.atan2(ly, lx - NECK_X))), nod
 
 
 def with_head(request: MotionRequest, pose: Pose2D, ball: BallModel, time: float) -> MotionRequest:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 from spqr.field import Pose2D
 from spqr.representations.modeling import BallModel
@@ -44,8 +45,11 @@ def kick_line(ly: float, params: SkillParams, near_goal: bool) -> KickLine:
                    params.paw_margin_side)
 
 
+@lru_cache(maxsize=64)
 def _inside(kick: KickType, window: KickWindow, near: float, far: float, side: float) -> KickLine:
-    """The kicking line through the window's middle, `near`/`far`/`side` mm inside it."""
+    """The kicking line through the window's middle, `near`/`far`/`side` mm inside it; kept
+    (a frozen line, the same for the same window and margins: every chasing robot asks
+    each frame, and a frozen dataclass of five fields costs ~1 us to build)."""
     return KickLine(kick, window.y_centre, window.half_width - side, window.x_min + near,
                     window.x_max - far)
 
