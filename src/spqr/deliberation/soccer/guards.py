@@ -30,8 +30,14 @@ from __future__ import annotations
 
 import math
 
-from spqr.deliberation.soccer.world import (LINE_GUARD, MOUTH_GUARD, SoccerWorld, by_own_goal_line,
-                                            by_side_line, in_own_area)
+from spqr.deliberation.soccer.world import (
+    LINE_GUARD,
+    MOUTH_GUARD,
+    SoccerWorld,
+    by_own_goal_line,
+    by_side_line,
+    in_own_area,
+)
 from spqr.field import FIELD
 from spqr.representations.coordination import Role
 from spqr.representations.motion import MotionRequest, MotionType
