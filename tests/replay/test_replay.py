@@ -1,10 +1,14 @@
 """Replays round-trip, and a crash mid-match leaves every complete frame readable."""
 
 import gzip
+import json
+import zlib
 
 import pytest
 
+import spqr
 from spqr.replay import ReplayError, ReplayWriter, read_replay
+from spqr.replay.format import FORMAT_VERSION
 
 
 def write(path, frames, summary=True):
@@ -107,6 +111,26 @@ def test_same_records_same_bytes(tmp_path):
     write(tmp_path / "a.jsonl.gz", 30)
     write(tmp_path / "b.jsonl.gz", 30)
     assert (tmp_path / "a.jsonl.gz").read_bytes() == (tmp_path / "b.jsonl.gz").read_bytes()
+
+
+def test_the_bytes_of_each_line_encoded_and_deflated_alone(tmp_path):
+    """Lines deflated together at each flush give the bytes of json.dumps text deflated line
+    by line and sync-flushed as often (the replay's bytes did not change with the batching)."""
+    frames = [{"frame": k, "x": k / 7, "name": "é" if k % 5 else None, "on": k % 2 == 0}
+              for k in range(1, 24)]
+    path = tmp_path / "m.jsonl.gz"
+    with ReplayWriter(path, {"seed": 7}, flush_every=4) as writer:
+        for frame in frames:
+            writer.frame(frame)
+    header = {"type": "header", "format": FORMAT_VERSION, "spqr": spqr.__version__, "seed": 7}
+    deflate = zlib.compressobj(1, zlib.DEFLATED, 31)
+    expected = bytearray()
+    for k, record in enumerate([header] + [{"type": "frame"} | f for f in frames]):
+        expected += deflate.compress((json.dumps(record, separators=(",", ":")) + "\n").encode())
+        if k % 4 == 0:
+            expected += deflate.flush(zlib.Z_SYNC_FLUSH)
+    expected += deflate.flush(zlib.Z_FINISH)
+    assert path.read_bytes() == bytes(expected)
 
 
 def test_not_a_replay_is_a_clear_error(tmp_path):

@@ -1,8 +1,11 @@
-"""Replay writer: one gzip member of JSON Lines, deflated frame by frame and flushed to the
-operating system in batches.
+"""Replay writer: one gzip member of JSON Lines, encoded frame by frame, deflated and flushed
+to the operating system in batches.
 
 A sync flush per frame cost ~150 µs (more than the simulation of the frame), so frames are
-flushed every `flush_every` frames (`FLUSH_FRAMES`: one second of match). The loss window
+flushed every `flush_every` frames (`FLUSH_FRAMES`: one second of match). Their lines are
+deflated together at the flush: deflate's output does not depend on how its input is cut
+(the same bytes), and one call a second keeps its ~200 KB of tables out of the cache in the
+other frames (~5-9 µs a baseline frame in the match). The loss window
 on a crash is bounded: an exception in the match closes the writer and loses nothing; a
 process killed outright (SIGKILL, power cut) loses at most the frames since the last flush,
 `flush_every` - 1 of them, and `read_replay` reads back every frame before that. The bytes
@@ -27,7 +30,14 @@ FLUSH_FRAMES = 30
 COMPRESS_LEVEL = 1  # deflate level: 1 costs ~30 % less time than 3 for ~10 % more bytes
 GZIP_WBITS = 31  # zlib's gzip wrapper: header with mtime 0 and no file name, CRC trailer
 
-_encode = json.JSONEncoder(separators=(",", ":"), check_circular=False).encode
+_encode_chunks = json.encoder.c_make_encoder(  # what JSONEncoder.encode builds at every call
+    None, json.JSONEncoder().default, json.encoder.encode_basestring_ascii, None, ":", ",",
+    False, False, True)
+
+
+def _encode(record: dict[str, Any]) -> str:
+    """The record's JSON text, as `json.dumps(record, separators=(",", ":"))` writes it."""
+    return "".join(_encode_chunks(record, 0))
 
 
 def open_replay(path: Path) -> BinaryIO:
@@ -53,13 +63,19 @@ class ReplayWriter:
         self.flush_every = flush_every
         self.frames = 0
         self._unflushed = 0
+        self._lines: list[bytes] = []  # encoded, not yet deflated
         self._line({"type": HEADER, "format": FORMAT_VERSION, "spqr": spqr.__version__} | header)
         self.flush()
 
     def _line(self, record: dict[str, Any]) -> None:
-        data = self._deflate.compress((_encode(record) + "\n").encode("utf-8"))
-        if data:
-            self._file.write(data)
+        self._lines.append((_encode(record) + "\n").encode("utf-8"))
+
+    def _deflate_lines(self) -> None:
+        if self._lines:
+            data = self._deflate.compress(b"".join(self._lines))
+            self._lines.clear()
+            if data:
+                self._file.write(data)
 
     def frame(self, record: dict[str, Any]) -> None:
         self._line({"type": FRAME} | record)
@@ -74,6 +90,7 @@ class ReplayWriter:
 
     def flush(self) -> None:
         """Everything written so far to the operating system, readable by `read_replay`."""
+        self._deflate_lines()
         self._file.write(self._deflate.flush(zlib.Z_SYNC_FLUSH))
         self._file.flush()
         self._unflushed = 0
@@ -83,6 +100,7 @@ class ReplayWriter:
         if self._file.closed:
             return
         try:
+            self._deflate_lines()
             self._file.write(self._deflate.flush(zlib.Z_FINISH))
         finally:
             self._file.close()
