@@ -3,7 +3,8 @@ record over a pipe as pickle bytes (binary floats, no text, no compression: a th
 cost) and the writer process turns it into the same JSON line, deflates and writes it with
 `ReplayWriter`, so the file is byte-for-byte the one the match would have written itself.
 Frames go over in batches of `flush_every` (on a busy machine, waking the writer for each
-frame cost more than encoding it).
+frame cost more than encoding it), each batch one pickle: the keys every frame repeats go
+over once a batch, not once a frame.
 
 Loss window: the match killed outright loses the frames of its unsent batch, at most
 `flush_every` - 1 as with `ReplayWriter` (the writer process reads the pipe to its end,
@@ -29,9 +30,9 @@ from typing import Any, BinaryIO
 from spqr.replay.errors import ReplayError
 from spqr.replay.writer import FLUSH_FRAMES, ReplayWriter, open_replay
 
-HEADER, FRAME, SUMMARY, FLUSH, CLOSE = b"H", b"F", b"S", b"L", b"C"
-"""Message kinds on the pipe: the header, a frame and the summary records (`plain_pickle`),
-flush (acknowledged), close."""
+HEADER, FRAMES, SUMMARY, FLUSH, CLOSE = b"H", b"B", b"S", b"L", b"C"
+"""Message kinds on the pipe: the header, a list of frames and the summary records
+(`plain_pickle`), flush (acknowledged), close."""
 
 
 PLAIN = (str, int, float)
@@ -50,7 +51,7 @@ class _PlainPickler(pickle.Pickler):
         raise TypeError(f"Object of type {type(obj).__name__} is not JSON serializable")
 
 
-def plain_pickle(record: dict[str, Any]) -> bytes:
+def plain_pickle(record: dict[str, Any] | list[dict[str, Any]]) -> bytes:
     out = io.BytesIO()
     _PlainPickler(out, pickle.HIGHEST_PROTOCOL).dump(record)
     return out.getvalue()
@@ -84,15 +85,14 @@ class BackgroundReplayWriter:
         self._pipe = self._process.stdin.fileno()
         _widen(self._pipe)
         self._closed = False
-        self._batch = bytearray()  # frames not yet handed over (a wake-up per frame costs)
+        self._batch = bytearray()  # messages not yet handed over (a wake-up per frame costs)
+        self._frames: list[dict[str, Any]] = []  # not yet pickled (records are never changed)
         self._send(HEADER, plain_pickle(header))
 
     def frame(self, record: dict[str, Any]) -> None:
-        payload = plain_pickle(record)
-        self._batch += HEAD.pack(FRAME, len(payload))
-        self._batch += payload
+        self._frames.append(record)
         self.frames += 1
-        if self.frames % self.flush_every == 0:
+        if len(self._frames) >= self.flush_every:
             self._send_batch()
 
     def summary(self, record: dict[str, Any]) -> None:
@@ -118,11 +118,20 @@ class BackgroundReplayWriter:
             self._failed()
 
     def _send(self, kind: bytes, payload: bytes) -> None:
+        self._pack_frames()
         self._batch += HEAD.pack(kind, len(payload))
         self._batch += payload
         self._send_batch()
 
+    def _pack_frames(self) -> None:
+        if self._frames:
+            payload = plain_pickle(self._frames)
+            self._frames = []
+            self._batch += HEAD.pack(FRAMES, len(payload))
+            self._batch += payload
+
     def _send_batch(self) -> None:
+        self._pack_frames()
         data, self._batch = memoryview(self._batch), bytearray()
         try:
             while data:
@@ -172,8 +181,9 @@ def serve(source: BinaryIO, acks: BinaryIO, file: BinaryIO, flush_every: int, pa
             payload = _read(source, size)
             if len(payload) < size or kind == CLOSE:
                 break
-            if kind == FRAME:
-                writer.frame(pickle.loads(payload))
+            if kind == FRAMES:
+                for record in pickle.loads(payload):
+                    writer.frame(record)
             elif kind == SUMMARY:
                 writer.summary(pickle.loads(payload))
             elif kind == FLUSH:
