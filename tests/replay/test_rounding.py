@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from spqr.replay.rounding import rounded
+from spqr.replay.rounding import round_value, rounded
 
 
 def bits(values: list[float]) -> list[bytes]:
@@ -21,6 +21,8 @@ def test_halfway_decimals_and_their_neighbours_round_as_python_rounds(digits):
     values = np.concatenate((halves, np.nextafter(halves, np.inf), np.nextafter(halves, -np.inf),
                              rng.uniform(-4.0, 4.0, 20000), rng.uniform(-0.01, 0.01, 5000)))
     assert bits(rounded(values, digits)) == bits([round(float(v), digits) for v in values])
+    assert bits([round_value(v, digits) for v in values.tolist()]) == bits(
+        [round(float(v), digits) for v in values])
 
 
 def test_signed_zeros_huge_and_not_finite_values_as_python():
@@ -28,12 +30,23 @@ def test_signed_zeros_huge_and_not_finite_values_as_python():
                        np.inf, -np.inf, 5e-324])
     assert bits(rounded(values, 2)) == bits([round(float(v), 2) for v in values])
     assert np.isnan(rounded(np.array([np.nan]), 2)[0])
+    assert bits([round_value(v, 2) for v in values.tolist()]) == bits(
+        [round(float(v), 2) for v in values])
+    assert np.isnan(round_value(np.nan, 2))
+
+
+def test_a_value_that_is_not_a_plain_float_rounds_as_round_rounds_it():
+    for value in (0, -3, True, np.float64(2.675), np.float64(-0.125)):
+        assert type(round_value(value, 2)) is type(round(value, 2))
+        assert round_value(value, 2) == round(value, 2)
 
 
 @settings(max_examples=300, deadline=None)
 @given(st.lists(st.floats(allow_nan=False, width=64), max_size=40), st.integers(0, 6))
 def test_any_floats(values, digits):
     assert bits(rounded(np.array(values, dtype=np.float64), digits)) == bits(
+        [round(v, digits) for v in values])
+    assert bits([round_value(v, digits) for v in values]) == bits(
         [round(v, digits) for v in values])
 
 

@@ -32,6 +32,7 @@ from spqr.experiments.stats import MatchStats, game_record
 from spqr.field import FIELD, normalize_angle
 from spqr.replay import ReplayWriter
 from spqr.replay.background import BackgroundReplayWriter
+from spqr.replay.rounding import round_value
 from spqr.representations.camera import CameraImage
 from spqr.representations.coordination import RoleAssignment, TeamMessages
 from spqr.representations.deliberation import ActivePlan, PlanLogDirectory
@@ -424,7 +425,7 @@ class Match:
         """The replay record of the frame just stepped (events from referee event `n_before`)."""
         world = self.world
         return {
-            "frame": self.frame - 1, "tick": world.tick, "time": round(world.tick * TICK, 3),
+            "frame": self.frame - 1, "tick": world.tick, "time": round_value(world.tick * TICK, 3),
             "game": game_record(game), "truth": self.truth(), "robots": views,
             "events": [e.to_dict() for e in self.referee.events[n_before:]]
             + self.role_changes(views, now, game.phase is not GamePhase.INITIAL),

@@ -17,7 +17,7 @@ import numpy as np
 from spqr.coordination.message import SEEN_PACKETS, TAG_BYTES, TEAM_BYTE, parse
 from spqr.core import Blackboard
 from spqr.field import normalize_angle, normalized_angles
-from spqr.replay.rounding import rounded
+from spqr.replay.rounding import round_value, rounded
 from spqr.representations.coordination import (
     OutgoingTeamMessage,
     Role,
@@ -45,13 +45,13 @@ def robot_view(bb: Blackboard, flip: bool, request: MotionRequest, penalized: bo
     pose, ball = bb.get(RobotPose), bb.get(BallModel)
     sign = -1.0 if flip else 1.0
     out: dict[str, Any] = {"motion": MOTION_NAME[request.motion],
-                           "walk": [int(request.vx), int(request.vy), round(request.omega, 2)],
+                           "walk": [int(request.vx), int(request.vy), round_value(request.omega, 2)],
                            "penalized": penalized}
     if pose is not None:
         theta = normalize_angle(pose.theta + math.pi) if flip else pose.theta
-        out["pose"] = [int(sign * pose.x), int(sign * pose.y), round(theta, 3), int(pose.deviation)]
+        out["pose"] = [int(sign * pose.x), int(sign * pose.y), round_value(theta, 3), int(pose.deviation)]
     if ball is not None and ball.known:
-        out["ball"] = [int(sign * ball.x), int(sign * ball.y), round(ball.age, 2)]
+        out["ball"] = [int(sign * ball.x), int(sign * ball.y), round_value(ball.age, 2)]
     cloud = bb.get(ParticleCloud)
     if particles and cloud is not None and len(cloud.particles):
         out.update(cloud_view(cloud, flip))

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from spqr.experiments.percept_quality import BallQuality
+from spqr.replay.rounding import round_value
 from spqr.representations.game import GamePhase, GameState, Penalty, TeamColor
 from spqr.sim import state as S
 from spqr.sim.world import World
@@ -93,12 +94,12 @@ def game_record(game: GameState) -> dict[str, Any]:
     """The game state as the replay stores it each frame: compact, every field kept."""
     return {
         "phase": NAME[game.phase], "first_half": game.first_half,
-        "secs_remaining": round(game.secs_remaining, 2), "kickoff_team": NAME[game.kickoff_team],
+        "secs_remaining": round_value(game.secs_remaining, 2), "kickoff_team": NAME[game.kickoff_team],
         "last_event": game.last_event,
         "drop_in_team": NAME[game.drop_in_team] if game.drop_in_team else None,
-        "secs_since_drop_in": round(game.secs_since_drop_in, 2),
+        "secs_since_drop_in": round_value(game.secs_since_drop_in, 2),
         "teams": [{"color": NAME[t.color], "score": t.score,
                    "defends_positive_x": t.defends_positive_x,
-                   "players": [[NAME[p.penalty], round(p.secs_till_unpenalized, 1)]
+                   "players": [[NAME[p.penalty], round_value(p.secs_till_unpenalized, 1)]
                                for p in t.players]} for t in game.teams],
     }
