@@ -13,7 +13,7 @@ the filter of before the refit of session 11, 150145-150150 once on d5096d4, bef
 goal detector's cut sides, 150163-150168 once on 780f433 with it, 150187-150192 once
 with `donut_near` 0.5 ungated (branch camloc-near, docs/localization.md), and 150193-150198
 once, both sources, with the near-donut gate at `donut_near` 0.5, not main's default;
-150200-150205 once, camera (oracle begun), the same on 8cf5732),
+150200-150205 once, both sources, the same on 8cf5732),
 one half of HALF seconds each, every
 cognition frame of PLAYING, the position and heading error of every red robot on the field. The honest
 defaults (issue #12: odometry with its measured scale errors, body sway moving the camera,
